@@ -1,0 +1,1 @@
+# amos_bridge: filled in by its issue.

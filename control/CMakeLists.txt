@@ -1,0 +1,1 @@
+# amos_control: filled in by its issue.

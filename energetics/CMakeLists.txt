@@ -1,0 +1,1 @@
+# amos_energetics: filled in by its issue.

@@ -1,0 +1,1 @@
+# amos_reports: filled in by its issue.
