@@ -1,0 +1,36 @@
+#include "control/Cpg.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace amos::control {
+
+double validateC(double c) {
+  if (!(c > 0.0 && c <= kMaxC))
+    throw std::invalid_argument("CPG parameter c = " + std::to_string(c) +
+                                " is outside (0, 0.19]");
+  return c;
+}
+
+double gaitByName(const std::string& name) {
+  static const std::pair<const char*, double> gaits[] = {
+      {"wave", 0.03},       {"tetrapod", 0.06},    {"caterpillar", 0.09},
+      {"intermixed", 0.12}, {"slow-tripod", 0.15}, {"fast-tripod", 0.18}};
+  for (const auto& g : gaits)
+    if (name == g.first) return g.second;
+  throw std::invalid_argument("unknown gait name '" + name + "'");
+}
+
+Cpg::Cpg() {
+  net.w(0, 0) = net.w(1, 1) = 1.4;
+  net.act.setConstant(0.1);
+  net.out.setConstant(0.1);
+}
+
+void Cpg::step(double c) {
+  net.w(0, 1) = 0.18 + c;
+  net.w(1, 0) = -0.18 - c;
+  net.step();
+}
+
+}  // namespace amos::control
