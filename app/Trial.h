@@ -1,0 +1,45 @@
+// One trial: the closed loop sense -> controller -> command -> advance at the control
+// rate, judged every period, optionally recorded as a time series.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/SimRobot.h"
+#include "robot/RobotIO.h"
+
+namespace amos::app {
+
+// What drives the robot in a trial (the neural controller, the open-loop gait, ...).
+class TrialController {
+ public:
+  virtual ~TrialController() = default;
+  virtual MotorFrame step(const SensorFrame& s) = 0;
+  virtual bool reflex() const { return false; }  // the robot ran into an obstacle
+  // Extra values for the time series, named once in logNames().
+  virtual std::vector<std::string> logNames() const { return {}; }
+  virtual std::vector<double> logValues() const { return {}; }
+};
+
+struct TrialSpec {
+  double time_limit_s = 60;
+  double distance_m = 0;        // > 0: success when the trunk has advanced this far
+  double lane_half_width_m = 0.5;
+  double fall_angle_deg = 60;   // roll or pitch beyond this counts as fallen
+  std::string timeseries_path;  // empty: no time series
+};
+
+struct TrialResult {
+  std::string outcome;  // success | reflex | timeout | left-lane | fell | diverged | ended
+  std::string reason;
+  double time_s = 0, distance_m = 0, lateral_m = 0;
+  double max_pitch_deg = 0, max_roll_deg = 0;
+  long steps = 0;
+};
+
+TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const TrialSpec& spec);
+
+}  // namespace amos::app

@@ -1,0 +1,76 @@
+#include "model/ContactForce.h"
+
+#include <algorithm>
+
+using namespace SimTK;
+
+namespace amos::model {
+
+ContactForce::ContactForce(const SimbodyMatterSubsystem& matter, const GeneralForceSubsystem& forces,
+                           std::vector<ContactSphere> spheres, const Terrain& terrain, ContactParams params,
+                           double step)
+    : matter_(matter), forces_(forces), spheres_(std::move(spheres)), terrain_(terrain), p_(params), h_(step) {}
+
+void ContactForce::realizeTopology(State& s) const {
+  ContactState initial;
+  initial.normal_force.assign(spheres_.size(), 0.0);
+  stateIndex_ = s.allocateAutoUpdateDiscreteVariable(forces_.getMySubsystemIndex(), Stage::Dynamics,
+                                                      new Value<ContactState>(initial), Stage::Dynamics);
+}
+
+const ContactState& ContactForce::committed(const State& s) const {
+  return Value<ContactState>::downcast(s.getDiscreteVariable(forces_.getMySubsystemIndex(), stateIndex_));
+}
+
+void ContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&, Vector&) const {
+  const SubsystemIndex sub = forces_.getMySubsystemIndex();
+  const ContactState& prev = committed(s);
+  ContactState& next = Value<ContactState>::updDowncast(s.updDiscreteVarUpdateValue(sub, stateIndex_));
+  next.pairs.clear();
+  next.normal_force.assign(spheres_.size(), 0.0);
+
+  const int surfaces = terrain_.surfaceCount();
+  size_t cursor = 0;  // prev.pairs is sorted by (sphere, surface)
+  for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
+    const ContactSphere& sp = spheres_[i];
+    const MobilizedBody& body = matter_.getMobilizedBody(sp.body);
+    const Transform& X_GB = body.getBodyTransform(s);
+    const Vec3 centre = X_GB * sp.station;
+    for (int k = 0; k < surfaces; ++k) {
+      Penetration pen;
+      if (!terrain_.penetration(k, centre, sp.radius, pen)) continue;
+      const Vec3& n = pen.normal;
+      const Vec3 contactB = sp.station - ~X_GB.R() * (n * sp.radius);  // contact point, body frame
+      const Vec3 v = body.findStationVelocityInGround(s, contactB);
+      const double vn = dot(v, n);
+      const double fn = std::max(0.0, p_.stiffness * pen.depth - p_.dissipation * vn);
+      const Vec3 vt = v - vn * n;
+
+      // Bristle stretch carried over from the last step, kept in the tangent plane.
+      Vec3 stretch(0);
+      while (cursor < prev.pairs.size() &&
+             (prev.pairs[cursor].sphere < i || (prev.pairs[cursor].sphere == i && prev.pairs[cursor].surface < k)))
+        ++cursor;
+      if (cursor < prev.pairs.size() && prev.pairs[cursor].sphere == i && prev.pairs[cursor].surface == k)
+        stretch = prev.pairs[cursor].stretch;
+      stretch -= dot(stretch, n) * n;
+
+      Vec3 ft = -p_.tangential_stiffness * stretch - p_.tangential_damping * vt;
+      const double limit = p_.friction * fn;
+      const double ftMag = ft.norm();
+      Vec3 nextStretch = stretch + h_ * vt;
+      if (ftMag > limit) {  // sliding: force at the friction limit, bristle relaxed to it
+        ft *= limit / ftMag;
+        nextStretch = -ft / p_.tangential_stiffness;
+      }
+      if (fn > 0) next.pairs.push_back({i, k, nextStretch});
+      next.normal_force[i] += fn;
+
+      const Vec3 f = fn * n + ft;
+      body.applyForceToBodyPoint(s, contactB, f, bodyForces);
+    }
+  }
+  s.markDiscreteVarUpdateValueRealized(sub, stateIndex_);
+}
+
+}  // namespace amos::model

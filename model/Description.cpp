@@ -1,0 +1,161 @@
+#include "model/Description.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "model/JsonFields.h"
+#include "robot/RobotIO.h"
+
+#ifndef AMOS_DATA_DIR
+#define AMOS_DATA_DIR "data"
+#endif
+
+namespace amos::model {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Segment segment(const JsonFields& f, const std::string& p) {
+  return {f.positive(p + ".length"), f.positive(p + ".radius"), f.positive(p + ".mass")};
+}
+
+std::array<double, 2> rangeDeg(const JsonFields& f, const std::string& p, double lo, double hi) {
+  const auto& v = f.at(p);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    f.fail(p, "expected [min, max] in degrees");
+  const double a = v[0].get<double>(), b = v[1].get<double>();
+  if (!(a < b)) f.fail(p, "min must be below max");
+  if (a < lo || b > hi) f.fail(p, "outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "] degrees");
+  return {a * kDeg, b * kDeg};
+}
+
+}  // namespace
+
+std::string dataDir() {
+  if (const char* env = std::getenv("AMOS_DATA_DIR")) return env;
+  return AMOS_DATA_DIR;
+}
+std::string defaultDescriptionPath() { return dataDir() + "/amos2.json"; }
+
+double Description::legMass() const {
+  return legs.shoulder.mass + legs.coxa.mass + legs.femur.mass + legs.tibia.mass + legs.foot_mass;
+}
+double Description::totalMass() const { return trunk.mass + kLegs * legMass(); }
+
+std::array<double, 2> Description::range(int motor) const {
+  switch (motorKind(motor)) {
+    case JointKind::TC: return joints.tc[legPair(motorLeg(motor))];
+    case JointKind::CTr: return joints.ctr;
+    case JointKind::FTi: return joints.fti;
+    case JointKind::BJ: return joints.bj;
+  }
+  return joints.bj;
+}
+
+double Description::commandToAngle(int motor, double cmd) const {
+  const auto r = range(motor);
+  return r[0] + (std::clamp(cmd, -1.0, 1.0) + 1.0) / 2.0 * (r[1] - r[0]);
+}
+
+double Description::angleToCommand(int motor, double angle) const {
+  const auto r = range(motor);
+  return 2.0 * (angle - r[0]) / (r[1] - r[0]) - 1.0;
+}
+
+Description loadDescription(const std::string& path) {
+  const nlohmann::json doc = parseJsonFile(path);
+  const JsonFields f(doc, path);
+  Description d;
+  d.source = path;
+  d.name = f.string("name");
+
+  d.trunk = {f.positive("trunk.length"), f.positive("trunk.width"), f.positive("trunk.height"),
+             f.positive("trunk.front_length"), f.positive("trunk.mass")};
+  if (d.trunk.front_length >= d.trunk.length) f.fail("trunk.front_length", "must be shorter than trunk.length");
+
+  const char* pairs[3] = {"front", "middle", "hind"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string p = std::string("legs.mount_x.") + pairs[i];
+    d.legs.mount_x[i] = f.inRange(p, -d.trunk.length / 2, d.trunk.length / 2);
+  }
+  const double bjX = d.trunk.length / 2 - d.trunk.front_length;
+  if (d.legs.mount_x[0] <= bjX) f.fail("legs.mount_x.front", "front legs must sit on the front segment");
+  if (d.legs.mount_x[1] >= bjX) f.fail("legs.mount_x.middle", "middle legs must sit on the rear segment");
+  d.legs.mount_z = f.inRange("legs.mount_z", -d.trunk.height, d.trunk.height);
+  d.legs.shoulder = segment(f, "legs.shoulder");
+  d.legs.coxa = segment(f, "legs.coxa");
+  d.legs.femur = segment(f, "legs.femur");
+  d.legs.tibia = segment(f, "legs.tibia");
+  d.legs.foot_radius = f.positive("legs.foot.radius");
+  d.legs.foot_distance = f.positive("legs.foot.distance");
+  d.legs.foot_mass = f.positive("legs.foot.mass");
+
+  for (int i = 0; i < 3; ++i)
+    d.joints.tc[i] = rangeDeg(f, std::string("joints.TC.") + pairs[i], -120, 120);
+  d.joints.ctr = rangeDeg(f, "joints.CTr", -120, 120);
+  d.joints.fti = rangeDeg(f, "joints.FTi", -170, 170);
+  d.joints.bj = rangeDeg(f, "joints.BJ", -90, 90);
+
+  d.servo = {f.positive("servo.stall_torque_nm"), f.positive("servo.no_load_speed_rad_s"),
+             f.positive("servo.position_gain_per_rad"), f.positive("servo.bj_gear_ratio"),
+             f.positive("servo.stop_stiffness_nm_per_rad"), f.nonNegative("servo.stop_dissipation_s_per_m"),
+             f.inRange("servo.gear_ratio", 1, 5000), f.inRange("servo.rotor_inertia_kg_m2", 0, 1e-3)};
+
+  d.sensors.us_range = f.positive("sensors.us.range");
+  const auto& mounts = f.at("sensors.us.mounts");
+  if (!mounts.is_array() || mounts.size() != 2) f.fail("sensors.us.mounts", "expected two mounts (right, left)");
+  for (int i = 0; i < 2; ++i) {
+    const std::string p = "sensors.us.mounts." ;
+    const JsonFields m(mounts[i], path);
+    UsMount u;
+    u.name = m.string("name");
+    const auto& pos = m.at("position");
+    if (!pos.is_array() || pos.size() != 3) f.fail(p + std::to_string(i) + ".position", "expected [x, y, z]");
+    for (int k = 0; k < 3; ++k) u.position[k] = pos[k].get<double>();
+    u.yaw_deg = m.inRange("yaw_deg", -90, 90);
+    u.pitch_deg = m.inRange("pitch_deg", -90, 90);
+    d.sensors.us[i] = u;
+  }
+  d.sensors.ir_range = f.positive("sensors.ir.range");
+  d.sensors.ir_distance = f.positive("sensors.ir.distance");
+  for (int i = 0; i < 3; ++i)
+    d.sensors.ir_yaw_deg[i] = f.inRange(std::string("sensors.ir.yaw_deg.") + pairs[i], -90, 90);
+  d.sensors.fc_full_scale_n = f.positive("sensors.foot_contact.full_scale_n");
+  d.sensors.noise_amplitude = f.inRange("sensors.noise_amplitude", 0, 0.5);
+
+  d.contact = {f.positive("contact.stiffness_n_per_m"), f.nonNegative("contact.dissipation_n_s_per_m"),
+               f.inRange("contact.friction", 0, 5), f.positive("contact.tangential_stiffness_n_per_m"),
+               f.nonNegative("contact.tangential_damping_n_s_per_m"),
+               f.positive("contact.trunk_sphere_radius"), f.positive("contact.knee_sphere_radius")};
+
+  d.simulation.control_period_s = f.positive("simulation.control_period_s");
+  d.simulation.max_step_s = f.positive("simulation.max_step_s");
+  d.simulation.gravity = f.inRange("simulation.gravity", 0, 100);
+  d.simulation.start_height = f.inRange("simulation.start_height", 0, 1);
+  for (int m = 0; m < kMotors; ++m) {
+    std::string p;
+    switch (motorKind(m)) {
+      case JointKind::TC: p = "simulation.neutral_command.TC"; break;
+      case JointKind::CTr: p = "simulation.neutral_command.CTr"; break;
+      case JointKind::FTi: p = "simulation.neutral_command.FTi"; break;
+      case JointKind::BJ: p = "simulation.neutral_command.BJ"; break;
+    }
+    double v;
+    if (motorKind(m) == JointKind::TC) {
+      const auto& a = f.at(p);
+      if (!a.is_array() || a.size() != 3 || !a[legPair(motorLeg(m))].is_number()) f.fail(p, "expected [front, middle, hind]");
+      v = a[legPair(motorLeg(m))].get<double>();
+    } else {
+      v = f.number(p);
+    }
+    if (v < -1 || v > 1) f.fail(p, "commands must be in [-1, 1]");
+    d.simulation.neutral_command[m] = v;
+  }
+  if (d.simulation.max_step_s > d.simulation.control_period_s)
+    f.fail("simulation.max_step_s", "must not exceed simulation.control_period_s");
+  return d;
+}
+
+}  // namespace amos::model

@@ -1,0 +1,328 @@
+#include "model/SimRobot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "model/Obstacles.h"
+
+using namespace SimTK;
+
+namespace amos::model {
+namespace {
+
+// Mass elements of one body, summed into Simbody mass properties about the body origin.
+struct MassSum {
+  double m = 0;
+  Vec3 mc = Vec3(0);
+  SymMat33 I = SymMat33(0);
+  void add(double mass, const Vec3& com, const UnitInertia& central) {
+    m += mass;
+    mc += mass * com;
+    I += mass * central.asSymMat33() + Inertia::pointMassAt(com, mass).asSymMat33();
+  }
+  MassProperties props() const { return MassProperties(m, mc / m, Inertia(I)); }
+};
+
+Rotation axisZ(const Vec3& axis) { return Rotation(UnitVec3(axis), ZAxis); }
+
+}  // namespace
+
+SimRobot::SimRobot(const Description& d, const SimOptions& opt)
+    : desc_(d), opt_(opt), terrain_(makeTerrain(opt.obstacle, d.trunk.length / 2)),
+      period_(d.simulation.control_period_s), matter_(system_), forces_(system_), rng_(opt.seed) {
+  const double maxStep = opt.max_step_s > 0 ? opt.max_step_s : d.simulation.max_step_s;
+  substeps_ = std::max(1, static_cast<int>(std::ceil(period_ / maxStep - 1e-9)));
+  h_ = period_ / substeps_;
+  if (opt_.noise < 0) opt_.noise = d.sensors.noise_amplitude;
+  build();
+  placeAtStart();
+}
+
+SimRobot::~SimRobot() = default;
+
+void SimRobot::build() {
+  const auto& T = desc_.trunk;
+  const auto& L = desc_.legs;
+  const double bjX = T.length / 2 - T.front_length;
+  const double rearLen = T.length - T.front_length;
+  Force::Gravity(forces_, matter_, -ZAxis, desc_.simulation.gravity);
+
+  // Trunk: the rear segment carries the free joint; the front one hangs on the BJ.
+  MassSum rear, front;
+  rear.add(T.mass * rearLen / T.length, Vec3(-T.length / 2 + rearLen / 2, 0, 0),
+           UnitInertia::brick(rearLen / 2, T.width / 2, T.height / 2));
+  front.add(T.mass * T.front_length / T.length, Vec3(T.front_length / 2, 0, 0),
+            UnitInertia::brick(T.front_length / 2, T.width / 2, T.height / 2));
+  for (int leg = 0; leg < kLegs; ++leg) {  // shoulders are fixed to their segment
+    const double s = isLeftLeg(leg) ? 1 : -1;
+    const bool onFront = legPair(leg) == 0;
+    const Vec3 c(L.mount_x[legPair(leg)] - (onFront ? bjX : 0), s * (T.width / 2 + L.shoulder.length / 2), L.mount_z);
+    (onFront ? front : rear).add(L.shoulder.mass, c, UnitInertia::cylinderAlongY(L.shoulder.radius, L.shoulder.length / 2));
+  }
+  rear_ = MobilizedBody::Free(matter_.Ground(), Transform(), Body::Rigid(rear.props()), Transform());
+  const Rotation bjAxis = axisZ(Vec3(0, -1, 0));
+  front_ = MobilizedBody::Pin(rear_, Transform(bjAxis, Vec3(bjX, 0, 0)), Body::Rigid(front.props()),
+                              Transform(bjAxis, Vec3(0)));
+  named_ = {{"rear", rear_.getMobilizedBodyIndex()}, {"front", front_.getMobilizedBodyIndex()}};
+  joint_[motorIndex(JointKind::BJ, 0)] = front_;
+
+  std::vector<ContactSphere> spheres;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double s = isLeftLeg(leg) ? 1 : -1;
+    const bool onFront = legPair(leg) == 0;
+    const Vec3 y(0, s, 0);
+    const Vec3 tc(L.mount_x[legPair(leg)] - (onFront ? bjX : 0), s * (T.width / 2 + L.shoulder.length), L.mount_z);
+    const Rotation tcAxis = axisZ(Vec3(0, 0, -s)), liftAxis = axisZ(Vec3(s, 0, 0));
+    MassSum coxa, femur, tibia;
+    coxa.add(L.coxa.mass, y * (L.coxa.length / 2), UnitInertia::cylinderAlongY(L.coxa.radius, L.coxa.length / 2));
+    femur.add(L.femur.mass, y * (L.femur.length / 2), UnitInertia::cylinderAlongY(L.femur.radius, L.femur.length / 2));
+    tibia.add(L.tibia.mass, y * (L.tibia.length / 2), UnitInertia::cylinderAlongY(L.tibia.radius, L.tibia.length / 2));
+    tibia.add(L.foot_mass, y * L.foot_distance, UnitInertia::sphere(L.foot_radius));
+    MobilizedBody& parent = onFront ? front_ : rear_;
+    MobilizedBody::Pin c(parent, Transform(tcAxis, tc), Body::Rigid(coxa.props()), Transform(tcAxis, Vec3(0)));
+    MobilizedBody::Pin f(c, Transform(liftAxis, y * L.coxa.length), Body::Rigid(femur.props()), Transform(liftAxis, Vec3(0)));
+    MobilizedBody::Pin t(f, Transform(liftAxis, y * L.femur.length), Body::Rigid(tibia.props()), Transform(liftAxis, Vec3(0)));
+    joint_[motorIndex(JointKind::TC, leg)] = c;
+    joint_[motorIndex(JointKind::CTr, leg)] = f;
+    joint_[motorIndex(JointKind::FTi, leg)] = t;
+    tibia_[leg] = t;
+    const std::string n = legName(leg);
+    named_.push_back({n + "_coxa", c.getMobilizedBodyIndex()});
+    named_.push_back({n + "_femur", f.getMobilizedBodyIndex()});
+    named_.push_back({n + "_tibia", t.getMobilizedBodyIndex()});
+
+    footSphere_.push_back(static_cast<int>(spheres.size()));
+    spheres.push_back({t.getMobilizedBodyIndex(), y * L.foot_distance, L.foot_radius, SphereKind::Foot, leg});
+    for (double frac : {1.0 / 3.0, 2.0 / 3.0})
+      spheres.push_back({t.getMobilizedBodyIndex(), y * (L.foot_distance * frac), L.tibia.radius, SphereKind::Shin, leg});
+    spheres.push_back({f.getMobilizedBodyIndex(), y * L.femur.length, desc_.contact.knee_sphere_radius, SphereKind::Knee, leg});
+  }
+
+  // Trunk underside and front face: spheres no farther apart than their radius, so a
+  // box edge under the trunk cannot slip between them (at most ~2 mm).
+  const double r = desc_.contact.trunk_sphere_radius;
+  auto row = [&](const MobilizedBody& b, double x0, double x1) {
+    const int n = static_cast<int>(std::ceil((x1 - x0) / r)) + 1;
+    for (int i = 0; i < n; ++i)
+      for (double side : {-1.0, 1.0})
+        spheres.push_back({b.getMobilizedBodyIndex(),
+                           Vec3(x0 + (x1 - x0) * i / (n - 1), side * (T.width / 2 - r), -T.height / 2 + r), r,
+                           SphereKind::Trunk, -1});
+  };
+  row(rear_, -T.length / 2 + r, bjX - r);
+  row(front_, r, T.front_length - r);
+  for (double z : {-T.height / 2 + r, 0.0, T.height / 2 - r})
+    for (double yy : {-(T.width / 2 - r), 0.0, T.width / 2 - r})
+      if (z != -T.height / 2 + r || yy == 0.0)  // bottom corners are in the rows already
+        spheres.push_back({front_.getMobilizedBodyIndex(), Vec3(T.front_length - r, yy, z), r, SphereKind::Trunk, -1});
+
+  const auto& C = desc_.contact;
+  auto* contact = new ContactForce(matter_, forces_, std::move(spheres), terrain_,
+                                   {C.stiffness, C.dissipation, C.friction, C.tangential_stiffness, C.tangential_damping}, h_);
+  contact_ = contact;
+  Force::Custom(forces_, contact);
+
+  std::array<ServoJoint, kMotors> sj;
+  const auto& S = desc_.servo;
+  for (int m = 0; m < kMotors; ++m) {
+    const bool bj = motorKind(m) == JointKind::BJ;
+    const auto rg = desc_.range(m);
+    sj[m] = {joint_[m].getMobilizedBodyIndex(), S.stall_torque_nm * (bj ? S.bj_gear_ratio : 1.0),
+             S.no_load_speed_rad_s / (bj ? S.bj_gear_ratio : 1.0), S.position_gain_per_rad, rg[0], rg[1]};
+    Force::MobilityLinearStop(forces_, joint_[m], MobilizerQIndex(0), S.stop_stiffness, S.stop_dissipation, rg[0], rg[1]);
+  }
+  for (int m = 0; m < kMotors; ++m)
+    armature_[m] = S.reflectedInertia(motorKind(m) == JointKind::BJ) + h_ * sj[m].stall_torque / sj[m].no_load_speed;
+  auto* servo = new ServoForce(matter_, forces_, sj);
+  servo_ = servo;
+  Force::Custom(forces_, servo);
+
+  state_ = system_.realizeTopology();
+}
+
+void SimRobot::placeAtStart() {
+  std::array<double, kMotors> q;
+  for (int m = 0; m < kMotors; ++m) q[m] = desc_.commandToAngle(m, desc_.simulation.neutral_command[m]);
+  for (int m = 0; m < kMotors; ++m) joint_[m].setOneQ(state_, 0, q[m]);
+  servo_->setTargets(state_, q);
+  rear_.setQToFitTranslation(state_, Vec3(0));
+  system_.realize(state_, Stage::Position);
+  double lowest = 1e9;
+  for (const auto& sp : contact_->spheres())
+    lowest = std::min(lowest, matter_.getMobilizedBody(sp.body).findStationLocationInGround(state_, sp.station)[2] - sp.radius);
+  rear_.setQToFitTranslation(state_, Vec3(0, 0, desc_.simulation.start_height - lowest));
+  system_.realize(state_, Stage::Position);
+  initial_ = state_;
+}
+
+void SimRobot::reset() {
+  state_ = initial_;
+  rng_.seed(opt_.seed);
+  sample_ = ServoSample{};
+}
+
+void SimRobot::command(const MotorFrame& m) {
+  std::array<double, kMotors> q;
+  for (int i = 0; i < kMotors; ++i) {
+    if (!std::isfinite(m.cmd[i]))
+      throw std::invalid_argument("motor command " + motorName(i) + " is not finite");
+    q[i] = desc_.commandToAngle(i, m.cmd[i]);
+  }
+  servo_->setTargets(state_, q);
+}
+
+void SimRobot::refactorMassMatrix() {
+  system_.realize(state_, Stage::Position);
+  Matrix M;
+  matter_.calcM(state_, M);
+  for (int i = 0; i < M.nrow(); ++i)
+    for (int j = 0; j < M.ncol(); ++j)
+      if (!std::isfinite(M(i, j))) throw Diverged("mass matrix is not finite at t=" + std::to_string(time()));
+  for (int m = 0; m < kMotors; ++m) {
+    const int u = joint_[m].getFirstUIndex(state_);
+    M(u, u) += armature_[m];
+  }
+  lu_.factor(M);
+}
+
+void SimRobot::step() {
+  system_.realize(state_, Stage::Acceleration);
+  Vector f, du;
+  matter_.multiplyByM(state_, state_.getUDot(), f);  // generalized forces = M udot
+  lu_.solve(f, du);
+  state_.autoUpdateDiscreteVariables();  // commit this step's contact bristles
+  state_.updU() += h_ * du;
+  Vector qdot;
+  matter_.multiplyByN(state_, false, state_.getU(), qdot);
+  state_.updQ() += h_ * qdot;
+  state_.updTime() += h_;
+  Vector& q = state_.updQ();
+  const int i0 = rear_.getFirstQIndex(state_);
+  const double norm = std::sqrt(q[i0] * q[i0] + q[i0 + 1] * q[i0 + 1] + q[i0 + 2] * q[i0 + 2] + q[i0 + 3] * q[i0 + 3]);
+  for (int k = 0; k < 4; ++k) q[i0 + k] /= norm;
+}
+
+void SimRobot::advance() {
+  ServoSample acc{};
+  refactorMassMatrix();
+  for (int i = 0; i < substeps_; ++i) {
+    const ServoOutput o = servo_->evaluate(state_);
+    for (int m = 0; m < kMotors; ++m) {
+      acc.torque_nm[m] += o.torque[m] / substeps_;
+      acc.omega_rad_s[m] += o.omega[m] / substeps_;
+      acc.duty[m] += o.duty[m] / substeps_;
+    }
+    step();
+  }
+  sample_ = acc;
+  checkFinite();
+}
+
+void SimRobot::checkFinite() const {
+  const Vector& q = state_.getQ();
+  const Vector& u = state_.getU();
+  std::ostringstream os;
+  for (int i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) {
+      os << "coordinate " << i << " is not finite at t=" << state_.getTime() << " s";
+      throw Diverged(os.str());
+    }
+  for (int i = 0; i < u.size(); ++i)
+    if (!std::isfinite(u[i]) || std::abs(u[i]) > 200.0) {
+      os << "speed " << i << " = " << u[i] << " beyond 200 (rad or m)/s at t=" << state_.getTime() << " s";
+      throw Diverged(os.str());
+    }
+  const double over = worstJointOvershoot();
+  if (over > 0.5) {
+    os << "a joint is " << over * 180 / M_PI << " degrees beyond its stop at t=" << state_.getTime() << " s";
+    throw Diverged(os.str());
+  }
+}
+
+double SimRobot::worstJointOvershoot() const {
+  double worst = 0;
+  for (int m = 0; m < kMotors; ++m) {
+    const double q = joint_[m].getOneQ(state_, 0);
+    const auto rg = desc_.range(m);
+    worst = std::max({worst, rg[0] - q, q - rg[1]});
+  }
+  return worst;
+}
+
+std::array<double, kMotors> SimRobot::jointAngles() const {
+  std::array<double, kMotors> a;
+  for (int m = 0; m < kMotors; ++m) a[m] = joint_[m].getOneQ(state_, 0);
+  return a;
+}
+
+std::array<double, kLegs> SimRobot::footForces() const {
+  const ContactState& c = contact_->committed(state_);
+  std::array<double, kLegs> f;
+  for (int leg = 0; leg < kLegs; ++leg) f[leg] = c.normal_force[footSphere_[leg]];
+  return f;
+}
+
+double SimRobot::weight() const { return desc_.totalMass() * desc_.simulation.gravity; }
+
+TrunkPose SimRobot::trunkPose() const {
+  system_.realize(state_, Stage::Position);
+  const Transform& X = rear_.getBodyTransform(state_);
+  const Vec3 ypr = X.R().convertThreeAxesRotationToThreeAngles(BodyRotationSequence, ZAxis, YAxis, XAxis);
+  return {X.p()[0], X.p()[1], X.p()[2], ypr[2], -ypr[1], ypr[0]};
+}
+
+SensorFrame SimRobot::sense() {
+  system_.realize(state_, Stage::Position);
+  SensorFrame f;
+  f.time_s = state_.getTime();
+  f.joint = jointAngles();
+  std::uniform_real_distribution<double> noise(-opt_.noise, opt_.noise);
+  auto noisy = [&](double x) { return opt_.noise > 0 ? std::clamp(x + noise(rng_), 0.0, 1.0) : x; };
+
+  const auto& S = desc_.sensors;
+  const Transform& X_GF = front_.getBodyTransform(state_);
+  const double frontOffset = desc_.trunk.front_length / 2;  // mounts are given from the segment centre
+  for (int i = 0; i < 2; ++i) {
+    const UsMount& u = S.us[i];
+    const Vec3 origin = X_GF * Vec3(u.position[0] + frontOffset, u.position[1], u.position[2]);
+    const Vec3 dir = X_GF.R() * (Rotation(u.yaw_deg * M_PI / 180, ZAxis) * Rotation(-u.pitch_deg * M_PI / 180, YAxis) * Vec3(1, 0, 0));
+    const double d = terrain_.rayCast(origin, dir, S.us_range);
+    f.us[i] = noisy((S.us_range - d) / S.us_range);
+  }
+  const auto feet = footForces();
+  for (int leg = 0; leg < kLegs; ++leg) {
+    f.fc[leg] = noisy(std::clamp(feet[leg] / S.fc_full_scale_n, 0.0, 1.0));
+    const double s = isLeftLeg(leg) ? 1 : -1;
+    const Transform& X_GT = tibia_[leg].getBodyTransform(state_);
+    const double a = S.ir_yaw_deg[legPair(leg)] * M_PI / 180;
+    const Vec3 origin = X_GT * Vec3(desc_.legs.tibia.radius, s * S.ir_distance, 0);
+    const Vec3 dir = X_GT.R() * Vec3(std::cos(a), 0, -s * std::sin(a));
+    const double d = terrain_.rayCast(origin, dir, S.ir_range);
+    f.ir[leg] = noisy((S.ir_range - d) / S.ir_range);
+  }
+  const TrunkPose p = trunkPose();
+  f.roll = p.roll;
+  f.pitch = p.pitch;
+  f.yaw = p.yaw;
+  return f;
+}
+
+std::vector<std::string> SimRobot::bodyNames() const {
+  std::vector<std::string> n;
+  for (const auto& [name, _] : named_) n.push_back(name);
+  return n;
+}
+
+std::vector<BodyPose> SimRobot::bodyPoses() const {
+  system_.realize(state_, Stage::Position);
+  std::vector<BodyPose> out;
+  for (const auto& [name, idx] : named_) {
+    const Transform& X = matter_.getMobilizedBody(idx).getBodyTransform(state_);
+    const Quaternion q = X.R().convertRotationToQuaternion();
+    out.push_back({name, X.p()[0], X.p()[1], X.p()[2], q[0], q[1], q[2], q[3]});
+  }
+  return out;
+}
+
+}  // namespace amos::model

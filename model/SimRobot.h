@@ -1,0 +1,116 @@
+// AMOS II simulated on Simbody, behind the robot interface.
+//
+// The System (bodies, joints, servos, contact, terrain) is built once from a
+// Description and an obstacle spec and never changes; everything that evolves lives in
+// the SimTK::State (joint coordinates and speeds, servo targets, contact bristles), so a
+// trial is reset by restoring the initial State and checkpointed by copying it.
+//
+// Integration: fixed-step semi-implicit (symplectic) Euler, h = control period / n with
+// n the smallest count that keeps h <= simulation.max_step_s, one force evaluation per
+// step. Two servo terms are added to the mass matrix, which Simbody's multibody model has
+// no place for: each motor's rotor inertia seen through its gear (N^2 J, larger than a
+// tibia's own inertia) and, implicitly, the back-EMF damping (h * tau_stall/omega_0):
+//     (M + A + h B) du = h M udot_simbody
+// with M refactored once per control period (it changes by < 1 % in 37 ms). Without
+// them the light femur/tibia modes make explicit steps above ~0.4 ms unstable.
+// `amos bench --accuracy` checks the step against one of half the size.
+#pragma once
+
+#include <Simbody.h>
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/ContactForce.h"
+#include "model/Description.h"
+#include "model/Servo.h"
+#include "model/Terrain.h"
+#include "robot/RobotIO.h"
+
+namespace amos::model {
+
+// The simulation left the physically meaningful region (NaN/Inf, runaway speeds).
+class Diverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BodyPose {
+  std::string name;
+  double x, y, z;           // body frame origin in ground [m]
+  double qw, qx, qy, qz;    // orientation quaternion
+};
+
+struct SimOptions {
+  std::string obstacle = "none";
+  std::uint64_t seed = 1;
+  double max_step_s = 0;    // 0: the description's value
+  double noise = -1;        // < 0: the description's value
+};
+
+class SimRobot : public RobotIO {
+ public:
+  SimRobot(const Description& d, const SimOptions& opt);
+  ~SimRobot() override;
+  SimRobot(const SimRobot&) = delete;
+  SimRobot& operator=(const SimRobot&) = delete;
+
+  SensorFrame sense() override;
+  void command(const MotorFrame& m) override;
+  void advance() override;
+  double time() const override { return state_.getTime(); }
+  double controlPeriod() const override { return period_; }
+  TrunkPose trunkPose() const override;
+  ServoSample servoSample() const override { return sample_; }
+
+  // Back to the state right after construction (robot standing at the start).
+  void reset();
+  std::vector<BodyPose> bodyPoses() const;
+  std::vector<std::string> bodyNames() const;
+  const Terrain& terrain() const { return terrain_; }
+  const Description& description() const { return desc_; }
+  double stepSize() const { return h_; }
+  int substeps() const { return substeps_; }
+  double weight() const;  // m g [N]
+  // Largest joint excursion beyond its range [rad] in the current state (0 inside).
+  double worstJointOvershoot() const;
+  // Normal force on each foot [N].
+  std::array<double, kLegs> footForces() const;
+  // Current joint angles [rad] and the angle a command maps to.
+  std::array<double, kMotors> jointAngles() const;
+  const SimTK::State& state() const { return state_; }
+
+ private:
+  void build();
+  void placeAtStart();
+  void step();
+  void refactorMassMatrix();
+  void checkFinite() const;
+
+  Description desc_;
+  SimOptions opt_;
+  Terrain terrain_;
+  double period_, h_;
+  int substeps_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::MobilizedBody rear_, front_;
+  std::array<SimTK::MobilizedBody, kMotors> joint_;  // outboard body of each joint
+  std::array<SimTK::MobilizedBody, kLegs> tibia_;
+  std::vector<std::pair<std::string, SimTK::MobilizedBodyIndex>> named_;
+  const ServoForce* servo_ = nullptr;
+  const ContactForce* contact_ = nullptr;
+  std::vector<int> footSphere_;  // sphere index of each leg's foot
+  SimTK::State state_, initial_;
+  std::mt19937_64 rng_;
+  ServoSample sample_{};
+  std::array<double, kMotors> armature_{};  // N^2 J + h tau_stall/omega_0 per joint
+  SimTK::FactorLU lu_;  // of M + A + h B, once per control period
+};
+
+}  // namespace amos::model
