@@ -24,7 +24,11 @@ std::uint8_t Codec::positionByte(int motor, double m) const {
   const double mc = clip(m + s.trim, -1.0, 1.0);
   const double b = (mc + 1.0) / 2.0 * (s.max_byte - s.min_byte) + s.min_byte;
   // Rounding keeps b inside [low, high] because both ends are integers.
-  return roundByte(b);
+  std::uint8_t byte = roundByte(b);
+  // Never send the motor command byte as a position: the robot side could take it for the
+  // start of a frame (BJ's range ends at 1 = 0x01). Move one count into the range instead.
+  if (byte == cfg_.motor_command_byte) byte = static_cast<std::uint8_t>(byte == s.lowByte() ? byte + 1 : byte - 1);
+  return byte;
 }
 
 double Codec::positionCommand(int motor, std::uint8_t byte) const {

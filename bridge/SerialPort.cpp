@@ -104,7 +104,9 @@ SerialPort SerialPort::open(const std::string& device, int baud) {
   t.c_iflag |= IGNBRK;
   t.c_cflag &= ~static_cast<tcflag_t>(CSIZE | PARENB | CSTOPB | CRTSCTS | HUPCL);
   t.c_cflag |= CS8 | CREAD | CLOCAL;
-  t.c_cc[VMIN] = 0;
+  // VMIN 1 / VTIME 0 with O_NONBLOCK: read() gives EAGAIN when nothing is there and 0 only on
+  // hang-up (with VMIN 0 the tty layer would return 0 for "no data" and EOF would be ambiguous).
+  t.c_cc[VMIN] = 1;
   t.c_cc[VTIME] = 0;
   if (::cfsetispeed(&t, speed) != 0 || ::cfsetospeed(&t, speed) != 0) p.fail("cfsetspeed", errno);
   if (::tcsetattr(fd, TCSANOW, &t) != 0) p.fail("tcsetattr", errno);

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "BridgeTestUtil.h"
+#include "bridge/CurrentLogger.h"
+
+using namespace amos;
+using namespace amos::bridge;
+
+namespace {
+
+std::vector<std::string> lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> v;
+  std::stringstream ss(s);
+  for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+  return v;
+}
+
+}  // namespace
+
+TEST(CurrentLogger, HeaderRecordsAndReadback) {
+  const SerialConfig& cfg = test::defaultConfig();
+  const std::string path = ::testing::TempDir() + "bridge_logger_a.csv";
+  MotorFrame m;
+  for (int i = 0; i < kMotors; ++i) m.cmd[i] = -0.5 + 0.05 * i;
+  RawSensors raw;
+  for (int ch = 0; ch < kChannels; ++ch) raw[ch] = static_cast<std::uint8_t>(ch * 3);
+  raw[cfg.current.channel - 1] = 150;
+  {
+    CurrentLogger log(path, cfg);
+    for (int k = 0; k < 5; ++k) log.log(0.1 * k, k + 1, k != 2, m, raw);
+  }  // destructor finishes
+  const auto l = lines(path);
+  ASSERT_EQ(l.size(), 6u);
+  const auto h = split(l[0]);
+  ASSERT_EQ(h.size(), 6u + kMotors + kChannels);
+  EXPECT_EQ(h[0], "t_s");
+  EXPECT_EQ(h[3], "current_raw");
+  EXPECT_EQ(h[4], "current_a");
+  EXPECT_EQ(h[5], "power_w");
+  EXPECT_EQ(h[6], "cmd_TR0");
+  EXPECT_EQ(h[6 + 18], "cmd_BJ");
+  EXPECT_EQ(h[6 + kMotors], "ch01_us_right_adc");
+  EXPECT_EQ(h[6 + kMotors + 28], "ch29_current_adc");
+  EXPECT_EQ(h[6 + kMotors + 2], "ch03_adc");
+  const auto r = split(l[3]);
+  ASSERT_EQ(r.size(), h.size());
+  EXPECT_NEAR(std::stod(r[0]), 0.2, 1e-9);
+  EXPECT_EQ(r[1], "3");
+  EXPECT_EQ(r[2], "0");  // not fresh
+  EXPECT_EQ(r[3], "150");
+  const double i = (150 * 5.0 / 256.0 - 2.5) / 0.037;
+  EXPECT_NEAR(std::stod(r[4]), i, 1e-3);
+  EXPECT_NEAR(std::stod(r[5]), 5.0 * i, 1e-3);
+  for (int k = 0; k < kMotors; ++k) EXPECT_NEAR(std::stod(r[6 + k]), m.cmd[k], 1e-5);
+  for (int ch = 0; ch < kChannels; ++ch) EXPECT_EQ(std::stoi(r[6 + kMotors + ch]), raw[ch]);
+
+  // Summary: constant current over 0.4 s.
+  std::ifstream js(path + ".summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_EQ(j["records"].get<int>(), 5);
+  EXPECT_EQ(j["fresh_records"].get<int>(), 4);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 0.4, 1e-9);
+  EXPECT_NEAR(j["mean_current_a"].get<double>(), i, 1e-9);
+  EXPECT_NEAR(j["energy_ws"].get<double>(), 5.0 * i * 0.4, 1e-9);
+}
+
+TEST(CurrentLogger, FlushesAtLeastEverySecond) {
+  const SerialConfig& cfg = test::defaultConfig();
+  const std::string path = ::testing::TempDir() + "bridge_logger_b.csv";
+  CurrentLogger log(path, cfg, 1.0);
+  MotorFrame m;
+  RawSensors raw{};
+  raw[cfg.current.channel - 1] = 128;
+  // 27 Hz for 3.5 s of record time; the file is read while the logger is still open.
+  int written = 0;
+  double t = 0;
+  for (; t < 3.5; t += 1.0 / 27.0) {
+    log.log(t, ++written, true, m, raw);
+    const auto l = lines(path);
+    ASSERT_GE(l.size(), 2u) << "first record must be on disk at once";
+    // What is on disk is never older than one second behind the newest record.
+    const double last_on_disk = std::stod(split(l.back())[0]);
+    EXPECT_LE(t - last_on_disk, 1.0 + 2e-6) << "at t = " << t;
+  }
+  EXPECT_GE(log.flushes(), 4u);
+  EXPECT_LE(log.flushes(), 6u);  // batched, not per record
+  const CurrentSummary s = log.finish();
+  EXPECT_EQ(s.records, static_cast<std::uint64_t>(written));
+  EXPECT_NEAR(s.mean_current_a, 0.0, 1e-12);
+  EXPECT_EQ(lines(path).size(), static_cast<size_t>(written) + 1);
+  EXPECT_THROW(log.log(t, 0, true, m, raw), std::runtime_error);
+}
+
+TEST(CurrentLogger, UnwritablePathThrows) {
+  EXPECT_THROW(CurrentLogger("/nonexistent-dir/x.csv", test::defaultConfig()), std::runtime_error);
+}

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <unistd.h>
+
+#include "bridge/SerialPort.h"
+
+using namespace amos::bridge;
+
+namespace {
+double seconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+TEST(SerialPort, OpenErrorsAreClear) {
+  try {
+    SerialPort::open("/dev/does-not-exist-amos");
+    FAIL();
+  } catch (const SerialError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-amos"), std::string::npos);
+  }
+  EXPECT_THROW(SerialPort::open("/dev/null"), SerialError);  // not a terminal
+  Pty pty;
+  EXPECT_THROW(SerialPort::open(pty.slavePath(), 12345), SerialError);
+}
+
+TEST(SerialPort, RawBytesBothWaysOverAPty) {
+  Pty pty;
+  SerialPort port = SerialPort::open(pty.slavePath(), 57600);
+  // Every byte value, including the ones a cooked tty would translate (CR, ^C, ^S, 0xFF).
+  std::uint8_t all[256];
+  for (int i = 0; i < 256; ++i) all[i] = static_cast<std::uint8_t>(i);
+  ASSERT_EQ(::write(pty.masterFd(), all, sizeof(all)), 256);
+  std::uint8_t got[256];
+  size_t n = 0;
+  const double end = seconds() + 2.0;
+  while (n < 256 && seconds() < end) n += port.readSome(got + n, sizeof(got) - n, 0.1);
+  ASSERT_EQ(n, 256u);
+  for (int i = 0; i < 256; ++i) EXPECT_EQ(got[i], i);
+
+  port.writeAll(all, sizeof(all), 1.0);
+  n = 0;
+  while (n < 256 && seconds() < end) {
+    const ssize_t r = ::read(pty.masterFd(), got + n, sizeof(got) - n);
+    if (r > 0) n += static_cast<size_t>(r);
+    else ::usleep(1000);
+  }
+  ASSERT_EQ(n, 256u);
+  for (int i = 0; i < 256; ++i) EXPECT_EQ(got[i], i);  // no echo, no translation
+
+  // discardInput drops what is waiting.
+  ASSERT_EQ(::write(pty.masterFd(), all, 40), 40);
+  ::usleep(20000);
+  EXPECT_EQ(port.discardInput(), 40u);
+  EXPECT_EQ(port.discardInput(), 0u);
+}
+
+TEST(SerialPort, ReadTimesOut) {
+  Pty pty;
+  SerialPort port = SerialPort::open(pty.slavePath());
+  std::uint8_t b[8];
+  const double t0 = seconds();
+  EXPECT_EQ(port.readSome(b, sizeof(b), 0.05), 0u);
+  const double dt = seconds() - t0;
+  EXPECT_GE(dt, 0.045);
+  EXPECT_LT(dt, 1.0);
+}
+
+TEST(SerialPort, ClosingTheOtherSideIsADisconnect) {
+  Pty pty;
+  SerialPort port = SerialPort::open(pty.slavePath());
+  UniqueFd master = pty.takeMaster();
+  master.reset();  // the "robot" goes away
+  std::uint8_t b[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_THROW(port.readSome(b, sizeof(b), 0.5), DisconnectedError);
+  EXPECT_THROW(port.writeAll(b, sizeof(b), 0.5), DisconnectedError);
+  EXPECT_THROW(port.discardInput(), DisconnectedError);
+}
