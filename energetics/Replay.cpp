@@ -25,7 +25,7 @@ std::array<JointRange, kMotors> defaultJointRanges() {
     const double tc = legPair(leg) == 1 ? 60.0 : 70.0;
     r[motorIndex(JointKind::TC, leg)] = {-tc * deg, tc * deg};
     r[motorIndex(JointKind::CTr, leg)] = {-75.0 * deg, 75.0 * deg};
-    r[motorIndex(JointKind::FTi, leg)] = {20.0 * deg, 130.0 * deg};
+    r[motorIndex(JointKind::FTi, leg)] = {-130.0 * deg, -20.0 * deg};
   }
   r[18] = {-45.0 * deg, 45.0 * deg};
   return r;

@@ -37,7 +37,9 @@ const char* replaySourceName(ReplaySource s);
 struct JointRange {
   double lo_rad = 0, hi_rad = 0;  // command -1 -> lo, +1 -> hi
 };
-// Ranges of robot.md (TC front/hind +-70 deg, middle +-60, CTr +-75, FTi 20..130, BJ +-45).
+// The Simbody model's joint ranges and sign convention (data/amos2.json "joints"): TC
+// front/hind +-70 deg, middle +-60, CTr +-75, FTi -130..-20 (0 = tibia in line with the
+// femur, extension +), BJ +-45. Pass others if the joint angles use another convention.
 std::array<JointRange, kMotors> defaultJointRanges();
 
 struct ReplayOptions {

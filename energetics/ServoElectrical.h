@@ -29,7 +29,7 @@ struct ServoDatasheet {
   double stall_current_a = 6.0;        // current at stall, d = 1 (servo total)
   double no_load_current_a = 0.35;     // current running free at d = 1 (servo total)
   double idle_current_a = 0.015;       // datasheet idle current, standing still (electronics)
-  double gear_ratio = 250.0;           // motor turns per output turn (servo's own gearbox)
+  double gear_ratio = 227.0;           // motor turns per output turn (as data/amos2.json)
   double winding_inductance_h = 3.0e-4;
 };
 
@@ -77,7 +77,7 @@ struct CurrentSensorParams {
 // Estimate of the servo's internal position loop, used only when a replay has commands
 // and joint angles but no duty: d = clamp(gain*(target - angle), -1, 1).
 struct PositionLoopParams {
-  double gain_per_rad = 5.73;  // full duty at 10 deg error (assumed)
+  double gain_per_rad = 12.0;  // as the Simbody model (data/amos2.json): full duty at ~5 deg
 };
 
 // Every parameter of the electrical side of the robot.

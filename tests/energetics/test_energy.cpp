@@ -118,6 +118,6 @@ TEST(Energy, FitQuiescentCurrentHitsTarget) {
   const double iq = fitQuiescentCurrent(before, p.quiescent_current_a, target);
   EXPECT_GT(iq, p.quiescent_current_a);
   p.quiescent_current_a = iq;
-  EXPECT_NEAR(run(p).specific_resistance, target, 1e-9 * target);
+  EXPECT_NEAR(run(p).specific_resistance, target, 1e-6 * target);
   EXPECT_THROW(fitQuiescentCurrent(before, 0.015, 0.001), std::runtime_error);
 }

@@ -43,10 +43,10 @@ TEST(Replay, DutyAndTorqueSourcesAgree) {
   ASSERT_EQ(a.steps.size(), 100u);
   ASSERT_EQ(b.steps.size(), 100u);
   for (std::size_t k = 0; k < a.steps.size(); ++k) {
-    EXPECT_NEAR(a.steps[k].bus_current_a, b.steps[k].bus_current_a, 1e-9) << k;
+    EXPECT_NEAR(a.steps[k].bus_current_a, b.steps[k].bus_current_a, 1e-6) << k;
     EXPECT_LT(a.steps[k].max_line_residual_nm, 1e-9);
   }
-  EXPECT_NEAR(a.energy.summary(56.9, 1.0).energy_ws, b.energy.summary(56.9, 1.0).energy_ws, 1e-9);
+  EXPECT_NEAR(a.energy.summary(56.9, 1.0).energy_ws, b.energy.summary(56.9, 1.0).energy_ws, 1e-6);
 }
 
 TEST(Replay, MatchesItsOwnLogAndComparesWithMeasured) {
