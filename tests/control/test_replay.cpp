@@ -14,7 +14,7 @@ TEST(ReplayVector, OriginalSimulationCommandsBitExact) {
   const ControllerConfig cfg = ControllerConfig::original(0.03);
   ControllerState s = makeState(cfg);
   size_t next = 0;
-  long elevatorSteps = 0, searchSteps = 0, noContact = 0;
+  long tcErrorFlags = 0, searchSteps = 0, noContact = 0;
   for (size_t k = 0; k < in.rows.size(); ++k) {
     const auto& r = in.rows[k];
     OriginalSensors o;
@@ -30,7 +30,7 @@ TEST(ReplayVector, OriginalSimulationCommandsBitExact) {
     o.by_ori = r[in.col("s119")];
     stepOriginal(cfg, s, o);
     for (double e : s.acc_error) searchSteps += e > 0.1;
-    for (int l = 0; l < amos::kLegs; ++l) elevatorSteps += s.tc_error[l] > 0.0;
+    for (int l = 0; l < amos::kLegs; ++l) tcErrorFlags += s.tc_error[l] > 0.0;
     if (next < want.rows.size() && want.rows[next][0] == static_cast<double>(k)) {
       for (int m = 0; m < amos::kMotors; ++m)
         EXPECT_EQ(s.cmd.cmd[m], want.rows[next][m + 1]) << "row " << k << " " << amos::motorName(m);
@@ -38,9 +38,12 @@ TEST(ReplayVector, OriginalSimulationCommandsBitExact) {
     }
   }
   EXPECT_EQ(next, want.rows.size());
-  // The trace really exercises the reflexes and the steering (unlike the synthetic vectors).
+  // The trace exercises the searching reflex and the (right-side) steering, which the
+  // synthetic vectors do not. The elevator is only armed here (TC error flags; IR stays
+  // below 0.4 and the TC trigger never meets an angle > 0.4 in swing): its effect is
+  // covered by the unit test ElevatorReflex.LiftsOnlyInSwing.
   EXPECT_GT(noContact, 500);
   EXPECT_GT(searchSteps, 0);
-  EXPECT_GT(elevatorSteps, 0);
+  EXPECT_GT(tcErrorFlags, 0);
   EXPECT_NE(s.steer[0], s.steer[1]);
 }
