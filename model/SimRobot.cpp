@@ -256,6 +256,22 @@ std::array<double, kMotors> SimRobot::jointAngles() const {
   return a;
 }
 
+double SimRobot::deepestPenetration(SphereKind* kind) const {
+  system_.realize(state_, Stage::Position);
+  double deepest = 0;
+  for (const auto& sp : contact_->spheres()) {
+    const Vec3 c = matter_.getMobilizedBody(sp.body).findStationLocationInGround(state_, sp.station);
+    for (int k = 0; k < terrain_.surfaceCount(); ++k) {
+      Penetration p;
+      if (terrain_.penetration(k, c, sp.radius, p) && p.depth > deepest) {
+        deepest = p.depth;
+        if (kind) *kind = sp.kind;
+      }
+    }
+  }
+  return deepest;
+}
+
 std::array<double, kLegs> SimRobot::footForces() const {
   const ContactState& c = contact_->committed(state_);
   std::array<double, kLegs> f;

@@ -78,6 +78,8 @@ class SimRobot : public RobotIO {
   double weight() const;  // m g [N]
   // Largest joint excursion beyond its range [rad] in the current state (0 inside).
   double worstJointOvershoot() const;
+  // Deepest overlap of any robot sphere with the terrain [m], and which kind it is.
+  double deepestPenetration(SphereKind* kind = nullptr) const;
   // Normal force on each foot [N].
   std::array<double, kLegs> footForces() const;
   // Current joint angles [rad] and the angle a command maps to.

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "model/Description.h"
+
+using amos::model::Description;
+using amos::model::loadDescription;
+
+namespace {
+
+std::string writeVariant(const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  std::ifstream in(amos::model::defaultDescriptionPath());
+  nlohmann::json j = nlohmann::json::parse(in);
+  edit(j);
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << j.dump();
+  return path;
+}
+
+std::string errorOf(const std::string& path) {
+  try {
+    loadDescription(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Description, DefaultFileHasTheStudysRobot) {
+  const Description d = loadDescription(amos::model::defaultDescriptionPath());
+  EXPECT_NEAR(d.totalMass(), 5.8, 0.01);
+  EXPECT_DOUBLE_EQ(d.servo.stall_torque_nm, 2.9);
+  EXPECT_NEAR(d.servo.stall_torque_nm * d.servo.bj_gear_ratio, 8.7, 1e-12);
+  EXPECT_NEAR(d.legs.femur.length + d.legs.tibia.length, 0.175, 1e-12);
+  EXPECT_NEAR(d.range(18)[1], 45 * M_PI / 180, 1e-12);       // BJ
+  EXPECT_NEAR(d.range(1)[0], -60 * M_PI / 180, 1e-12);       // TR1: middle TC
+  EXPECT_NEAR(d.range(12)[0], -130 * M_PI / 180, 1e-12);     // FR0
+  // The original's motor mapping: FTi deg = 55 cmd - 75.
+  EXPECT_NEAR(d.commandToAngle(12, -0.5) * 180 / M_PI, 55 * -0.5 - 75, 1e-9);
+  EXPECT_NEAR(d.angleToCommand(6, d.commandToAngle(6, 0.3)), 0.3, 1e-12);
+}
+
+TEST(Description, ErrorsNameFileAndField) {
+  const auto neg = writeVariant("neg_mass.json", [](nlohmann::json& j) { j["trunk"]["mass"] = -1; });
+  EXPECT_NE(errorOf(neg).find("trunk.mass"), std::string::npos) << errorOf(neg);
+  EXPECT_NE(errorOf(neg).find(neg), std::string::npos);
+  const auto missing = writeVariant("missing.json", [](nlohmann::json& j) { j["servo"].erase("stall_torque_nm"); });
+  EXPECT_NE(errorOf(missing).find("servo.stall_torque_nm: missing"), std::string::npos) << errorOf(missing);
+  const auto type = writeVariant("type.json", [](nlohmann::json& j) { j["contact"]["friction"] = "high"; });
+  EXPECT_NE(errorOf(type).find("contact.friction"), std::string::npos);
+  const auto range = writeVariant("range.json", [](nlohmann::json& j) { j["joints"]["CTr"] = {80, 20}; });
+  EXPECT_NE(errorOf(range).find("joints.CTr"), std::string::npos);
+  const auto cmd = writeVariant("cmd.json", [](nlohmann::json& j) { j["simulation"]["neutral_command"]["FTi"] = 3; });
+  EXPECT_NE(errorOf(cmd).find("neutral_command.FTi"), std::string::npos);
+
+  const std::string bad = ::testing::TempDir() + "malformed.json";
+  std::ofstream(bad) << "{ \"name\": ";
+  EXPECT_NE(errorOf(bad).find("malformed JSON"), std::string::npos);
+  EXPECT_NE(errorOf("/nonexistent/amos.json").find("cannot open"), std::string::npos);
+}

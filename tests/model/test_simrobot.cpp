@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/SimRobot.h"
+
+using namespace amos;
+using namespace amos::model;
+
+namespace {
+
+const Description& desc() {
+  static const Description d = loadDescription(defaultDescriptionPath());
+  return d;
+}
+
+MotorFrame neutral() {
+  MotorFrame m;
+  m.cmd = desc().simulation.neutral_command;
+  return m;
+}
+
+// The same sinusoidal tripod as `amos trial --controller open-loop`.
+MotorFrame tripod(double t) {
+  MotorFrame m = neutral();
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const bool a = leg == R0 || leg == L1 || leg == R2;
+    const double ph = 2 * M_PI * t / 1.5 + (a ? 0 : M_PI);
+    m.cmd[motorIndex(JointKind::TC, leg)] += 0.25 * std::sin(ph);
+    m.cmd[motorIndex(JointKind::CTr, leg)] = std::min(1.0, m.cmd[motorIndex(JointKind::CTr, leg)] + 0.25 * std::max(0.0, std::cos(ph)));
+  }
+  return m;
+}
+
+void runFor(SimRobot& r, double seconds, const std::function<MotorFrame(double)>& ctl) {
+  const double end = r.time() + seconds;
+  while (r.time() < end - 1e-9) {
+    r.command(ctl(r.sense().time_s));
+    r.advance();
+  }
+}
+
+}  // namespace
+
+TEST(SimRobot, StandsStillAfterADrop) {
+  SimRobot r(desc(), SimOptions{});
+  const double z0 = r.trunkPose().z;
+  runFor(r, 1.0, [](double) { return neutral(); });
+  const TrunkPose settled = r.trunkPose();
+  EXPECT_LT(settled.z, z0);  // it dropped onto its feet
+  double worst = 0;
+  for (int i = 0; i < 270; ++i) {
+    runFor(r, r.controlPeriod(), [](double) { return neutral(); });
+    worst = std::max(worst, r.worstJointOvershoot());
+  }
+  const TrunkPose end = r.trunkPose();
+  EXPECT_LT(std::hypot(end.x - settled.x, end.y - settled.y, end.z - settled.z), 0.005);
+  EXPECT_LT(worst, 0.01);  // no joint beyond its stop (1e-2 rad of stop compliance)
+  double weight = 0;
+  for (double f : r.footForces()) weight += f;
+  EXPECT_NEAR(weight, r.weight(), 0.02 * r.weight());  // all weight on the six feet
+  EXPECT_GT(end.z, 0.06);                              // trunk well clear of the ground
+}
+
+TEST(SimRobot, OpenLoopTripodWalksForwardAndStraight) {
+  SimRobot r(desc(), SimOptions{});
+  const TrunkPose start = r.trunkPose();
+  runFor(r, 30.0, tripod);
+  const TrunkPose end = r.trunkPose();
+  const double forward = end.x - start.x;
+  EXPECT_GT(forward, 0.20);
+  EXPECT_LT(std::abs(end.y - start.y), 0.1 * forward);
+  EXPECT_LT(std::abs(end.roll), 0.2);
+}
+
+TEST(SimRobot, StepStopsFeetAndBodyAndTheUltrasoundSeesIt) {
+  SimOptions o;
+  o.obstacle = "step:h=0.08,d=0.5";
+  SimRobot r(desc(), o);
+  const double face = r.terrain().faceX;
+  double firstUs = -1, maxUs = 0, deepest = 0, frontMost = -1;
+  for (int i = 0; i < static_cast<int>(25.0 / r.controlPeriod()); ++i) {
+    const SensorFrame s = r.sense();
+    if (firstUs < 0) firstUs = std::max(s.us[0], s.us[1]);
+    maxUs = std::max({maxUs, s.us[0], s.us[1]});
+    r.command(tripod(s.time_s));
+    r.advance();
+    deepest = std::max(deepest, r.deepestPenetration());
+    frontMost = std::max(frontMost, r.trunkPose().x + desc().trunk.length / 2);
+  }
+  EXPECT_EQ(firstUs, 0.0);   // 0.5 m away: beyond the 0.40 m range
+  EXPECT_GT(maxUs, 0.5);     // close to the face
+  EXPECT_LT(deepest, 0.01);  // no sphere sinks into the step or the ground
+  // The low open-loop gait cannot climb 8 cm: the trunk's front stays behind the face.
+  EXPECT_LT(frontMost, face + 0.01);
+}
+
+TEST(SimRobot, SameSeedSameTrajectoryOtherSeedOtherNoise) {
+  auto run = [](std::uint64_t seed) {
+    SimOptions o;
+    o.seed = seed;
+    o.noise = 0.02;
+    SimRobot r(desc(), o);
+    std::vector<double> trace;
+    for (int i = 0; i < 100; ++i) {
+      const SensorFrame s = r.sense();
+      trace.push_back(s.fc[0]);
+      MotorFrame m = tripod(s.time_s);
+      m.cmd[0] += 0.05 * (s.fc[0] - 0.5);  // let noise reach the dynamics
+      r.command(m);
+      r.advance();
+      const TrunkPose p = r.trunkPose();
+      trace.insert(trace.end(), {p.x, p.y, p.z, p.yaw});
+    }
+    return trace;
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << i;
+  EXPECT_NE(a, c);
+}
+
+TEST(SimRobot, ResetRestoresTheStart) {
+  SimRobot r(desc(), SimOptions{});
+  const TrunkPose start = r.trunkPose();
+  runFor(r, 2.0, tripod);
+  r.reset();
+  EXPECT_EQ(r.time(), 0.0);
+  EXPECT_EQ(r.trunkPose().x, start.x);
+  EXPECT_EQ(r.trunkPose().z, start.z);
+}
+
+TEST(SimRobot, RejectsNonFiniteCommands) {
+  SimRobot r(desc(), SimOptions{});
+  MotorFrame m = neutral();
+  m.cmd[3] = std::nan("");
+  EXPECT_THROW(r.command(m), std::invalid_argument);
+}
