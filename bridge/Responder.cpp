@@ -13,14 +13,15 @@ double steadySeconds() {
 }  // namespace
 
 ProtocolResponder::ProtocolResponder(UniqueFd fd, const SerialConfig& cfg, RobotBackend& backend,
-                                     FaultInjection faults, bool strict_unused_slots)
+                                     FaultInjection faults, bool strict_unused_slots, double partial_timeout_s)
     : port_(SerialPort::adopt(std::move(fd), "robot side")),
       codec_(cfg),
       backend_(backend),
       faults_(faults),
       parser_(codec_, strict_unused_slots),
       rng_(faults.seed),
-      t0_(steadySeconds()) {}
+      t0_(steadySeconds()),
+      partial_timeout_s_(partial_timeout_s) {}
 
 double ProtocolResponder::elapsed() const { return steadySeconds() - t0_; }
 
@@ -58,6 +59,13 @@ bool ProtocolResponder::serviceOnce(double timeout_s) {
     return port_.isOpen();
   }
   if (n == 0) return true;
+  const double now = elapsed();
+  bool dropped_partial = false;
+  if (parser_.pending() > 0 && partial_timeout_s_ > 0 && now - last_rx_ > partial_timeout_s_) {
+    parser_.dropPartial();
+    dropped_partial = true;
+  }
+  last_rx_ = now;
 
   std::size_t kept = n;
   if (faults_.rx_drop_prob > 0) {
@@ -71,6 +79,7 @@ bool ProtocolResponder::serviceOnce(double timeout_s) {
     std::lock_guard<std::mutex> lk(mu_);
     stats_.bytes_received += n;
     stats_.rx_bytes_dropped += n - kept;
+    if (dropped_partial) ++stats_.partials_dropped;
     const CommandParserStats& ps = parser_.stats();
     stats_.requests = ps.requests;
     stats_.motor_frames = ps.motor_frames;

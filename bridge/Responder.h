@@ -66,13 +66,17 @@ struct ResponderStats {
   std::uint64_t answers_delayed = 0;
   std::uint64_t answers_silenced = 0;
   std::uint64_t rx_bytes_dropped = 0;
+  std::uint64_t partials_dropped = 0;  // incomplete commands dropped after a silence
   bool disconnected = false;
 };
 
 class ProtocolResponder {
  public:
+  // partial_timeout_s: an incomplete command still waiting after this much silence is
+  // dropped before new bytes are parsed (the host writes whole frames; a tail that old is
+  // the remains of a damaged one).
   ProtocolResponder(UniqueFd fd, const SerialConfig& cfg, RobotBackend& backend, FaultInjection faults = {},
-                    bool strict_unused_slots = true);
+                    bool strict_unused_slots = true, double partial_timeout_s = 0.05);
   // Waits up to timeout_s for bytes and handles them. Returns false once the line is closed
   // (disconnect fault, or close()); a pty master without an open slave just waits.
   bool serviceOnce(double timeout_s);
@@ -93,6 +97,8 @@ class ProtocolResponder {
   CommandParser parser_;
   std::mt19937 rng_;
   double t0_;
+  double partial_timeout_s_;
+  double last_rx_ = 0.0;
   std::vector<ParsedCommand> cmds_;
   mutable std::mutex mu_;
   ResponderStats stats_;

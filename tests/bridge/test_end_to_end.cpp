@@ -283,3 +283,42 @@ TEST(EndToEnd, SafePostureReachesTheRobot) {
   EXPECT_EQ(got[2].cmd, expect.cmd);
   EXPECT_TRUE(robot->writeSafePostureNoexcept());
 }
+
+TEST(Responder, AnswersRequestsByteForByteAndDropsStalePartials) {
+  Rig rig;
+  SerialPort host = SerialPort::open(rig.pty.slavePath());
+  const Codec& c = rig.responder->codec();
+  auto readAnswer = [&](std::vector<std::uint8_t>& got) {
+    got.clear();
+    std::uint8_t buf[64];
+    for (int i = 0; i < 50 && got.size() < 33; ++i) {
+      const size_t n = host.readSome(buf, sizeof(buf), 0.02);
+      got.insert(got.end(), buf, buf + n);
+    }
+  };
+  // A partial motor frame, a silence longer than the partial timeout, then a request.
+  const MotorBytes f = c.encodeMotors(commandsFor(1));
+  host.writeAll(f.data(), 12, 0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(120));
+  const auto req = c.encodeSensorRequest();
+  host.writeAll(req.data(), req.size(), 0.5);
+  std::vector<std::uint8_t> got;
+  readAnswer(got);
+  ASSERT_EQ(got.size(), 33u);
+  EXPECT_EQ(got[32], 0x00);
+  RawSensors raw = Codec::channelsOf(got.data());
+  EXPECT_TRUE(rig.backend.wasSent(raw));
+  EXPECT_TRUE(c.plausible(raw));
+  // A full frame and a bare two-byte request (no padding) work too.
+  host.writeAll(f.data(), f.size(), 0.5);
+  const std::uint8_t bare[2] = {0x02, 0x00};
+  host.writeAll(bare, 2, 0.5);
+  readAnswer(got);
+  ASSERT_EQ(got.size(), 33u);
+  const ResponderStats s = rig.responder->stats();
+  EXPECT_EQ(s.requests, 2u);
+  EXPECT_EQ(s.motor_frames, 1u);
+  EXPECT_EQ(s.partials_dropped, 1u);
+  ASSERT_EQ(rig.backend.motors().size(), 1u);
+  EXPECT_EQ(rig.backend.motors()[0].cmd, servoCommands(c, commandsFor(1)).cmd);
+}
