@@ -104,6 +104,8 @@ Description loadDescription(const std::string& path) {
              f.inRange("servo.gear_ratio", 1, 5000), f.inRange("servo.rotor_inertia_kg_m2", 0, 1e-3)};
 
   d.sensors.us_range = f.positive("sensors.us.range");
+  d.sensors.us_beam_half_angle_deg = f.inRange("sensors.us.beam_half_angle_deg", 0, 60);
+  d.sensors.us_beam_rays = static_cast<int>(f.inRange("sensors.us.beam_rays", 1, 15));
   const auto& mounts = f.at("sensors.us.mounts");
   if (!mounts.is_array() || mounts.size() != 2) f.fail("sensors.us.mounts", "expected two mounts (right, left)");
   for (int i = 0; i < 2; ++i) {

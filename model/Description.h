@@ -50,7 +50,8 @@ struct Description {
   } servo{};
 
   struct {
-    double us_range;
+    double us_range, us_beam_half_angle_deg;
+    int us_beam_rays;
     std::array<UsMount, 2> us;  // right, left
     double ir_range, ir_distance;
     std::array<double, 3> ir_yaw_deg;

@@ -30,7 +30,7 @@ Rotation axisZ(const Vec3& axis) { return Rotation(UnitVec3(axis), ZAxis); }
 
 SimRobot::SimRobot(const Description& d, const SimOptions& opt)
     : desc_(d), opt_(opt), terrain_(makeTerrain(opt.obstacle, d.trunk.length / 2)),
-      period_(d.simulation.control_period_s), matter_(system_), forces_(system_), rng_(opt.seed) {
+      period_(opt.control_period_s > 0 ? opt.control_period_s : d.simulation.control_period_s), matter_(system_), forces_(system_), rng_(opt.seed) {
   const double maxStep = opt.max_step_s > 0 ? opt.max_step_s : d.simulation.max_step_s;
   substeps_ = std::max(1, static_cast<int>(std::ceil(period_ / maxStep - 1e-9)));
   h_ = period_ / substeps_;
@@ -299,11 +299,19 @@ SensorFrame SimRobot::sense() {
   const auto& S = desc_.sensors;
   const Transform& X_GF = front_.getBodyTransform(state_);
   const double frontOffset = desc_.trunk.front_length / 2;  // mounts are given from the segment centre
+  const int n = S.us_beam_rays;
+  const double half = S.us_beam_half_angle_deg * M_PI / 180;
   for (int i = 0; i < 2; ++i) {
     const UsMount& u = S.us[i];
     const Vec3 origin = X_GF * Vec3(u.position[0] + frontOffset, u.position[1], u.position[2]);
-    const Vec3 dir = X_GF.R() * (Rotation(u.yaw_deg * M_PI / 180, ZAxis) * Rotation(-u.pitch_deg * M_PI / 180, YAxis) * Vec3(1, 0, 0));
-    const double d = terrain_.rayCast(origin, dir, S.us_range);
+    double d = S.us_range;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {  // the beam: a grid of rays over the cone's square
+        const double yaw = u.yaw_deg * M_PI / 180 + (n > 1 ? half * (2.0 * a / (n - 1) - 1) : 0);
+        const double pitch = u.pitch_deg * M_PI / 180 + (n > 1 ? half * (2.0 * b / (n - 1) - 1) : 0);
+        const Vec3 dir = X_GF.R() * (Rotation(yaw, ZAxis) * Rotation(-pitch, YAxis) * Vec3(1, 0, 0));
+        d = std::min(d, terrain_.rayCast(origin, dir, d, false));  // the floor gives no echo
+      }
     f.us[i] = noisy((S.us_range - d) / S.us_range);
   }
   const auto feet = footForces();

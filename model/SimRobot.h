@@ -50,6 +50,7 @@ struct SimOptions {
   std::uint64_t seed = 1;
   double max_step_s = 0;    // 0: the description's value
   double noise = -1;        // < 0: the description's value
+  double control_period_s = 0;  // 0: the description's value
 };
 
 class SimRobot : public RobotIO {

@@ -79,9 +79,9 @@ bool Terrain::penetration(int surface, const Vec3& c, double r, Penetration& out
   return spherePenetratesBox(boxes_[surface - 1], c, r, out);
 }
 
-double Terrain::rayCast(const Vec3& origin, const Vec3& dir, double maxLength) const {
+double Terrain::rayCast(const Vec3& origin, const Vec3& dir, double maxLength, bool ground) const {
   double best = maxLength;
-  if (dir[2] < -1e-12) best = std::min(best, std::max(0.0, -origin[2] / dir[2]));
+  if (ground && dir[2] < -1e-12) best = std::min(best, std::max(0.0, -origin[2] / dir[2]));
   for (const Box& b : boxes_) best = std::min(best, rayCastBox(b, origin, dir, best));
   return best;
 }

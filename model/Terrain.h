@@ -35,7 +35,7 @@ class Terrain {
   // Overlap of a sphere with surface `surface`; false when they do not touch.
   bool penetration(int surface, const SimTK::Vec3& centre, double radius, Penetration& out) const;
   // Distance along a unit ray to the first surface hit, or maxLength if none.
-  double rayCast(const SimTK::Vec3& origin, const SimTK::Vec3& dir, double maxLength) const;
+  double rayCast(const SimTK::Vec3& origin, const SimTK::Vec3& dir, double maxLength, bool ground = true) const;
   // Height of the terrain's top surface at (x, y) (0 on bare ground), by a vertical ray.
   double heightAt(double x, double y) const;
 
