@@ -38,6 +38,9 @@ Run walk(const model::Description& desc, const model::SimOptions& so, double sec
 
 }  // namespace
 
+int benchCommand(const std::vector<std::string>& args);
+const CommandRegistration kRegistration{"bench", "measure the simulation's real-time factor and memory", benchCommand};
+
 int benchCommand(const std::vector<std::string>& args) {
   po::options_description o("bench options");
   o.add_options()

@@ -11,6 +11,11 @@
 
 namespace amos::app {
 
+std::map<std::string, CommandInfo>& commandRegistry() {
+  static std::map<std::string, CommandInfo> registry;
+  return registry;
+}
+
 std::string versionString() { return std::string("amos ") + AMOS_VERSION + " (commit " + AMOS_GIT_COMMIT + ")"; }
 
 bool parseOptions(const std::string& command, const std::string& synopsis, const po::options_description& opts,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,7 +21,18 @@ bool parseOptions(const std::string& command, const std::string& synopsis, const
 
 std::string versionString();  // "amos 0.1.0 (commit abc123)"
 
-int trialCommand(const std::vector<std::string>& args);
-int benchCommand(const std::vector<std::string>& args);
+// Subcommands register themselves at static-initialisation time, one per *Command.cpp:
+//   static const CommandRegistration reg{"trial", "run one trial", trialCommand};
+using CommandFn = int (*)(const std::vector<std::string>& args);
+struct CommandInfo {
+  std::string summary;
+  CommandFn run;
+};
+std::map<std::string, CommandInfo>& commandRegistry();
+struct CommandRegistration {
+  CommandRegistration(const std::string& name, const std::string& summary, CommandFn fn) {
+    commandRegistry()[name] = {summary, fn};
+  }
+};
 
 }  // namespace amos::app

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kRad2Deg = 180.0 / M_PI;
 
-void writeHeader(std::ostream& out, const model::SimRobot& robot, const TrialController& c) {
+void writeHeader(std::ostream& out, const model::SimRobot& robot, const TrialController& c, const TrialSpec& spec) {
   out << "time_s";
   for (const auto& n : robot.bodyNames())
     for (const char* k : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out << ',' << n << '_' << k;
@@ -23,11 +23,13 @@ void writeHeader(std::ostream& out, const model::SimRobot& robot, const TrialCon
   for (int l = 0; l < kLegs; ++l) out << ",ir_" << legName(l);
   out << ",roll_rad,pitch_rad,yaw_rad";
   for (const auto& n : c.logNames()) out << ',' << n;
+  for (const TrialObserver* o : spec.observers)
+    for (const auto& n : o->logNames()) out << ',' << n;
   out << '\n';
 }
 
 void writeRow(std::ostream& out, const model::SimRobot& robot, const SensorFrame& s, const MotorFrame& m,
-              const TrialController& c) {
+              const TrialController& c, const TrialSpec& spec) {
   out << s.time_s;
   for (const auto& p : robot.bodyPoses())
     out << ',' << p.x << ',' << p.y << ',' << p.z << ',' << p.qw << ',' << p.qx << ',' << p.qy << ',' << p.qz;
@@ -39,6 +41,8 @@ void writeRow(std::ostream& out, const model::SimRobot& robot, const SensorFrame
   for (double v : s.ir) out << ',' << v;
   out << ',' << s.roll << ',' << s.pitch << ',' << s.yaw;
   for (double v : c.logValues()) out << ',' << v;
+  for (const TrialObserver* o : spec.observers)
+    for (double v : o->logValues()) out << ',' << v;
   out << '\n';
 }
 
@@ -49,8 +53,9 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
   if (!spec.timeseries_path.empty()) {
     ts.emplace(spec.timeseries_path);
     ts->out() << std::setprecision(9);
-    writeHeader(ts->out(), robot, controller);
+    writeHeader(ts->out(), robot, controller, spec);
   }
+  for (TrialObserver* o : spec.observers) o->start(robot);
   const TrunkPose start = robot.trunkPose();
   TrialResult r;
   auto finish = [&](const char* outcome, std::string reason) {
@@ -61,9 +66,12 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
     while (true) {
       const SensorFrame s = robot.sense();
       const MotorFrame m = controller.step(s);
-      if (ts) writeRow(ts->out(), robot, s, m, controller);
       robot.command(m);
       robot.advance();
+      for (TrialObserver* o : spec.observers) o->afterPeriod(robot, s, m);
+      // One row per period: the sensors the controller read, its commands, and what the
+      // robot and the observers report for the period those commands drove.
+      if (ts) writeRow(ts->out(), robot, s, m, controller, spec);
       ++r.steps;
       const TrunkPose p = robot.trunkPose();
       r.time_s = robot.time();

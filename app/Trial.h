@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,12 +25,27 @@ class TrialController {
   virtual std::vector<double> logValues() const { return {}; }
 };
 
+struct TrialResult;
+
+// Something that watches a trial period by period (energy accounting, extra logs) and
+// adds its figures to the trial's summary. The loop calls it after every advance().
+class TrialObserver {
+ public:
+  virtual ~TrialObserver() = default;
+  virtual void start(const model::SimRobot&) {}
+  virtual void afterPeriod(const model::SimRobot&, const SensorFrame&, const MotorFrame&) {}
+  virtual std::vector<std::string> logNames() const { return {}; }
+  virtual std::vector<double> logValues() const { return {}; }
+  virtual void summarize(const model::SimRobot&, const TrialResult&, nlohmann::json&) const {}
+};
+
 struct TrialSpec {
   double time_limit_s = 60;
   double distance_m = 0;        // > 0: success when the trunk has advanced this far
   double lane_half_width_m = 0.5;
   double fall_angle_deg = 60;   // roll or pitch beyond this counts as fallen
   std::string timeseries_path;  // empty: no time series
+  std::vector<TrialObserver*> observers;
 };
 
 struct TrialResult {

@@ -6,10 +6,13 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <sstream>
 
 #include "app/AtomicFile.h"
 #include "app/Cli.h"
+#include "app/ControllerOptions.h"
+#include "app/NeuralController.h"
 #include "app/OpenLoopGait.h"
 #include "app/Trial.h"
 #include "model/Obstacles.h"
@@ -41,16 +44,23 @@ void makeDir(const std::string& dir) {
 
 }  // namespace
 
+int trialCommand(const std::vector<std::string>& args);
+const CommandRegistration kRegistration{"trial", "run one trial of AMOS II on the Simbody model", trialCommand};
+
 int trialCommand(const std::vector<std::string>& args) {
   po::options_description o("trial options");
   o.add_options()
-      ("controller", po::value<std::string>()->default_value("open-loop"), "open-loop (sinusoidal tripod); neural lands with the controller issue")
-      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (neural controller)")
-      ("c", po::value<double>(), "CPG parameter c in (0, 0.19] (neural controller)")
+      ("controller", po::value<std::string>()->default_value("neural"), "neural (the study's controller) or open-loop (sinusoidal tripod)")
+      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
+      ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("obstacle", po::value<std::string>()->default_value("none"), "obstacle SPEC, see below")
-      ("bjc", po::value<std::string>(), "ico|off: backbone joint control (neural controller)")
-      ("rho1", po::value<double>(), "fixed ICO weight rho1 (neural controller)")
-      ("omega", po::value<double>(), "factor on rho1 (neural controller)")
+      ("bjc", po::value<std::string>()->default_value("ico"), "ico: backbone joint control with the ICO weight rho1; off: BJ held at its normal angle")
+      ("rho1", po::value<double>(), "ICO weight rho1 (default: the learned-weights file when one exists, else 0)")
+      ("rho1-file", po::value<std::string>(), "rho1 from a JSON file written by amos learn")
+      ("omega", po::value<double>()->default_value(1.0), "factor on rho1 (Fig. 12B: 5; energy study: 0.1, 1, 10)")
+      ("learning", "keep ICO learning on during the trial (off by default: trials use a fixed rho1)")
+      ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (with --learning)")
+      ("control-rate", po::value<double>(), "control rate [Hz] (neural default 10, as the original simulation; open-loop default 27)")
       ("time-limit", po::value<double>()->default_value(60.0), "simulated seconds before the trial ends")
       ("distance", po::value<double>()->default_value(0.0), "success when the trunk has advanced this far [m] (0: no goal)")
       ("seed", po::value<unsigned long long>()->default_value(1), "seed of the sensor noise")
@@ -65,10 +75,11 @@ int trialCommand(const std::vector<std::string>& args) {
   const std::string controllerName = vm["controller"].as<std::string>();
   if (controllerName != "open-loop" && controllerName != "neural")
     throw UsageError("trial: --controller must be neural or open-loop, got '" + controllerName + "'");
-  if (controllerName == "neural")
-    throw UsageError("trial: --controller neural is not available yet (the neural controller lands with its issue); use open-loop");
-  for (const char* k : {"gait", "c", "bjc", "rho1", "omega"})
-    if (vm.count(k)) throw UsageError(std::string("trial: --") + k + " needs --controller neural (not available yet)");
+  const bool neural = controllerName == "neural";
+  if (!neural)
+    for (const char* k : {"gait", "c", "rho1", "rho1-file", "learning"})
+      if (vm.count(k)) throw UsageError(std::string("trial: --") + k + " needs --controller neural");
+  const control::ControllerConfig ccfg = neural ? controllerConfigFromOptions(vm, "trial") : control::ControllerConfig{};
 
   TrialSpec spec;
   spec.time_limit_s = vm["time-limit"].as<double>();
@@ -77,6 +88,9 @@ int trialCommand(const std::vector<std::string>& args) {
   if (!(spec.distance_m >= 0) || spec.distance_m > 100) throw UsageError("trial: --distance must be in [0, 100] m");
 
   model::SimOptions so;
+  so.control_period_s = neural ? ccfg.control_period_s : (vm.count("control-rate") ? 1.0 / vm["control-rate"].as<double>() : 0.0);
+  if (!neural && vm.count("control-rate") && !(vm["control-rate"].as<double>() >= 1 && vm["control-rate"].as<double>() <= 1000))
+    throw UsageError("trial: --control-rate must be in [1, 1000] Hz");
   so.obstacle = vm["obstacle"].as<std::string>();
   so.seed = vm["seed"].as<unsigned long long>();
   if (vm.count("noise")) {
@@ -104,8 +118,10 @@ int trialCommand(const std::vector<std::string>& args) {
   model::SimRobot robot(desc, so);
   OpenLoopGaitParams gp;
   gp.neutral = desc.simulation.neutral_command;
-  OpenLoopController controller(gp);
-  const TrialResult r = runTrial(robot, controller, spec);
+  std::unique_ptr<TrialController> controller;
+  if (neural) controller = std::make_unique<NeuralController>(ccfg);
+  else controller = std::make_unique<OpenLoopController>(gp);
+  const TrialResult r = runTrial(robot, *controller, spec);
 
   nlohmann::json j = {{"outcome", r.outcome},
                       {"reason", r.reason},
@@ -117,6 +133,10 @@ int trialCommand(const std::vector<std::string>& args) {
                       {"max_roll_deg", r.max_roll_deg},
                       {"control_steps", r.steps},
                       {"controller", controllerName},
+                      {"c", neural ? nlohmann::json(ccfg.c) : nlohmann::json(nullptr)},
+                      {"bjc", neural ? nlohmann::json(ccfg.bjc_enabled ? "ico" : "off") : nlohmann::json(nullptr)},
+                      {"rho1", neural ? nlohmann::json(ccfg.rho1_initial) : nlohmann::json(nullptr)},
+                      {"omega", neural ? nlohmann::json(ccfg.ico.omega) : nlohmann::json(nullptr)},
                       {"obstacle", so.obstacle},
                       {"seed", so.seed},
                       {"mass_kg", desc.totalMass()},

@@ -1,7 +1,6 @@
-// amos: the command-line entry point. Subcommands live in *Command.cpp.
+// amos: the command-line entry point. Each subcommand lives in its *Command.cpp and
+// registers itself (see Cli.h).
 #include <iostream>
-#include <map>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,39 +8,41 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: amos <command> [options]   (amos <command> --help for its options)\n"
-    "commands:\n"
-    "  trial    run one trial of AMOS II on the Simbody model\n"
-    "  bench    measure the simulation's real-time factor and memory\n"
-    "options: --help, --version\n";
+void usage(std::ostream& out) {
+  out << "usage: amos <command> [options]   (amos <command> --help for its options)\ncommands:\n";
+  for (const auto& [name, info] : amos::app::commandRegistry()) {
+    out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << info.summary << "\n";
+  }
+  out << "options: --help, --version\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace amos::app;
-  const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
-      {"trial", trialCommand}, {"bench", benchCommand}};
   if (argc < 2) {
-    std::cerr << "amos: missing command\n" << kUsage;
+    std::cerr << "amos: missing command\n";
+    usage(std::cerr);
     return 2;
   }
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage;
+    usage(std::cout);
     return 0;
   }
   if (cmd == "--version") {
     std::cout << versionString() << "\n";
     return 0;
   }
-  const auto it = commands.find(cmd);
-  if (it == commands.end()) {
-    std::cerr << "amos: unknown command '" << cmd << "'\n" << kUsage;
+  const auto& registry = commandRegistry();
+  const auto it = registry.find(cmd);
+  if (it == registry.end()) {
+    std::cerr << "amos: unknown command '" << cmd << "'\n";
+    usage(std::cerr);
     return 2;
   }
   try {
-    return it->second(std::vector<std::string>(argv + 2, argv + argc));
+    return it->second.run(std::vector<std::string>(argv + 2, argv + argc));
   } catch (const UsageError& e) {
     std::cerr << "amos " << e.what() << "\n";
     return 2;

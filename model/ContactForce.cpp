@@ -63,7 +63,7 @@ void ContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Ve
         ft *= limit / ftMag;
         nextStretch = -ft / p_.tangential_stiffness;
       }
-      if (fn > 0) next.pairs.push_back({i, k, nextStretch});
+      if (fn > 0) next.pairs.push_back({i, k, nextStretch, fn});
       next.normal_force[i] += fn;
 
       const Vec3 f = fn * n + ft;

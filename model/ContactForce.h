@@ -39,6 +39,7 @@ struct ContactState {
   struct Pair {
     int sphere, surface;
     SimTK::Vec3 stretch;
+    double normal_force;  // [N]
   };
   std::vector<Pair> pairs;
   std::vector<double> normal_force;  // per sphere [N]

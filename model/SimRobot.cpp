@@ -272,6 +272,15 @@ double SimRobot::deepestPenetration(SphereKind* kind) const {
   return deepest;
 }
 
+std::vector<SimRobot::Touch> SimRobot::touches() const {
+  std::vector<Touch> out;
+  for (const auto& p : contact_->committed(state_).pairs) {
+    const ContactSphere& sp = contact_->spheres()[p.sphere];
+    out.push_back({sp.kind, sp.leg, p.surface, p.normal_force});
+  }
+  return out;
+}
+
 std::array<double, kLegs> SimRobot::footForces() const {
   const ContactState& c = contact_->committed(state_);
   std::array<double, kLegs> f;

@@ -81,6 +81,14 @@ class SimRobot : public RobotIO {
   double worstJointOvershoot() const;
   // Deepest overlap of any robot sphere with the terrain [m], and which kind it is.
   double deepestPenetration(SphereKind* kind = nullptr) const;
+  // Every touching (sphere, surface) pair of the last step.
+  struct Touch {
+    SphereKind kind;
+    int leg;        // -1 for the trunk
+    int surface;    // 0 ground, 1.. obstacle boxes
+    double force;   // normal force [N]
+  };
+  std::vector<Touch> touches() const;
   // Normal force on each foot [N].
   std::array<double, kLegs> footForces() const;
   // Current joint angles [rad] and the angle a command maps to.
