@@ -208,6 +208,7 @@ void SimRobot::advance() {
   refactorMassMatrix();
   for (int i = 0; i < substeps_; ++i) {
     const ServoOutput o = servo_->evaluate(state_);
+    if (stepListener_) stepListener_(h_, o);
     for (int m = 0; m < kMotors; ++m) {
       acc.torque_nm[m] += o.torque[m] / substeps_;
       acc.omega_rad_s[m] += o.omega[m] / substeps_;

@@ -19,6 +19,7 @@
 #include <Simbody.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -76,6 +77,11 @@ class SimRobot : public RobotIO {
   const Description& description() const { return desc_; }
   double stepSize() const { return h_; }
   int substeps() const { return substeps_; }
+  // Optional: called once per physics step inside advance(), before the step is taken,
+  // with the step size and the servo output (angle, speed, duty, torque) that drives that
+  // step, e.g. for energetics at the physics step. Empty function: none.
+  using StepListener = std::function<void(double h, const ServoOutput&)>;
+  void setStepListener(StepListener f) { stepListener_ = std::move(f); }
   double weight() const;  // m g [N]
   // Largest joint excursion beyond its range [rad] in the current state (0 inside).
   double worstJointOvershoot() const;
@@ -122,6 +128,7 @@ class SimRobot : public RobotIO {
   ServoSample sample_{};
   std::array<double, kMotors> armature_{};  // N^2 J + h tau_stall/omega_0 per joint
   SimTK::FactorLU lu_;  // of M + A + h B, once per control period
+  StepListener stepListener_;
 };
 
 }  // namespace amos::model
