@@ -11,6 +11,7 @@
 
 #include "app/AtomicFile.h"
 #include "app/Cli.h"
+#include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
 #include "app/NeuralController.h"
 #include "app/OpenLoopGait.h"
@@ -29,18 +30,6 @@ class OpenLoopController : public TrialController {
   OpenLoopGait gait_;
 };
 
-void makeDir(const std::string& dir) {
-  std::string path;
-  std::stringstream ss(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') path = "/";
-  while (std::getline(ss, part, '/')) {
-    if (part.empty()) continue;
-    path += part + "/";
-    if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error(dir + ": cannot create directory: " + std::strerror(errno));
-  }
-}
 
 }  // namespace
 
@@ -111,7 +100,7 @@ int trialCommand(const std::vector<std::string>& args) {
   std::string outDir;
   if (vm.count("out")) {
     outDir = vm["out"].as<std::string>();
-    makeDir(outDir);
+    makeDirectories(outDir);
     spec.timeseries_path = outDir + "/timeseries.csv";
   }
 

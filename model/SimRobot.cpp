@@ -156,9 +156,9 @@ void SimRobot::placeAtStart() {
   initial_ = state_;
 }
 
-void SimRobot::reset() {
+void SimRobot::reset(bool reseedNoise) {
   state_ = initial_;
-  rng_.seed(opt_.seed);
+  if (reseedNoise) rng_.seed(opt_.seed);
   sample_ = ServoSample{};
 }
 

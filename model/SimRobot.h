@@ -69,8 +69,9 @@ class SimRobot : public RobotIO {
   TrunkPose trunkPose() const override;
   ServoSample servoSample() const override { return sample_; }
 
-  // Back to the state right after construction (robot standing at the start).
-  void reset();
+  // Back to the state right after construction (robot standing at the start); the
+  // sensor-noise generator restarts from the seed unless reseedNoise is false.
+  void reset(bool reseedNoise = true);
   std::vector<BodyPose> bodyPoses() const;
   std::vector<std::string> bodyNames() const;
   const Terrain& terrain() const { return terrain_; }

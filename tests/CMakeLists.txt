@@ -7,3 +7,16 @@ foreach(dir control energetics model bridge reports app)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# Across modules: the amos executable run as a subprocess on bad input (cli), and the
+# libFuzzer targets (fuzz; clang with -DAMOS_FUZZ=ON, see scripts/fuzz.sh).
+option(AMOS_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(AMOS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# The neural controller on the Simbody model: gaits, climbing, learning (some `long`).
+if(TARGET amos_app AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/closedloop/CMakeLists.txt)
+  add_subdirectory(closedloop)
+endif()

@@ -59,7 +59,7 @@ TEST(SimRobot, StandsStillAfterADrop) {
   double weight = 0;
   for (double f : r.footForces()) weight += f;
   EXPECT_NEAR(weight, r.weight(), 0.02 * r.weight());  // all weight on the six feet
-  EXPECT_GT(end.z, 0.06);                              // trunk well clear of the ground
+  EXPECT_GT(end.z - desc().trunk.height / 2, 0.005);   // trunk underside clear of the ground
 }
 
 TEST(SimRobot, OpenLoopTripodWalksForwardAndStraight) {

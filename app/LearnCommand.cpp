@@ -1,0 +1,103 @@
+// amos learn: a convergence trial (experiment 1), learning curve and final rho1.
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/AtomicFile.h"
+#include "app/Cli.h"
+#include "app/ControllerOptions.h"
+#include "app/FileSystem.h"
+#include "app/Learning.h"
+#include "control/StateIO.h"
+#include "model/Obstacles.h"
+
+namespace amos::app {
+
+int learnCommand(const std::vector<std::string>& args);
+const CommandRegistration kRegistration{"learn", "learn rho1 in a convergence trial (experiment 1)", learnCommand};
+
+int learnCommand(const std::vector<std::string>& args) {
+  po::options_description o("learn options");
+  o.add_options()
+      ("obstacle", po::value<std::string>()->default_value("step:h=0.08,d=0.75"), "obstacle SPEC (amos trial --help); autonomous mode wants a pen")
+      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
+      ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
+      ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (paper: 0.01 experiments 1-2, 0.1 experiment 3)")
+      ("rho1", po::value<double>(), "initial rho1 (default 0)")
+      ("autonomous", "no resets: the reflex drives an avoidance turn instead")
+      ("max-time", po::value<double>()->default_value(7200.0), "simulated time budget [s]")
+      ("episode-limit", po::value<double>()->default_value(300.0), "an approach without reflex or success ends after this long [s]")
+      ("distance", po::value<double>()->default_value(1.0), "advance that counts as having got over [m]")
+      ("convergence-time", po::value<double>()->default_value(900.0), "rho1 unchanged this long counts as converged [s]")
+      ("control-rate", po::value<double>(), "control rate [Hz] (default 10, as the original simulation)")
+      ("seed", po::value<unsigned long long>()->default_value(1), "seed of the sensor noise")
+      ("noise", po::value<double>()->default_value(0.02), "uniform sensor noise amplitude (the original's 0.02)")
+      ("out", po::value<std::string>(), "directory for summary.json, learning.csv and rho1.json")
+      ("json", "print the summary as one JSON object on the last stdout line");
+  po::variables_map vm;
+  if (!parseOptions("learn", "[options]", o, args, vm, "\n" + model::obstacleHelp())) return 0;
+
+  LearnSpec spec;
+  spec.cfg = controllerConfigFromOptions(vm, "learn");
+  spec.cfg.ico.learning = true;
+  spec.cfg.convergence_time_s = vm["convergence-time"].as<double>();
+  if (!(spec.cfg.convergence_time_s > 0 && spec.cfg.convergence_time_s <= 1e5))
+    throw UsageError("learn: --convergence-time must be in (0, 1e5] s");
+  spec.max_time_s = vm["max-time"].as<double>();
+  spec.episode_limit_s = vm["episode-limit"].as<double>();
+  spec.success_distance_m = vm["distance"].as<double>();
+  if (!(spec.max_time_s > 0 && spec.max_time_s <= 1e6)) throw UsageError("learn: --max-time must be in (0, 1e6] s");
+  if (!(spec.episode_limit_s > 0)) throw UsageError("learn: --episode-limit must be > 0");
+  if (!(spec.success_distance_m > 0 && spec.success_distance_m <= 100)) throw UsageError("learn: --distance must be in (0, 100] m");
+  spec.autonomous = vm.count("autonomous") > 0;
+  spec.sim.obstacle = vm["obstacle"].as<std::string>();
+  spec.sim.seed = vm["seed"].as<unsigned long long>();
+  spec.sim.noise = vm["noise"].as<double>();
+  if (!(spec.sim.noise >= 0 && spec.sim.noise <= 0.5)) throw UsageError("learn: --noise must be in [0, 0.5]");
+  spec.sim.control_period_s = spec.cfg.control_period_s;
+  const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
+  try {
+    model::makeTerrain(spec.sim.obstacle, desc.trunk.length / 2);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("learn: --obstacle: ") + e.what());
+  }
+  std::string outDir;
+  if (vm.count("out")) {
+    outDir = vm["out"].as<std::string>();
+    makeDirectories(outDir);
+    spec.curve_path = outDir + "/learning.csv";
+  }
+
+  const LearnResult r = runLearning(desc, spec);
+  nlohmann::json j = {{"converged", r.converged},
+                      {"rho1", r.rho1},
+                      {"rho1_right", r.rho1_right},
+                      {"rho1_left", r.rho1_left},
+                      {"convergence_time_s", r.converged ? nlohmann::json(r.convergence_time_s) : nlohmann::json(nullptr)},
+                      {"time_s", r.time_s},
+                      {"trials", r.trials},
+                      {"reflexes", r.reflexes},
+                      {"successes", r.successes},
+                      {"falls", r.falls},
+                      {"lane_exits", r.lane_exits},
+                      {"timeouts", r.timeouts},
+                      {"reason", r.reason},
+                      {"obstacle", spec.sim.obstacle},
+                      {"c", spec.cfg.c},
+                      {"mu", spec.cfg.ico.mu},
+                      {"autonomous", spec.autonomous},
+                      {"seed", spec.sim.seed},
+                      {"control_period_s", spec.cfg.control_period_s},
+                      {"version", versionString()}};
+  if (!outDir.empty()) {
+    writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
+    control::saveRho1(outDir + "/rho1.json", {r.rho1_right, r.rho1_left});
+  }
+  std::cout << std::fixed << std::setprecision(4) << (r.converged ? "converged" : "not converged") << ": rho1 = " << r.rho1
+            << " after " << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in "
+            << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
+  if (vm.count("json")) std::cout << j.dump() << "\n";
+  return 0;
+}
+
+}  // namespace amos::app

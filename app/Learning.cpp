@@ -1,0 +1,89 @@
+#include "app/Learning.h"
+
+#include <cmath>
+#include <iomanip>
+#include <optional>
+
+#include "app/AtomicFile.h"
+
+namespace amos::app {
+
+LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
+  control::ControllerConfig cfg = spec.cfg;
+  cfg.ico.learning = true;
+  cfg.avoidance.enabled = spec.autonomous;
+  control::Controller controller(cfg);
+  model::SimRobot robot(desc, spec.sim);
+
+  std::optional<PartFile> curve;
+  if (!spec.curve_path.empty()) {
+    curve.emplace(spec.curve_path);
+    curve->out() << std::setprecision(9)
+                 << "time_s,trial,rho1_right,rho1_left,x1_right,x1_left,x0_right,x0_left,bj_output,us_right,us_left,"
+                    "trunk_x_m,event\n";
+  }
+  LearnResult r;
+  double offset = 0;     // simulated time of the previous episodes (the robot's clock restarts)
+  double lastChange = 0;
+  double rhoBefore = 0;
+  bool armed = true;     // a reflex counts once x0 has decayed since the last one
+  r.trials = 1;
+  TrunkPose start = robot.trunkPose();
+  double episodeStart = 0;
+  while (true) {
+    const SensorFrame s = robot.sense();
+    const MotorFrame m = controller.step(s);
+    robot.command(m);
+    try {
+      robot.advance();
+    } catch (const model::Diverged& e) {
+      r.reason = std::string("simulation diverged: ") + e.what();
+      break;
+    }
+    const control::ControllerOutputs& o = controller.outputs();
+    const double t = offset + robot.time();
+    const double rho = 0.5 * (o.rho1[0] + o.rho1[1]);
+    if (rho != rhoBefore) lastChange = t, rhoBefore = rho;
+
+    const TrunkPose p = robot.trunkPose();
+    const double progress = p.x - start.x;
+    const char* event = "";
+    if (!armed && std::max(o.x0[0], o.x0[1]) < 0.1) armed = true;
+    if (o.reflex && armed) event = "reflex", ++r.reflexes, armed = false;
+    else if (std::abs(p.roll) > M_PI / 3 || std::abs(p.pitch) > M_PI / 3) event = "fell", ++r.falls;
+    else if (!spec.autonomous && std::abs(p.y - start.y) > spec.lane_half_width_m) event = "left-lane", ++r.lane_exits;
+    else if (!spec.autonomous && progress >= spec.success_distance_m) event = "success", ++r.successes;
+    else if (!spec.autonomous && t - episodeStart >= spec.episode_limit_s) event = "timeout", ++r.timeouts;
+    if (curve)
+      curve->out() << t << ',' << r.trials << ',' << o.rho1[0] << ',' << o.rho1[1] << ',' << o.x1[0] << ',' << o.x1[1] << ','
+                   << o.x0[0] << ',' << o.x0[1] << ',' << o.bj << ',' << s.us[0] << ',' << s.us[1] << ',' << progress << ','
+                   << event << '\n';
+
+    r.time_s = t;
+    if (t - lastChange >= cfg.convergence_time_s) {
+      r.converged = true;
+      r.convergence_time_s = lastChange;
+      r.reason = "rho1 unchanged for " + std::to_string(cfg.convergence_time_s) + " s";
+      break;
+    }
+    if (t >= spec.max_time_s) {
+      r.reason = "time budget of " + std::to_string(spec.max_time_s) + " s used up before convergence";
+      break;
+    }
+    // Reset mode: every event puts the robot back. Autonomous: only a fall does.
+    if (*event && (!spec.autonomous || std::string(event) == "fell")) {
+      offset += robot.time();
+      robot.reset(false);  // the noise generator runs on, so approaches differ
+      start = robot.trunkPose();
+      episodeStart = offset;
+      ++r.trials;
+    }
+  }
+  r.rho1_right = controller.outputs().rho1[0];
+  r.rho1_left = controller.outputs().rho1[1];
+  r.rho1 = 0.5 * (r.rho1_right + r.rho1_left);
+  if (curve) curve->commit();
+  return r;
+}
+
+}  // namespace amos::app

@@ -1,0 +1,43 @@
+// A convergence trial (experiment 1, paper Fig. 8): the robot approaches the obstacle
+// again and again while ICO learning strengthens rho1, until rho1 has not changed for
+// the convergence time (900 s) or the time budget runs out.
+//  - reset mode: after every reflex (the robot ran into the obstacle), success (it got
+//    over and advanced `success_distance_m`), fall, lane exit or episode timeout, the
+//    robot is put back at the start. The controller keeps running, as the original
+//    simulation only moved the robot back: rho1, the CPG and the filters carry over.
+//  - autonomous mode: no resets; the reflex signal drives an avoidance turn, so in a pen
+//    the robot meets a wall again and again (paper Video S1).
+#pragma once
+
+#include <string>
+
+#include "control/Controller.h"
+#include "model/SimRobot.h"
+
+namespace amos::app {
+
+struct LearnSpec {
+  control::ControllerConfig cfg;  // learning on, mu, c
+  model::SimOptions sim;
+  double max_time_s = 7200;       // simulated time budget over all approaches
+  double episode_limit_s = 300;   // an approach that ends in none of the events
+  double success_distance_m = 1.0;
+  double lane_half_width_m = 0.5;
+  bool autonomous = false;
+  std::string curve_path;         // learning curve CSV (empty: none)
+};
+
+struct LearnResult {
+  bool converged = false;
+  double rho1 = 0;                  // mean of both sides at the end
+  double rho1_right = 0, rho1_left = 0;
+  double convergence_time_s = 0;    // time of the last change of rho1 (when converged)
+  double time_s = 0;                // simulated time used
+  int trials = 0;                   // approaches (episodes) started
+  int reflexes = 0, successes = 0, falls = 0, lane_exits = 0, timeouts = 0;
+  std::string reason;
+};
+
+LearnResult runLearning(const model::Description& desc, const LearnSpec& spec);
+
+}  // namespace amos::app
