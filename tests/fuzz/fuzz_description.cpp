@@ -1,0 +1,31 @@
+// The robot description loader (model::loadDescription reads a path: the input is written
+// to a scratch file). An accepted description must give finite masses and joint ranges.
+#include <cmath>
+
+#include "model/Description.h"
+#include "robot/RobotIO.h"
+#include "tests/fuzz/FuzzUtil.h"
+
+using namespace amos;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string& path = fuzz::writeScratch(data, size, ".json");
+  model::Description d;
+  try {
+    d = model::loadDescription(path);
+  } catch (const std::runtime_error& e) {
+    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file
+    return 0;
+  }
+  AMOS_FUZZ_CHECK(std::isfinite(d.totalMass()) && d.totalMass() > 0);
+  for (int m = 0; m < kMotors; ++m) {
+    const auto r = d.range(m);
+    AMOS_FUZZ_CHECK(r[0] < r[1]);
+    for (double c : {-1.0, 0.0, 1.0}) {
+      const double a = d.commandToAngle(m, c);
+      AMOS_FUZZ_CHECK(std::isfinite(a) && std::abs(d.angleToCommand(m, a) - c) < 1e-9);
+    }
+  }
+  (void)d.servo.reflectedInertia(true);
+  return 0;
+}
