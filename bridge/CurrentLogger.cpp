@@ -41,7 +41,7 @@ void CurrentLogger::log(double t_s, std::uint64_t cycle, bool fresh, const Motor
                 fresh ? 1 : 0, raw_i, i, p);
   out_ << buf;
   for (int k = 0; k < kMotors; ++k) {
-    std::snprintf(buf, sizeof(buf), ",%.5f", cmd.cmd[k]);
+    std::snprintf(buf, sizeof(buf), ",%.8f", cmd.cmd[k]);  // enough to re-encode the same bytes
     out_ << buf;
   }
   for (int ch = 0; ch < kChannels; ++ch) out_ << ',' << static_cast<int>(raw[ch]);

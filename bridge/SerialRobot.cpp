@@ -67,8 +67,8 @@ void SerialRobot::advance() {
 
   // 1. A fresh start for this cycle's answer.
   framer_.beginCycle(port_.discardInput());
-  // 2. Motor frame, then the request.
-  port_.writeAll(motor_bytes_.data(), motor_bytes_.size(), opt_.write_timeout_s);
+  // 2. Motor frame (unless only listening), then the request.
+  if (opt_.send_motor_frames) port_.writeAll(motor_bytes_.data(), motor_bytes_.size(), opt_.write_timeout_s);
   port_.writeAll(request_.data(), request_.size(), opt_.write_timeout_s);
   // 3. The answer, within the period.
   std::uint8_t buf[128];

@@ -41,6 +41,7 @@ struct SerialRobotOptions {
   double write_timeout_s = 0.5;   // a UART without flow control never blocks this long
   int max_consecutive_skips = 54; // throw NoAnswerError after this many (0 = never); 2 s at 27 Hz
   bool pace = true;               // sleep to the end of each period
+  bool send_motor_frames = true;  // false: sensor requests only (amos log: the robot is driven by something else)
 };
 
 struct SerialRobotStats {

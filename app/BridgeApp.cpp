@@ -1,0 +1,141 @@
+#include "app/BridgeApp.h"
+
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace amos::app {
+
+volatile std::sig_atomic_t StopSignals::signo_ = 0;
+
+std::atomic<bool>& StopSignals::flag() {
+  static std::atomic<bool> f{false};
+  return f;
+}
+
+void StopSignals::handler(int sig) {
+  signo_ = sig;
+  flag().store(true);
+}
+
+StopSignals::StopSignals() {
+  flag().store(false);
+  signo_ = 0;
+  struct sigaction sa {};
+  sa.sa_handler = &StopSignals::handler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART
+  sigaction(SIGINT, &sa, &old_int_);
+  sigaction(SIGTERM, &sa, &old_term_);
+  struct sigaction ign {};
+  ign.sa_handler = SIG_IGN;
+  sigemptyset(&ign.sa_mask);
+  sigaction(SIGPIPE, &ign, &old_pipe_);
+}
+
+StopSignals::~StopSignals() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+  sigaction(SIGPIPE, &old_pipe_, nullptr);
+}
+
+void addSerialConfigOption(po::options_description& o) {
+  o.add_options()("serial-config", po::value<std::string>(), "serial link data file (default: data/amos2_serial.json)");
+}
+
+bridge::SerialConfig serialConfigFromOptions(const po::variables_map& vm) {
+  return bridge::loadSerialConfig(vm.count("serial-config") ? vm["serial-config"].as<std::string>()
+                                                            : bridge::defaultSerialConfigPath());
+}
+
+void addFaultOptions(po::options_description& o) {
+  o.add_options()
+      ("inject", po::value<std::string>(), "faults as key=value,... (keys below)")
+      ("noise-bytes", po::value<double>(), "probability per answer of 1..noise-max random bytes inserted into it")
+      ("drop-bytes", po::value<double>(), "probability per answer byte of leaving it out")
+      ("delay-ms", po::value<double>(), "delay answers by MS milliseconds (every answer unless --delay-prob)")
+      ("delay-prob", po::value<double>(), "probability per answer of the delay")
+      ("silence", po::value<double>(), "probability per request of not answering")
+      ("rx-drop", po::value<double>(), "probability per received byte of losing it")
+      ("disconnect-after", po::value<double>(), "close the line S seconds after the start");
+}
+
+std::string faultHelp() {
+  return "Faults (--inject KEY=VALUE,... or the single options): noise=RATE (answers with inserted random\n"
+         "bytes), noise-max=N (1..N bytes, default 3), drop=RATE (per answer byte), delay=MS, delay-prob=P\n"
+         "(default 1 when delay is given), silence=RATE (unanswered requests), rx-drop=RATE (host bytes lost),\n"
+         "disconnect-after=S (the line is closed; the emulator exits). All from --seed.\n";
+}
+
+namespace {
+double probability(const std::string& cmd, const std::string& key, double v) {
+  if (!(v >= 0 && v <= 1)) throw UsageError(cmd + ": fault " + key + " must be a probability in [0, 1]");
+  return v;
+}
+}  // namespace
+
+bridge::FaultInjection faultsFromOptions(const po::variables_map& vm, std::uint32_t seed, const std::string& cmd) {
+  std::map<std::string, double> kv;
+  if (vm.count("inject")) {
+    std::stringstream ss(vm["inject"].as<std::string>());
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      if (item.empty()) continue;
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) throw UsageError(cmd + ": --inject: '" + item + "' is not key=value");
+      const std::string key = item.substr(0, eq), val = item.substr(eq + 1);
+      static const char* keys[] = {"noise", "noise-max", "drop", "delay", "delay-prob", "silence", "rx-drop",
+                                   "disconnect-after"};
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) throw UsageError(cmd + ": --inject: unknown fault '" + key + "'");
+      char* end = nullptr;
+      const double v = std::strtod(val.c_str(), &end);
+      if (val.empty() || *end != '\0') throw UsageError(cmd + ": --inject: " + key + "=" + val + " is not a number");
+      if (kv.count(key)) throw UsageError(cmd + ": --inject: " + key + " given twice");
+      kv[key] = v;
+    }
+  }
+  auto flag = [&](const char* opt, const char* key) {
+    if (!vm.count(opt)) return;
+    if (kv.count(key)) throw UsageError(cmd + ": fault " + key + " given twice (--" + opt + " and --inject)");
+    kv[key] = vm[opt].as<double>();
+  };
+  flag("noise-bytes", "noise");
+  flag("drop-bytes", "drop");
+  flag("delay-ms", "delay");
+  flag("delay-prob", "delay-prob");
+  flag("silence", "silence");
+  flag("rx-drop", "rx-drop");
+  flag("disconnect-after", "disconnect-after");
+
+  bridge::FaultInjection f;
+  f.seed = seed;
+  if (kv.count("noise")) f.noise_prob = probability(cmd, "noise", kv["noise"]);
+  if (kv.count("noise-max")) {
+    const double n = kv["noise-max"];
+    if (!(n >= 1 && n <= 64) || n != static_cast<int>(n)) throw UsageError(cmd + ": fault noise-max must be an integer in 1..64");
+    f.noise_max_bytes = static_cast<int>(n);
+  }
+  if (kv.count("drop")) f.drop_prob = probability(cmd, "drop", kv["drop"]);
+  if (kv.count("delay")) {
+    const double ms = kv["delay"];
+    if (!(ms >= 0 && ms <= 10000)) throw UsageError(cmd + ": fault delay must be in [0, 10000] ms");
+    f.delay_s = ms / 1000.0;
+    f.delay_prob = 1.0;
+  }
+  if (kv.count("delay-prob")) {
+    if (!kv.count("delay")) throw UsageError(cmd + ": fault delay-prob needs a delay");
+    f.delay_prob = probability(cmd, "delay-prob", kv["delay-prob"]);
+  }
+  if (kv.count("silence")) f.silence_prob = probability(cmd, "silence", kv["silence"]);
+  if (kv.count("rx-drop")) f.rx_drop_prob = probability(cmd, "rx-drop", kv["rx-drop"]);
+  if (kv.count("disconnect-after")) {
+    const double s = kv["disconnect-after"];
+    if (!(s >= 0 && s <= 1e6)) throw UsageError(cmd + ": fault disconnect-after must be in [0, 1e6] s");
+    f.disconnect_after_s = s;
+  }
+  return f;
+}
+
+}  // namespace amos::app

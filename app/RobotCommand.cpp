@@ -1,0 +1,241 @@
+// amos robot: the study's controller on the real AMOS II over its serial link.
+// amos log:   the current of a robot driven by something else (sensor requests only).
+//
+// Both run SerialRobot cycles at the control rate (fixed-rate schedule on the monotonic clock)
+// with a CurrentLogger row per cycle. Stop: --duration (a number of cycles = duration·rate),
+// SIGINT/SIGTERM (the flag is looked at once per cycle; amos robot then writes the safe
+// posture), a disconnect or too many cycles without an answer (exit 1, the log is finished
+// and complete up to the last cycle).
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/BridgeApp.h"
+#include "app/Cli.h"
+#include "app/ControllerOptions.h"
+#include "app/NeuralController.h"
+#include "bridge/CurrentLogger.h"
+#include "bridge/SerialRobot.h"
+#include "control/MotorMapping.h"
+
+namespace amos::app {
+namespace {
+
+// What the controller sees of the real robot. The board reports no joint angles and no
+// heading: a joint is taken to be at its last command (a servo that keeps up; only the
+// elevator reflex's TC test reads it) and the heading at its reference, so the heading hold
+// stays neutral (straight walking, BY_ori = 0, as on the original robot).
+SensorFrame controllerView(const SensorFrame& measured, const MotorFrame& last) {
+  SensorFrame s = measured;
+  for (int m = 0; m < kMotors; ++m)
+    if (std::isnan(s.joint[m])) s.joint[m] = control::commandToDegrees(m, last.cmd[m]) * M_PI / 180.0;
+  if (std::isnan(s.yaw)) s.yaw = 0.0;
+  return s;
+}
+
+struct LinkRun {
+  std::string stop = "duration";  // duration | signal | disconnected | no-answer | error
+  std::string message;
+  long cycles = 0;
+};
+
+nlohmann::json statsJson(const bridge::SerialRobot& robot) {
+  const bridge::SerialRobotStats& st = robot.stats();
+  return {{"cycles", st.cycles},
+          {"valid", st.valid},
+          {"skipped", st.skipped},
+          {"skipped_incomplete", st.framer.incomplete},
+          {"skipped_too_long", st.framer.too_long},
+          {"skipped_no_sync", st.framer.no_sync},
+          {"skipped_implausible", st.framer.implausible},
+          {"stale_bytes", st.framer.stale_bytes},
+          {"bytes_received", st.framer.bytes_received},
+          {"overruns", st.overruns},
+          {"nan_commands", st.nan_commands}};
+}
+
+nlohmann::json summaryJson(const bridge::CurrentSummary& s) {
+  return {{"records", s.records},          {"fresh_records", s.fresh_records}, {"duration_s", s.duration_s},
+          {"energy_ws", s.energy_ws},      {"charge_as", s.charge_as},         {"mean_current_a", s.mean_current_a},
+          {"mean_power_w", s.mean_power_w}, {"peak_current_a", s.peak_current_a}};
+}
+
+// The shared loop: step(robot) decides the command of each cycle (null: none).
+template <class Step>
+LinkRun runLink(bridge::SerialRobot& robot, long max_cycles, Step step) {
+  LinkRun r;
+  try {
+    while ((max_cycles <= 0 || r.cycles < max_cycles) && !StopSignals::requested()) {
+      step();
+      robot.advance();
+      ++r.cycles;
+    }
+    if (StopSignals::requested()) r.stop = "signal";
+  } catch (const bridge::DisconnectedError& e) {
+    r.stop = "disconnected";
+    r.message = e.what();
+  } catch (const bridge::NoAnswerError& e) {
+    r.stop = "no-answer";
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.stop = "error";
+    r.message = e.what();
+  }
+  return r;
+}
+
+int report(const std::string& cmd, const std::string& port, const LinkRun& r, const bridge::SerialRobot& robot,
+           bridge::CurrentLogger* logger, double rate, bool json, nlohmann::json extra) {
+  const bridge::SerialRobotStats& st = robot.stats();
+  const bool failed = r.stop == "disconnected" || r.stop == "no-answer" || r.stop == "error";
+  bridge::CurrentSummary sum;
+  if (logger) sum = logger->finish();
+  if (failed) {
+    std::cerr << "amos " << cmd << ": error: " << (r.stop == "disconnected" ? "the robot disconnected: " : "")
+              << r.message << " (after " << st.cycles << " cycles)";
+    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << sum.records << " records)";
+    std::cerr << "\n";
+  }
+  std::cout << std::fixed << std::setprecision(3) << cmd << ": " << st.cycles << " cycles at " << rate << " Hz, "
+            << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
+            << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
+            << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";
+  if (logger)
+    std::cout << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy "
+              << sum.energy_ws << " W·s over " << sum.duration_s << " s; wrote " << logger->path() << " and "
+              << logger->path() << ".summary.json\n";
+  if (json) {
+    nlohmann::json j = {{"command", cmd}, {"port", port}, {"stop", r.stop}, {"message", r.message},
+                        {"control_rate_hz", rate}, {"link", statsJson(robot)}};
+    if (logger) {
+      j["log"] = logger->path();
+      j["log_summary"] = summaryJson(sum);
+    }
+    for (auto& [k, v] : extra.items()) j[k] = v;
+    std::cout << j.dump() << "\n";
+  }
+  return failed ? 1 : 0;
+}
+
+long cyclesFor(const po::variables_map& vm, double rate, const std::string& cmd) {
+  if (!vm.count("duration")) return 0;
+  const double d = vm["duration"].as<double>();
+  if (!(d > 0 && d <= 1e6)) throw UsageError(cmd + ": --duration must be in (0, 1e6] s");
+  return std::max(1L, std::lround(d * rate));
+}
+
+}  // namespace
+
+int robotCommand(const std::vector<std::string>& args);
+int logCommand(const std::vector<std::string>& args);
+const CommandRegistration kRobotRegistration{"robot", "run the controller on the real AMOS II over its serial link",
+                                             robotCommand};
+const CommandRegistration kLogRegistration{"log", "log the current of an AMOS II driven by something else",
+                                           logCommand};
+
+int robotCommand(const std::vector<std::string>& args) {
+  po::options_description o("robot options");
+  o.add_options()
+      ("port", po::value<std::string>(), "serial device (required), e.g. /dev/ttyUSB0 or the path amos emulate printed")
+      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
+      ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
+      ("bjc", po::value<std::string>()->default_value("ico"), "ico or off (BJ held at its normal angle)")
+      ("rho1", po::value<double>(), "ICO weight rho1 (default 0)")
+      ("rho1-file", po::value<std::string>(), "rho1 from a JSON file written by amos learn")
+      ("omega", po::value<double>()->default_value(1.0), "factor on rho1")
+      ("learning", "keep ICO learning on")
+      ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (with --learning)")
+      ("control-rate", po::value<double>()->default_value(27.0), "control rate [Hz] (the real robot's serial loop: 27)")
+      ("duration", po::value<double>(), "stop after this many seconds (duration·rate cycles); default: until Ctrl-C")
+      ("log", po::value<std::string>(), "current log CSV, one record per cycle (+ FILE.summary.json)")
+      ("max-skips", po::value<int>()->default_value(54), "fail after this many consecutive cycles without an answer (0: never)")
+      ("json", "print a JSON summary as the last stdout line");
+  addSerialConfigOption(o);
+  po::variables_map vm;
+  if (!parseOptions("robot", "--port DEV [options]", o, args, vm,
+                    "\nCtrl-C (or SIGTERM) ends the run: servos to the data file's safe posture, log finished, exit 0.\n"
+                    "A disconnect or a silent robot ends it with exit 1 and a complete log.\n"))
+    return 0;
+  if (!vm.count("port")) throw UsageError("robot: --port DEV is required");
+  const control::ControllerConfig ccfg = controllerConfigFromOptions(vm, "robot");
+  const double rate = 1.0 / ccfg.control_period_s;
+  const long max_cycles = cyclesFor(vm, rate, "robot");
+  const int max_skips = vm["max-skips"].as<int>();
+  if (max_skips < 0) throw UsageError("robot: --max-skips must be >= 0");
+  const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
+  const std::string port = vm["port"].as<std::string>();
+
+  StopSignals signals;
+  bridge::SerialRobotOptions so;
+  so.period_s = ccfg.control_period_s;
+  so.max_consecutive_skips = max_skips;
+  auto robot = bridge::SerialRobot::open(cfg, port, so);
+  std::unique_ptr<bridge::CurrentLogger> logger;
+  if (vm.count("log")) {
+    logger = std::make_unique<bridge::CurrentLogger>(vm["log"].as<std::string>(), cfg);
+    robot->setLogger(logger.get());
+  }
+  NeuralController controller(ccfg);
+  MotorFrame last{};  // SerialRobot starts at mid range (all 0)
+  LinkRun r = runLink(*robot, max_cycles, [&] {
+    last = controller.step(controllerView(robot->sense(), last));
+    robot->command(last);
+  });
+  std::string posture = "not sent (link failed)";
+  if (r.stop == "duration" || r.stop == "signal") {
+    try {
+      robot->safePosture();
+      posture = "sent";
+    } catch (const std::exception& e) {
+      posture = std::string("failed: ") + e.what();
+    }
+    std::cout << "robot: safe posture " << posture << "\n";
+  }
+  return report("robot", port, r, *robot, logger.get(), rate, vm.count("json") > 0,
+                {{"safe_posture", posture}, {"c", ccfg.c}, {"bjc", ccfg.bjc_enabled ? "ico" : "off"},
+                 {"rho1", ccfg.rho1_initial}, {"omega", ccfg.ico.omega}});
+}
+
+int logCommand(const std::vector<std::string>& args) {
+  po::options_description o("log options");
+  o.add_options()
+      ("port", po::value<std::string>(), "serial device (required)")
+      ("log", po::value<std::string>(), "current log CSV (required); cmd_ columns are NaN: nothing is commanded")
+      ("duration", po::value<double>(), "stop after this many seconds; default: until Ctrl-C")
+      ("rate", po::value<double>()->default_value(27.0), "sensor requests per second [Hz]")
+      ("max-skips", po::value<int>()->default_value(54), "fail after this many consecutive cycles without an answer (0: never)")
+      ("json", "print a JSON summary as the last stdout line");
+  addSerialConfigOption(o);
+  po::variables_map vm;
+  if (!parseOptions("log", "--port DEV --log FILE [options]", o, args, vm,
+                    "\nSends sensor requests only (no motor frames) and logs every answer's current.\n"))
+    return 0;
+  if (!vm.count("port")) throw UsageError("log: --port DEV is required");
+  if (!vm.count("log")) throw UsageError("log: --log FILE is required");
+  const double rate = vm["rate"].as<double>();
+  if (!(rate >= 1 && rate <= 1000)) throw UsageError("log: --rate must be in [1, 1000] Hz");
+  const long max_cycles = cyclesFor(vm, rate, "log");
+  const int max_skips = vm["max-skips"].as<int>();
+  if (max_skips < 0) throw UsageError("log: --max-skips must be >= 0");
+  const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
+  const std::string port = vm["port"].as<std::string>();
+
+  StopSignals signals;
+  bridge::SerialRobotOptions so;
+  so.period_s = 1.0 / rate;
+  so.max_consecutive_skips = max_skips;
+  so.send_motor_frames = false;
+  auto robot = bridge::SerialRobot::open(cfg, port, so);
+  MotorFrame unknown;
+  unknown.cmd.fill(std::numeric_limits<double>::quiet_NaN());
+  robot->command(unknown);  // never sent; logged as NaN
+  bridge::CurrentLogger logger(vm["log"].as<std::string>(), cfg);
+  robot->setLogger(&logger);
+  const LinkRun r = runLink(*robot, max_cycles, [] {});
+  return report("log", port, r, *robot, &logger, rate, vm.count("json") > 0, nlohmann::json::object());
+}
+
+}  // namespace amos::app

@@ -1,0 +1,297 @@
+// amos emulate / robot / log / validate as subprocesses over a real pty: the unchanged
+// controller drives the virtual AMOS II, faults are survived, a disconnect ends the run
+// cleanly, validate reproduces the emulator's current. Every wait has a timeout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "Subprocess.h"
+
+using amos::bridge::test::Csv;
+using amos::bridge::test::lastLine;
+using amos::bridge::test::readCsv;
+using amos::bridge::test::readFile;
+using amos::bridge::test::Subprocess;
+
+namespace {
+
+const std::string kAmos = AMOS_EXE;
+const double kLsb = 5.0 / 256.0 / 0.037;  // one ADC count [A]
+
+class Commands : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/amos_cmd_XXXXXX";
+    const char* d = ::mkdtemp(tmpl);
+    ASSERT_NE(d, nullptr);
+    dir_ = d;
+  }
+  void TearDown() override {
+    if (!HasFailure()) std::system(("rm -rf '" + dir_ + "'").c_str());
+    else std::cerr << "kept " << dir_ << "\n";
+  }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+
+  // Starts amos emulate and returns its device path.
+  std::string startEmulator(std::vector<std::string> extra) {
+    std::vector<std::string> args = {kAmos, "emulate", "--log", path("truth.csv")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    emu_ = std::make_unique<Subprocess>(args, "", path("emulate.err"));
+    const std::string dev = emu_->readLine(20);
+    EXPECT_EQ(dev.rfind("/dev/pts/", 0), 0u) << "emulator printed '" << dev << "': " << readFile(path("emulate.err"));
+    return dev;
+  }
+  int stopEmulator() {
+    emu_->signal(SIGTERM);
+    return emu_->wait(10);
+  }
+  // Runs an amos command to completion; stdout to name.out, stderr to name.err.
+  int run(const std::string& name, std::vector<std::string> args, double timeout_s = 40) {
+    args.insert(args.begin(), kAmos);
+    Subprocess p(args, path(name + ".out"), path(name + ".err"));
+    return p.wait(timeout_s);
+  }
+  nlohmann::json jsonOf(const std::string& name) { return nlohmann::json::parse(lastLine(readFile(path(name + ".out")))); }
+
+  std::string dir_;
+  std::unique_ptr<Subprocess> emu_;
+};
+
+// The robot log's rows by cycle, and the emulator's by request (= host cycle while no host
+// byte is lost: one request per cycle).
+struct Aligned {
+  int compared = 0, fresh = 0, mismatched_raw = 0;
+  double max_err_a = 0;
+};
+Aligned align(const Csv& robot, const Csv& truth) {
+  std::map<long, std::size_t> byReq;
+  const int rq = truth.col("request");
+  for (std::size_t i = 0; i < truth.rows.size(); ++i) byReq[std::stol(truth.rows[i][rq])] = i;
+  const int cc = robot.col("cycle"), cf = robot.col("fresh"), cr = robot.col("current_raw"), ca = robot.col("current_a");
+  const int ta = truth.col("current_a"), tr = truth.col("current_adc");
+  Aligned a;
+  for (const auto& row : robot.rows) {
+    if (row[cf] != "1") continue;
+    ++a.fresh;
+    const auto it = byReq.find(std::stol(row[cc]));
+    if (it == byReq.end()) continue;
+    const auto& t = truth.rows[it->second];
+    ++a.compared;
+    if (row[cr] != t[tr]) ++a.mismatched_raw;
+    a.max_err_a = std::max(a.max_err_a, std::fabs(std::stod(row[ca]) - std::stod(t[ta])));
+  }
+  return a;
+}
+
+double advanced(const Csv& truth) {
+  const int cx = truth.col("x_m");
+  return std::stod(truth.rows.back()[cx]) - std::stod(truth.rows.front()[cx]);
+}
+
+// Every row has the header's field count (a complete, readable CSV).
+void expectComplete(const Csv& c) {
+  ASSERT_FALSE(c.header.empty());
+  for (std::size_t i = 0; i < c.rows.size(); ++i) ASSERT_EQ(c.rows[i].size(), c.header.size()) << "row " << i + 1;
+}
+
+TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  const int rc = run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "8", "--log", path("robot.csv"), "--json"});
+  ASSERT_EQ(rc, 0) << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0) << readFile(path("emulate.err"));
+  const nlohmann::json j = jsonOf("robot");
+  EXPECT_EQ(j["stop"], "duration");
+  EXPECT_EQ(j["link"]["cycles"], 216);  // 8 s at 27 Hz
+  EXPECT_EQ(j["safe_posture"], "sent");
+  const Csv robot = readCsv(path("robot.csv")), truth = readCsv(path("truth.csv"));
+  expectComplete(robot);
+  EXPECT_EQ(robot.rows.size(), 216u);  // one record per cycle
+  EXPECT_EQ(j["log_summary"]["records"], 216);
+  // The virtual robot walked forward in its model.
+  EXPECT_GT(advanced(truth), 0.10) << "trunk advanced " << advanced(truth) << " m";
+  // The logged current is the emulator's ground truth within the ADC's resolution.
+  const Aligned a = align(robot, truth);
+  EXPECT_GE(a.fresh, 205) << "too many skipped cycles";
+  EXPECT_EQ(a.compared, a.fresh);
+  EXPECT_EQ(a.mismatched_raw, 0);
+  EXPECT_LE(a.max_err_a, kLsb / 2 + 1e-3);
+}
+
+TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter) {
+  const std::string dev = startEmulator({"--pacing", "lockstep"});
+  ASSERT_FALSE(dev.empty());
+  ASSERT_EQ(run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "6", "--log", path("robot.csv"), "--json"}), 0)
+      << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const Csv robot = readCsv(path("robot.csv")), truth = readCsv(path("truth.csv"));
+  EXPECT_EQ(robot.rows.size(), 162u);
+  const Aligned a = align(robot, truth);
+  EXPECT_EQ(a.mismatched_raw, 0);
+  EXPECT_LE(a.max_err_a, kLsb / 2 + 1e-3);
+  EXPECT_GT(advanced(truth), 0.05);
+
+  ASSERT_EQ(run("validate", {"validate", path("robot.csv"), "--out", path("val"), "--json"}), 0) << readFile(path("validate.err"));
+  const nlohmann::json v = jsonOf("validate");
+  const nlohmann::json& o = v["overall"];
+  std::cout << "validate (emulator log): n " << o["n"] << ", bias " << o["bias_a"] << " A, RMSE " << o["rmse_a"]
+            << " A, RMSE vs predicted ADC " << o["rmse_quantised_a"] << " A, corr " << o["correlation"] << ", energy "
+            << o["energy_diff_pct"] << " %\n";
+  EXPECT_GE(o["n"].get<int>(), 155);
+  EXPECT_LT(o["rmse_quantised_a"].get<double>(), 1e-9);  // the same counts as the emulator sent
+  EXPECT_LE(o["rmse_a"].get<double>(), kLsb / 2);         // quantisation only
+  EXPECT_LT(std::fabs(o["bias_a"].get<double>()), 0.1);
+  EXPECT_GT(o["correlation"].get<double>(), 0.9);
+  EXPECT_LT(std::fabs(o["energy_diff_pct"].get<double>()), 3.0);
+  EXPECT_EQ(v["best_lag_cycles"], 1);
+  EXPECT_GE(v["phases"].size(), 2u);
+  const Csv series = readCsv(path("val/validation.csv"));
+  EXPECT_EQ(series.rows.size(), 162u);
+  EXPECT_TRUE(nlohmann::json::parse(readFile(path("val/validation.json")))["overall"].is_object());
+
+  // The same log against a model with a changed parameter: 4x the board quiescent current.
+  nlohmann::json ep = nlohmann::json::parse(readFile(AMOS_DATA_DIR "/servo_electrical.json"));
+  const double iq = ep["board"]["quiescent_current_a"]["value"].get<double>();
+  ep["board"]["quiescent_current_a"]["value"] = 4 * iq;
+  std::ofstream(path("changed.json")) << ep.dump(2);
+  ASSERT_EQ(run("changed", {"validate", path("robot.csv"), "--electrical", path("changed.json"), "--json"}), 0)
+      << readFile(path("changed.err"));
+  const nlohmann::json& c = jsonOf("changed")["overall"];
+  std::cout << "validate (I_q x4): bias " << c["bias_a"] << " A, RMSE " << c["rmse_a"] << " A, energy "
+            << c["energy_diff_pct"] << " %\n";
+  EXPECT_NEAR(c["bias_a"].get<double>(), 19 * 3 * iq, 0.15);
+  EXPECT_GT(c["energy_diff_pct"].get<double>(), 5.0);
+}
+
+TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
+  const std::string dev = startEmulator({"--pacing", "lockstep", "--inject", "noise=0.3", "--seed", "7"});
+  ASSERT_FALSE(dev.empty());
+  ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
+      << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("robot");
+  const Csv robot = readCsv(path("robot.csv")), truth = readCsv(path("truth.csv"));
+  EXPECT_EQ(robot.rows.size(), 81u);
+  const auto skipped = j["link"]["skipped"].get<int>();
+  EXPECT_GT(skipped, 5);  // about 30 % of the answers carry noise
+  EXPECT_EQ(j["link"]["valid"].get<int>() + skipped, 81);
+  EXPECT_EQ(j["link"]["skipped_too_long"].get<int>(), skipped);
+  const Aligned a = align(robot, truth);
+  EXPECT_EQ(a.fresh, 81 - skipped);
+  EXPECT_EQ(a.mismatched_raw, 0);
+}
+
+TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
+  const std::string dev = startEmulator({"--pacing", "lockstep", "--drop-bytes", "0.01", "--seed", "3"});
+  ASSERT_FALSE(dev.empty());
+  ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
+      << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("robot");
+  const Csv robot = readCsv(path("robot.csv")), truth = readCsv(path("truth.csv"));
+  EXPECT_EQ(robot.rows.size(), 81u);
+  const auto skipped = j["link"]["skipped"].get<int>();
+  EXPECT_GT(skipped, 5);  // 1 - 0.99^33 = 28 % of the answers lose a byte
+  EXPECT_EQ(j["link"]["skipped_incomplete"].get<int>(), skipped);
+  const Aligned a = align(robot, truth);
+  EXPECT_EQ(a.fresh, 81 - skipped);
+  EXPECT_EQ(a.mismatched_raw, 0);
+}
+
+TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
+  const std::string dev = startEmulator({"--disconnect-after", "1.5"});
+  ASSERT_FALSE(dev.empty());
+  const int rc = run("robot", {"robot", "--port", dev, "--duration", "20", "--log", path("robot.csv"), "--json"});
+  EXPECT_EQ(rc, 1);
+  EXPECT_EQ(emu_->wait(10), 0) << "the emulator ends when its line is closed";
+  const std::string err = readFile(path("robot.err"));
+  EXPECT_NE(err.find("disconnected"), std::string::npos) << err;
+  EXPECT_NE(err.find("complete"), std::string::npos) << err;
+  const nlohmann::json j = jsonOf("robot");
+  EXPECT_EQ(j["stop"], "disconnected");
+  const Csv robot = readCsv(path("robot.csv"));
+  expectComplete(robot);
+  EXPECT_EQ(static_cast<long>(robot.rows.size()), j["log_summary"]["records"].get<long>());
+  EXPECT_GT(robot.rows.size(), 20u);
+  EXPECT_LT(robot.rows.size(), 100u);
+  const nlohmann::json s = nlohmann::json::parse(readFile(path("robot.csv.summary.json")));
+  EXPECT_EQ(s["records"], j["log_summary"]["records"]);
+}
+
+TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  Subprocess robot({kAmos, "robot", "--port", dev, "--log", path("robot.csv"), "--json"}, path("robot.out"), path("robot.err"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  robot.signal(SIGINT);
+  ASSERT_EQ(robot.wait(10), 0) << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("robot");
+  EXPECT_EQ(j["stop"], "signal");
+  EXPECT_EQ(j["safe_posture"], "sent");
+  const Csv log = readCsv(path("robot.csv"));
+  expectComplete(log);
+  EXPECT_GT(log.rows.size(), 10u);
+  EXPECT_EQ(static_cast<long>(log.rows.size()), j["log_summary"]["records"].get<long>());
+  EXPECT_TRUE(nlohmann::json::parse(readFile(path("robot.csv.summary.json")))["energy_ws"].is_number());
+}
+
+TEST_F(Commands, LogSendsRequestsOnly) {
+  const std::string dev = startEmulator({"--pacing", "lockstep"});
+  ASSERT_FALSE(dev.empty());
+  ASSERT_EQ(run("log", {"log", "--port", dev, "--duration", "1", "--log", path("current.csv"), "--json"}), 0)
+      << readFile(path("log.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const std::string err = readFile(path("emulate.err"));
+  EXPECT_NE(err.find("motor frames 0,"), std::string::npos) << err;
+  const Csv log = readCsv(path("current.csv"));
+  EXPECT_EQ(log.rows.size(), 27u);
+  EXPECT_EQ(log.rows[0][log.col("cmd_TR0")], "nan");
+  const Aligned a = align(log, readCsv(path("truth.csv")));
+  EXPECT_EQ(a.compared, 27);
+  EXPECT_EQ(a.mismatched_raw, 0);
+  // Nothing was commanded: validate refuses to predict.
+  EXPECT_EQ(run("val", {"validate", path("current.csv")}), 1);
+  EXPECT_NE(readFile(path("val.err")).find("no commands logged"), std::string::npos);
+}
+
+TEST_F(Commands, MalformedLogsNameFileAndLine) {
+  std::string header = "t_s,cycle,fresh,current_raw,current_a,power_w";
+  for (const char* m : {"TR0", "TR1", "TR2", "TL0", "TL1", "TL2", "CR0", "CR1", "CR2", "CL0", "CL1", "CL2", "FR0",
+                        "FR1", "FR2", "FL0", "FL1", "FL2", "BJ"})
+    header += std::string(",cmd_") + m;
+  auto row = [](double t, int cycle, const std::string& raw) {
+    std::string r = std::to_string(t) + "," + std::to_string(cycle) + ",1," + raw + ",0.5,2.5";
+    for (int i = 0; i < 19; ++i) r += ",0.1";
+    return r;
+  };
+  auto check = [&](const std::string& name, const std::string& text, const std::string& expect) {
+    std::ofstream(path(name)) << text;
+    EXPECT_EQ(run(name, {"validate", path(name)}), 1) << name;
+    const std::string err = readFile(path(name + ".err"));
+    EXPECT_NE(err.find(path(name) + expect), std::string::npos) << err;
+  };
+  check("truncated.csv", header + "\n" + row(0.0, 1, "130") + "\n" + row(0.037, 2, "130").substr(0, 40) + "\n", ":3: ");
+  check("badnum.csv", header + "\n" + row(0.0, 1, "130") + "\n" + row(0.037, 2, "13x") + "\n", ":3: column current_raw");
+  check("time.csv", header + "\n" + row(0.1, 1, "130") + "\n" + row(0.05, 2, "130") + "\n", ":3: t_s");
+  check("nocol.csv", "t_s,cycle\n0,1\n", ":1: missing column");
+  EXPECT_EQ(run("missing", {"validate"}), 2);
+  EXPECT_EQ(run("nofile", {"validate", path("nothere.csv")}), 1);
+}
+
+TEST_F(Commands, BadUsageExitsTwo) {
+  EXPECT_EQ(run("u1", {"emulate", "--pacing", "fast"}), 2);
+  EXPECT_EQ(run("u2", {"emulate", "--inject", "noise=2"}), 2);
+  EXPECT_EQ(run("u3", {"emulate", "--inject", "bogus=1"}), 2);
+  EXPECT_EQ(run("u4", {"robot", "--gait", "wave"}), 2);
+  EXPECT_EQ(run("u5", {"robot", "--port", "/dev/null", "--gait", "nope"}), 2);
+  EXPECT_EQ(run("u6", {"log", "--port", "/dev/null"}), 2);
+  EXPECT_NE(readFile(path("u4.err")).find("--port"), std::string::npos);
+  EXPECT_EQ(run("u7", {"robot", "--port", path("no-such-tty")}), 1);
+  EXPECT_EQ(run("h", {"emulate", "--help"}), 0);
+}
+
+}  // namespace
