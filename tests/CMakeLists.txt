@@ -8,12 +8,14 @@ foreach(dir control energetics model bridge reports app)
   endif()
 endforeach()
 # Across modules: the amos executable run as a subprocess on bad input (cli), and the
-# libFuzzer targets (fuzz; clang with -DAMOS_FUZZ=ON, see scripts/fuzz.sh).
+# fuzz targets (fuzz: seeds and crash regressions replayed as GoogleTests in every build;
+# the libFuzzer executables only with clang and -DAMOS_FUZZ=ON, see scripts/fuzz.sh).
 option(AMOS_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
-if(TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+option(AMOS_CLI_TESTS "Build the subprocess tests of the amos command line" ON)
+if(AMOS_CLI_TESTS AND TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-if(AMOS_FUZZ)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 # The neural controller on the Simbody model: gaits, climbing, learning (some `long`).
