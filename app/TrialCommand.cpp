@@ -13,6 +13,7 @@
 #include "app/Cli.h"
 #include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
+#include "app/EnergyObserver.h"
 #include "app/NeuralController.h"
 #include "app/OpenLoopGait.h"
 #include "app/Trial.h"
@@ -56,10 +57,12 @@ int trialCommand(const std::vector<std::string>& args) {
       ("noise", po::value<double>(), "uniform sensor noise amplitude (default: the description's)")
       ("max-step", po::value<double>(), "largest integration step [s] (default: the description's)")
       ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json)")
+      ("electrical", po::value<std::string>(), "servo electrical parameters JSON (default: data/servo_electrical.json)")
+      ("energy-resolution", po::value<std::string>()->default_value("step"), "step: servo bus integrated at every physics step; period: on the control period's mean duty and speed (underestimates chattering servos)")
       ("out", po::value<std::string>(), "directory for summary.json and timeseries.csv")
       ("json", "print the summary as one JSON object on the last stdout line");
   po::variables_map vm;
-  if (!parseOptions("trial", "[options]", o, args, vm, "\n" + model::obstacleHelp())) return 0;
+  if (!parseOptions("trial", "[options]", o, args, vm, "\n" + model::obstacleHelp() + "\n" + energyHelp())) return 0;
 
   const std::string controllerName = vm["controller"].as<std::string>();
   if (controllerName != "open-loop" && controllerName != "neural")
@@ -104,7 +107,19 @@ int trialCommand(const std::vector<std::string>& args) {
     spec.timeseries_path = outDir + "/timeseries.csv";
   }
 
+  EnergyResolution resolution;
+  try {
+    resolution = energyResolutionFromName(vm["energy-resolution"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("trial: --energy-resolution: ") + e.what());
+  }
+  const energetics::ElectricalParams ep = energetics::loadElectricalParams(
+      vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile());
+
   model::SimRobot robot(desc, so);
+  EnergyObserver energy(ep, {}, resolution);  // after the robot: detaches before it goes
+  energy.attach(robot);
+  spec.observers.push_back(&energy);
   OpenLoopGaitParams gp;
   gp.neutral = desc.simulation.neutral_command;
   std::unique_ptr<TrialController> controller;
@@ -133,9 +148,11 @@ int trialCommand(const std::vector<std::string>& args) {
                       {"control_period_s", robot.controlPeriod()},
                       {"description", descPath},
                       {"version", versionString()}};
+  energy.summarize(robot, r, j);
   if (!outDir.empty()) writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
   std::cout << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s
             << " s: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")\n";
+  printEnergyLine(std::cout, j);
   if (!outDir.empty()) std::cout << "wrote " << outDir << "/summary.json and timeseries.csv\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return r.outcome == "diverged" ? 1 : 0;

@@ -18,12 +18,16 @@ const char* legGroupName(int g) {
 }
 
 void EnergyAccumulator::add(const StepRecord& r) {
+  addModelStep(r);
+  sensor_duration_s_ += r.dt_s;
+  sensor_energy_ws_ += u_ * r.sensor_current_a * r.dt_s;
+}
+
+void EnergyAccumulator::addModelStep(const StepRecord& r) {
   if (!(r.dt_s > 0)) throw std::invalid_argument("EnergyAccumulator::add: dt must be > 0");
   ++steps_;
   duration_s_ += r.dt_s;
   energy_ws_ += u_ * r.bus_current_a * r.dt_s;
-  sensor_duration_s_ += r.dt_s;
-  sensor_energy_ws_ += u_ * r.sensor_current_a * r.dt_s;
   quiescent_ws_ += u_ * r.quiescent_current_a * r.dt_s;
   double regen = r.regen_discarded_a;
   regen_ws_ += u_ * regen * r.dt_s;

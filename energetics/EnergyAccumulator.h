@@ -49,7 +49,11 @@ class EnergyAccumulator {
  public:
   explicit EnergyAccumulator(double supply_voltage_v = 5.0) : u_(supply_voltage_v) {}
 
-  void add(const StepRecord& r);                       // a model step
+  void add(const StepRecord& r);                       // a model step incl. its sensor sample
+  // A model step without its sensor sample: for steps shorter than the sensor's sampling
+  // period (physics steps), whose ADC reading is added once per control period with
+  // addSensorSample().
+  void addModelStep(const StepRecord& r);
   void addCurrent(double dt_s, double bus_current_a);  // a measured/any current held over dt
   void addSensorSample(double dt_s, double sensor_current_a);  // a decoded ADC sample
   void reset();
