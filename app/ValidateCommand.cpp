@@ -66,7 +66,7 @@ double parseNumber(const std::string& s, const std::string& where, const std::st
   return v;
 }
 
-RobotLog readRobotLog(const std::string& path) {
+RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
   std::string line;
@@ -134,7 +134,8 @@ RobotLog readRobotLog(const std::string& path) {
     log.cycle.push_back(static_cast<long long>(cyc));
     log.fresh.push_back(static_cast<int>(fr));
     log.raw.push_back(static_cast<int>(raw));
-    log.current.push_back(parseNumber(f[ca], where, "current_a", false));
+    parseNumber(f[ca], where, "current_a", false);  // checked; the count is the measurement
+    log.current.push_back(cfg.current.amps(static_cast<int>(raw)));
     MotorFrame m;
     for (int k = 0; k < kMotors; ++k) {
       m.cmd[k] = parseNumber(f[cm[k]], where, "cmd_" + motorName(k), true);  // NaN: sent as 0; clipped by the codec
@@ -366,7 +367,7 @@ int validateCommand(const std::vector<std::string>& args) {
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const bridge::Codec codec(cfg);
   const std::string path = vm["log"].as<std::string>();
-  const RobotLog log = readRobotLog(path);
+  const RobotLog log = readRobotLog(path, cfg);
 
   std::vector<double> dt(log.t.size());
   for (std::size_t k = 0; k + 1 < log.t.size(); ++k) dt[k] = log.t[k + 1] - log.t[k];

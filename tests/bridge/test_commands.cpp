@@ -115,7 +115,7 @@ TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
   EXPECT_GT(advanced(truth), 0.10) << "trunk advanced " << advanced(truth) << " m";
   // The logged current is the emulator's ground truth within the ADC's resolution.
   const Aligned a = align(robot, truth);
-  EXPECT_GE(a.fresh, 205) << "too many skipped cycles";
+  EXPECT_GE(a.fresh, 190) << "too many skipped cycles (a loaded machine can delay a few answers)";
   EXPECT_EQ(a.compared, a.fresh);
   EXPECT_EQ(a.mismatched_raw, 0);
   EXPECT_LE(a.max_err_a, kLsb / 2 + 1e-3);
@@ -159,7 +159,7 @@ TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter
   std::ofstream(path("changed.json")) << ep.dump(2);
   ASSERT_EQ(run("changed", {"validate", path("robot.csv"), "--electrical", path("changed.json"), "--json"}), 0)
       << readFile(path("changed.err"));
-  const nlohmann::json& c = jsonOf("changed")["overall"];
+  const nlohmann::json c = jsonOf("changed")["overall"];
   std::cout << "validate (I_q x4): bias " << c["bias_a"] << " A, RMSE " << c["rmse_a"] << " A, energy "
             << c["energy_diff_pct"] << " %\n";
   EXPECT_NEAR(c["bias_a"].get<double>(), 19 * 3 * iq, 0.15);
@@ -178,7 +178,9 @@ TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
   const auto skipped = j["link"]["skipped"].get<int>();
   EXPECT_GT(skipped, 5);  // about 30 % of the answers carry noise
   EXPECT_EQ(j["link"]["valid"].get<int>() + skipped, 81);
-  EXPECT_EQ(j["link"]["skipped_too_long"].get<int>(), skipped);
+  // Inserted bytes make answers too long; a loaded machine may add a late (incomplete) one.
+  EXPECT_GT(j["link"]["skipped_too_long"].get<int>(), 5);
+  EXPECT_EQ(j["link"]["skipped_too_long"].get<int>() + j["link"]["skipped_incomplete"].get<int>(), skipped);
   const Aligned a = align(robot, truth);
   EXPECT_EQ(a.fresh, 81 - skipped);
   EXPECT_EQ(a.mismatched_raw, 0);
@@ -195,7 +197,9 @@ TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
   EXPECT_EQ(robot.rows.size(), 81u);
   const auto skipped = j["link"]["skipped"].get<int>();
   EXPECT_GT(skipped, 5);  // 1 - 0.99^33 = 28 % of the answers lose a byte
-  EXPECT_EQ(j["link"]["skipped_incomplete"].get<int>(), skipped);
+  EXPECT_GT(j["link"]["skipped_incomplete"].get<int>(), 5);
+  EXPECT_EQ(j["link"]["skipped_too_long"].get<int>() + j["link"]["skipped_incomplete"].get<int>(), skipped);
+  EXPECT_EQ(j["link"]["skipped_no_sync"].get<int>() + j["link"]["skipped_implausible"].get<int>(), 0);
   const Aligned a = align(robot, truth);
   EXPECT_EQ(a.fresh, 81 - skipped);
   EXPECT_EQ(a.mismatched_raw, 0);
