@@ -205,6 +205,34 @@ TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
   EXPECT_EQ(a.mismatched_raw, 0);
 }
 
+TEST_F(Commands, LateAnswersAreSkippedOrAtMostOnePeriodOld) {
+  // 50 ms > the 37 ms period: a late answer lands in the next cycle, next to that cycle's own
+  // answer (too long: skipped), or alone if that one is late too (accepted, one period old:
+  // the documented limit of a protocol without sequence numbers).
+  const std::string dev = startEmulator({"--pacing", "lockstep", "--inject", "delay=50,delay-prob=0.2", "--seed", "5"});
+  ASSERT_FALSE(dev.empty());
+  ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
+      << readFile(path("robot.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("robot");
+  EXPECT_GT(j["link"]["skipped"].get<int>(), 5);
+  const Csv robot = readCsv(path("robot.csv")), truth = readCsv(path("truth.csv"));
+  EXPECT_EQ(robot.rows.size(), 81u);
+  std::map<long, std::string> adc;
+  for (const auto& t : truth.rows) adc[std::stol(t[truth.col("request")])] = t[truth.col("current_adc")];
+  int same = 0, previous = 0, other = 0;
+  for (const auto& r : robot.rows) {
+    if (r[robot.col("fresh")] != "1") continue;
+    const long k = std::stol(r[robot.col("cycle")]);
+    const std::string& raw = r[robot.col("current_raw")];
+    if (raw == adc[k]) ++same;
+    else if (raw == adc[k - 1]) ++previous;
+    else ++other;
+  }
+  EXPECT_EQ(other, 0) << same << " current, " << previous << " one period old";
+  EXPECT_GT(same, 40);
+}
+
 TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
   const std::string dev = startEmulator({"--disconnect-after", "1.5"});
   ASSERT_FALSE(dev.empty());
