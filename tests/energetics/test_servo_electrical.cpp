@@ -23,16 +23,19 @@ TEST(ServoElectrical, StalledServoDrawsStallCurrent) {
 
 TEST(ServoElectrical, FreeRunningServoDrawsNoLoadCurrent) {
   const ElectricalParams p = fileParams();
-  const ServoElectricalModel s(p.legServo(), p.quiescent_current_a);
+  // The datasheet's no-load running current includes the datasheet's idle draw, so with
+  // quiescent = idle current the servo total is exactly the no-load current ...
+  const ServoElectricalModel s(p.legServo(), p.servo.idle_current_a);
   const double w0 = s.constants().no_load_speed_rad_s;
   EXPECT_NEAR(w0, 6.16, 1e-12);
   // No load on the Simbody line at d = 1 means omega = omega0.
   EXPECT_NEAR(s.lineTorque(1.0, w0), 0.0, 1e-12);
-  // Before the fit, quiescent = datasheet idle current, so the servo total is the
-  // datasheet no-load running current.
-  ASSERT_DOUBLE_EQ(p.quiescent_current_a, p.servo.idle_current_a);
   EXPECT_NEAR(s.steadySupplyCurrent(1.0, w0), p.servo.no_load_current_a, 1e-12);
   EXPECT_NEAR(s.jointTorqueFromCurrent(s.steadyCurrent(1.0, w0), w0), 0.0, 1e-9);
+  // ... and with the fitted board current it is that plus the fit's excess over idle.
+  const ServoElectricalModel fitted(p.legServo(), p.quiescent_current_a);
+  EXPECT_NEAR(fitted.steadySupplyCurrent(1.0, w0),
+              p.servo.no_load_current_a + p.quiescent_current_a - p.servo.idle_current_a, 1e-12);
 }
 
 TEST(ServoElectrical, BackboneServoIsTripledAndSlower) {

@@ -1,0 +1,211 @@
+// amos energy-study: experiment 6 (paper Table 1) on the model, with the calibrated
+// parameters and without refitting: an 11 cm obstacle covered by a carpet ramp, rho1 x omega
+// for omega = 0.1, 1, 10, plus walking 1 m without obstacle; repetitions with different
+// sensor-noise seeds. Writes energy_study.json, energy_study_cases.csv, energy_study_trials.csv.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/AtomicFile.h"
+#include "app/Cli.h"
+#include "app/EnergyRuns.h"
+#include "app/FileSystem.h"
+#include "control/Cpg.h"
+#include "model/Description.h"
+#include "model/Obstacles.h"
+
+namespace amos::app {
+namespace {
+
+struct Case {
+  std::string name, obstacle;
+  double omega;
+};
+
+struct Stat {
+  double mean = 0, sd = 0;
+};
+Stat stat(const std::vector<double>& v) {
+  Stat s;
+  if (v.empty()) return {std::nan(""), std::nan("")};
+  for (double x : v) s.mean += x / v.size();
+  if (v.size() > 1) {
+    for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(s.sd / (v.size() - 1));  // sample SD
+  } else {
+    s.sd = std::nan("");
+  }
+  return s;
+}
+
+std::string repoDir() {
+  const std::string p = energetics::defaultParameterFile();  // <repo>/data/servo_electrical.json
+  std::string d = p.substr(0, p.find_last_of('/'));
+  return d.substr(0, d.find_last_of('/'));
+}
+
+std::string csvNum(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os << std::setprecision(10) << v;
+  return os.str();
+}
+
+}  // namespace
+
+int energyStudyCommand(const std::vector<std::string>& args);
+const CommandRegistration kEnergyStudyRegistration{
+    "energy-study", "experiment 6: energy and specific resistance over an 11 cm carpet-ramp obstacle (rho1 x 0.1, 1, 10)",
+    energyStudyCommand};
+
+int energyStudyCommand(const std::vector<std::string>& args) {
+  po::options_description o("energy-study options");
+  o.add_options()
+      ("rho1", po::value<double>()->default_value(0.25), "hand value of rho1 for the 11 cm obstacle (no learned-weights table yet; see docs/energetics.md)")
+      ("height", po::value<double>()->default_value(0.11), "obstacle height [m]")
+      ("ramp-length", po::value<double>()->default_value(0.30), "horizontal length of the carpet slope [m] (0.30: 20 degrees for 11 cm)")
+      ("obstacle-distance", po::value<double>()->default_value(0.5), "robot front to the box face at the top of the ramp [m] (the middle of the 1 m traverse)")
+      ("reps", po::value<int>()->default_value(3), "repetitions per case (seeds 1..reps)")
+      ("noise", po::value<double>()->default_value(0.02), "uniform sensor noise (the original's 0.02)")
+      ("control-rate", po::value<double>()->default_value(27.0), "control rate [Hz] (27: the real robot's, as the calibration)")
+      ("time-limit", po::value<double>()->default_value(600.0), "simulated seconds per trial")
+      ("electrical", po::value<std::string>(), "servo electrical parameters (default: data/servo_electrical.json)")
+      ("out", po::value<std::string>()->default_value(repoDir() + "/results/energy_study"), "output directory")
+      ("json", "print the study as one JSON object on the last stdout line");
+  po::variables_map vm;
+  if (!parseOptions("energy-study", "[options]", o, args, vm,
+                    "\nCases: no obstacle; ramp:h=H,length=L,d=D with omega = 0.1, 1, 10 (rho1 x omega). Every trial is a\n"
+                    "1 m traverse (wave gait, neural controller, BJC on, learning off) with the reflex counted but not\n"
+                    "ending the trial (the carpet lets even weak leaning get over, as in the real experiment).\n"
+                    "P_t mean +- SD (sample SD over the repetitions) and epsilon = P_t/(m g d) per case.\n"))
+    return 0;
+  const double rho1 = vm["rho1"].as<double>(), h = vm["height"].as<double>(), len = vm["ramp-length"].as<double>(),
+               d = vm["obstacle-distance"].as<double>(), noise = vm["noise"].as<double>(),
+               rate = vm["control-rate"].as<double>(), limit = vm["time-limit"].as<double>();
+  const int reps = vm["reps"].as<int>();
+  if (!(rho1 >= 0 && rho1 <= 100)) throw UsageError("energy-study: --rho1 must be in [0, 100]");
+  if (reps < 1 || reps > 100) throw UsageError("energy-study: --reps must be in [1, 100]");
+  if (!(noise >= 0 && noise <= 0.5)) throw UsageError("energy-study: --noise must be in [0, 0.5]");
+  if (!(rate >= 1 && rate <= 1000)) throw UsageError("energy-study: --control-rate must be in [1, 1000] Hz");
+  if (!(limit > 0 && limit <= 1e5)) throw UsageError("energy-study: --time-limit must be in (0, 1e5] s");
+  std::ostringstream ramp;
+  ramp << "ramp:h=" << h << ",length=" << len << ",d=" << d;
+  const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
+  try {
+    model::makeTerrain(ramp.str(), desc.trunk.length / 2);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("energy-study: obstacle: ") + e.what());
+  }
+  const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
+  const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);
+  const std::string outDir = vm["out"].as<std::string>();
+  makeDirectories(outDir);
+
+  const std::vector<Case> cases = {{"no obstacle", "none", 1.0},
+                                   {"omega 0.1", ramp.str(), 0.1},
+                                   {"omega 1", ramp.str(), 1.0},
+                                   {"omega 10", ramp.str(), 10.0}};
+  nlohmann::json study = {{"format", "amos-energy-study/1"},
+                          {"experiment", "experiments.md sec. 6 (paper Table 1, Fig. 14), on the Simbody model"},
+                          {"version", versionString()},
+                          {"parameters", {{"file", paramPath}, {"fnv1a64", fileFingerprint(paramPath)},
+                                          {"quiescent_current_a", ep.quiescent_current_a}}},
+                          {"description", {{"file", model::defaultDescriptionPath()},
+                                           {"fnv1a64", fileFingerprint(model::defaultDescriptionPath())}}},
+                          {"setup", {{"gait", "wave"}, {"c", control::gaitByName("wave")}, {"rho1", rho1},
+                                     {"control_rate_hz", rate}, {"noise", noise}, {"seeds", reps},
+                                     {"distance_m", 1.0}, {"time_limit_s", limit}, {"obstacle", ramp.str()},
+                                     {"reflex_ends_trial", false}, {"learning", false}, {"energy_resolution", "step"}}},
+                          {"cases", nlohmann::json::array()}};
+  std::ostringstream trialsCsv, casesCsv;
+  trialsCsv << "case,omega,seed,obstacle,outcome,time_s,distance_m,energy_ws,mean_current_a,mean_power_w,"
+               "specific_resistance,sensor_specific_resistance,max_pitch_deg,max_bj_deg,reflex_periods,"
+               "energy_TC_ws,energy_CTr_ws,energy_FTi_ws,energy_BJ_ws\n";
+  casesCsv << "case,omega,rho1,n,successes,P_t_mean_ws,P_t_sd_ws,epsilon_mean,epsilon_sd,time_mean_s,"
+              "mean_power_w,sensor_epsilon_mean\n";
+
+  std::cout << std::fixed;
+  for (const Case& c : cases) {
+    nlohmann::json cj = {{"case", c.name}, {"omega", c.omega}, {"rho1", rho1}, {"obstacle", c.obstacle},
+                         {"trials", nlohmann::json::array()}};
+    std::vector<double> pt, eps, times, power, seps;
+    int successes = 0;
+    for (int seed = 1; seed <= reps; ++seed) {
+      EnergyRunSetup su = flatReferenceSetup(ep, rate);
+      su.sim.obstacle = c.obstacle;
+      su.sim.seed = static_cast<std::uint64_t>(seed);
+      su.sim.noise = noise;
+      su.controller.rho1_initial = rho1;
+      su.controller.ico.omega = c.omega;
+      su.time_limit_s = limit;
+      su.reflex_ends_trial = false;
+      const EnergyRunResult r = runEnergyTrial(su);
+      const auto& e = r.energy;
+      const bool ok = r.trial.outcome == "success";
+      if (ok) {
+        ++successes;
+        pt.push_back(e.energy_ws);
+        eps.push_back(e.specific_resistance);
+        times.push_back(r.trial.time_s);
+        power.push_back(e.mean_power_w);
+        seps.push_back(e.sensor_specific_resistance);
+      }
+      nlohmann::json tj = {{"seed", seed}, {"outcome", r.trial.outcome}, {"time_s", r.trial.time_s},
+                           {"distance_m", r.trial.distance_m}, {"energy_ws", e.energy_ws},
+                           {"mean_current_a", e.mean_current_a}, {"mean_power_w", e.mean_power_w},
+                           {"specific_resistance", e.specific_resistance},
+                           {"sensor_specific_resistance", e.sensor_specific_resistance},
+                           {"max_pitch_deg", r.trial.max_pitch_deg}, {"max_bj_deg", r.max_bj_rad * 180 / M_PI},
+                           {"reflex_periods", r.reflex_periods},
+                           {"energy_by_group_ws", r.summary["energetics"]["energy_by_group_ws"]},
+                           {"energy_by_leg_ws", r.summary["energetics"]["energy_by_leg_ws"]},
+                           {"copper_loss_ws", e.copper_loss_ws}, {"mech_energy_ws", e.mech_energy_ws},
+                           {"quiescent_energy_ws", e.quiescent_energy_ws}, {"cpu_s", r.cpu_s}};
+      cj["trials"].push_back(tj);
+      trialsCsv << '"' << c.name << "\"," << c.omega << ',' << seed << ",\"" << c.obstacle << "\"," << r.trial.outcome << ','
+                << csvNum(r.trial.time_s) << ',' << csvNum(r.trial.distance_m) << ',' << csvNum(e.energy_ws) << ','
+                << csvNum(e.mean_current_a) << ',' << csvNum(e.mean_power_w) << ',' << csvNum(e.specific_resistance)
+                << ',' << csvNum(e.sensor_specific_resistance) << ',' << csvNum(r.trial.max_pitch_deg) << ','
+                << csvNum(r.max_bj_rad * 180 / M_PI) << ',' << r.reflex_periods;
+      for (int g = 0; g < energetics::kJointGroups; ++g) trialsCsv << ',' << csvNum(e.energy_by_group_ws[g]);
+      trialsCsv << '\n';
+      std::cout << std::setprecision(3) << c.name << " seed " << seed << ": " << r.trial.outcome << " in "
+                << r.trial.time_s << " s, P_t " << std::setprecision(1) << e.energy_ws << " W s, epsilon "
+                << std::setprecision(2) << e.specific_resistance << std::endl;
+    }
+    const Stat P = stat(pt), E = stat(eps), T = stat(times), W = stat(power), S = stat(seps);
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    cj["n"] = reps;
+    cj["successes"] = successes;
+    cj["P_t_mean_ws"] = num(P.mean);
+    cj["P_t_sd_ws"] = num(P.sd);
+    cj["epsilon_mean"] = num(E.mean);
+    cj["epsilon_sd"] = num(E.sd);
+    cj["time_mean_s"] = num(T.mean);
+    cj["mean_power_w"] = num(W.mean);
+    cj["sensor_epsilon_mean"] = num(S.mean);
+    cj["statistics_over"] = "successful trials (1 m reached)";
+    study["cases"].push_back(cj);
+    casesCsv << '"' << c.name << "\"," << c.omega << ',' << rho1 << ',' << reps << ',' << successes << ','
+             << csvNum(P.mean) << ',' << csvNum(P.sd) << ',' << csvNum(E.mean) << ',' << csvNum(E.sd) << ','
+             << csvNum(T.mean) << ',' << csvNum(W.mean) << ',' << csvNum(S.mean) << '\n';
+  }
+  writeFileAtomic(outDir + "/energy_study.json", study.dump(2) + "\n");
+  writeFileAtomic(outDir + "/energy_study_cases.csv", casesCsv.str());
+  writeFileAtomic(outDir + "/energy_study_trials.csv", trialsCsv.str());
+  std::cout << "\ncase           P_t [W s] mean +- SD    epsilon mean +- SD   (n ok)\n";
+  for (const auto& cj : study["cases"]) {
+    auto g = [&](const char* k) { return cj[k].is_number() ? cj[k].get<double>() : std::nan(""); };
+    std::cout << std::left << std::setw(14) << cj["case"].get<std::string>() << std::right << std::setprecision(1)
+              << std::setw(9) << g("P_t_mean_ws") << " +- " << std::setw(6) << g("P_t_sd_ws") << "     "
+              << std::setprecision(2) << std::setw(6) << g("epsilon_mean") << " +- " << std::setw(5) << g("epsilon_sd")
+              << "   (" << cj["successes"].get<int>() << "/" << cj["n"].get<int>() << ")\n";
+  }
+  std::cout << "wrote " << outDir << "/energy_study.json, energy_study_cases.csv, energy_study_trials.csv\n";
+  if (vm.count("json")) std::cout << study.dump() << "\n";
+  return 0;
+}
+
+}  // namespace amos::app
