@@ -17,6 +17,7 @@
 #include "app/NeuralController.h"
 #include "app/OpenLoopGait.h"
 #include "app/Trial.h"
+#include "app/Weights.h"
 #include "model/Obstacles.h"
 
 namespace amos::app {
@@ -47,6 +48,7 @@ int trialCommand(const std::vector<std::string>& args) {
       ("bjc", po::value<std::string>()->default_value("ico"), "ico: backbone joint control with the ICO weight rho1; off: BJ held at its normal angle")
       ("rho1", po::value<double>(), "ICO weight rho1 (default: the learned-weights file when one exists, else 0)")
       ("rho1-file", po::value<std::string>(), "rho1 from a JSON file written by amos learn")
+      ("weights", po::value<std::string>(), "learned-weights table (amos run weights) for the default rho1: looked up at the obstacle's h and the gait's c (default: data/learned_weights.json when it exists)")
       ("omega", po::value<double>()->default_value(1.0), "factor on rho1 (Fig. 12B: 5; energy study: 0.1, 1, 10)")
       ("learning", "keep ICO learning on during the trial (off by default: trials use a fixed rho1)")
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (with --learning)")
@@ -69,9 +71,14 @@ int trialCommand(const std::vector<std::string>& args) {
     throw UsageError("trial: --controller must be neural or open-loop, got '" + controllerName + "'");
   const bool neural = controllerName == "neural";
   if (!neural)
-    for (const char* k : {"gait", "c", "rho1", "rho1-file", "learning"})
+    for (const char* k : {"gait", "c", "rho1", "rho1-file", "learning", "weights"})
       if (vm.count(k)) throw UsageError(std::string("trial: --") + k + " needs --controller neural");
-  const control::ControllerConfig ccfg = neural ? controllerConfigFromOptions(vm, "trial") : control::ControllerConfig{};
+  control::ControllerConfig ccfg = neural ? controllerConfigFromOptions(vm, "trial") : control::ControllerConfig{};
+  std::string rho1Source = vm.count("rho1") ? "--rho1" : vm.count("rho1-file") ? "--rho1-file" : "";
+  if (neural && rho1Source.empty() && ccfg.bjc_enabled)  // default: the learned-weights table
+    rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", vm["obstacle"].as<std::string>());
+  else if (vm.count("weights"))
+    throw UsageError("trial: --weights is only used with --bjc ico and neither --rho1 nor --rho1-file");
 
   TrialSpec spec;
   spec.time_limit_s = vm["time-limit"].as<double>();
@@ -140,6 +147,7 @@ int trialCommand(const std::vector<std::string>& args) {
                       {"c", neural ? nlohmann::json(ccfg.c) : nlohmann::json(nullptr)},
                       {"bjc", neural ? nlohmann::json(ccfg.bjc_enabled ? "ico" : "off") : nlohmann::json(nullptr)},
                       {"rho1", neural ? nlohmann::json(ccfg.rho1_initial) : nlohmann::json(nullptr)},
+                      {"rho1_source", neural ? nlohmann::json(rho1Source) : nlohmann::json(nullptr)},
                       {"omega", neural ? nlohmann::json(ccfg.ico.omega) : nlohmann::json(nullptr)},
                       {"obstacle", so.obstacle},
                       {"seed", so.seed},

@@ -1,0 +1,312 @@
+#include "app/ExperimentRuns.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "app/AtomicFile.h"
+#include "app/EnergyRuns.h"
+#include "app/FileSystem.h"
+#include "app/Learning.h"
+
+extern char** environ;
+
+namespace amos::app {
+namespace {
+
+using nlohmann::json;
+
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string seriesDir(const RunSpec& run) { return "series/" + run.key; }
+
+json numOrNull(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key] : json(nullptr);
+}
+
+json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
+  const ExperimentConfig& c = ctx.cfg;
+  LearnSpec ls;
+  ls.cfg.c = run.params["c"].get<double>();
+  ls.cfg.control_period_s = 1.0 / c.control_rate_hz;
+  ls.cfg.ico.mu = c.mu;
+  ls.cfg.ico.learning = true;
+  ls.cfg.convergence_time_s = c.convergence_time_s;
+  ls.sim.obstacle = run.params["obstacle"].get<std::string>();
+  ls.sim.seed = run.seed;
+  ls.sim.noise = c.noise;
+  ls.sim.control_period_s = ls.cfg.control_period_s;
+  ls.max_time_s = c.time_limit_s;
+  ls.episode_limit_s = c.episode_limit_s;
+  ls.success_distance_m = c.distance_m;
+  ls.autonomous = c.autonomous;
+  if (run.keep_series) {
+    const std::string rel = seriesDir(run);
+    makeDirectories(ctx.out_dir + "/" + rel);
+    ls.curve_path = ctx.out_dir + "/" + rel + "/learning.csv";
+    rec["series"] = rel;
+  }
+  const LearnResult r = runLearning(ctx.desc, ls);
+  const bool diverged = r.reason.rfind("simulation diverged", 0) == 0;
+  rec["outcome"] = diverged ? "diverged" : r.converged ? "converged" : "not-converged";
+  rec["reason"] = r.reason;
+  rec["rho1"] = r.rho1;
+  rec["rho1_right"] = r.rho1_right;
+  rec["rho1_left"] = r.rho1_left;
+  rec["converged"] = r.converged;
+  rec["convergence_time_s"] = r.converged ? json(r.convergence_time_s) : json(nullptr);
+  rec["time_s"] = r.time_s;
+  rec["trials"] = r.trials;
+  rec["reflexes"] = r.reflexes;
+  rec["successes"] = r.successes;
+  rec["falls"] = r.falls;
+  rec["lane_exits"] = r.lane_exits;
+  rec["timeouts"] = r.timeouts;
+  if (run.keep_series) {
+    json s = rec;
+    s.erase("wall_s");
+    writeFileAtomic(ctx.out_dir + "/" + rec["series"].get<std::string>() + "/summary.json", s.dump(2) + "\n");
+  }
+  return rec;
+}
+
+json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
+  const ExperimentConfig& c = ctx.cfg;
+  EnergyRunSetup su;
+  su.description_path = ctx.description_path;
+  su.sim.obstacle = run.params["obstacle"].get<std::string>();
+  su.sim.seed = run.seed;
+  su.sim.noise = c.noise;
+  su.controller.c = run.params["c"].get<double>();
+  su.controller.control_period_s = 1.0 / c.control_rate_hz;
+  su.controller.ico.learning = false;
+  const std::string config = run.params.value("config", "learned");
+  su.controller.bjc_enabled = config != "off";
+  su.controller.rho1_initial = su.controller.bjc_enabled ? rec["params"]["rho1"].get<double>() : 0.0;
+  su.controller.ico.omega = run.params.value("omega", 1.0);
+  su.distance_m = c.distance_m;
+  su.time_limit_s = c.time_limit_s;
+  su.electrical = ctx.electrical;
+  su.reflex_ends_trial = c.reflex_ends_trial;
+  su.resolution = energyResolutionFromName(c.energy_resolution);
+  std::string rel;
+  if (run.keep_series) {
+    rel = seriesDir(run);
+    makeDirectories(ctx.out_dir + "/" + rel);
+    su.timeseries_path = ctx.out_dir + "/" + rel + "/timeseries.csv";
+    rec["series"] = rel;
+  }
+  const EnergyRunResult r = runEnergyTrial(su);
+  const json& s = r.summary;
+  for (const char* k : {"outcome", "reason", "time_s", "distance_m", "lateral_m", "speed_m_s", "max_pitch_deg",
+                        "max_roll_deg", "control_steps", "reflex_periods", "max_bj_deg"})
+    if (s.contains(k)) rec[k] = s[k];
+  rec["energy_ws"] = numOrNull(s, "energy_Ws");
+  rec["mean_current_a"] = numOrNull(s, "mean_current_A");
+  rec["mean_power_w"] = numOrNull(s, "mean_power_W");
+  rec["specific_resistance"] = numOrNull(s, "specific_resistance");
+  if (s.contains("energetics")) {
+    const json& e = s["energetics"];
+    if (e.contains("energy_by_group_ws")) rec["energy_by_group"] = e["energy_by_group_ws"];
+    if (e.contains("energy_by_leg_ws")) rec["energy_by_leg"] = e["energy_by_leg_ws"];
+  }
+  rec["cpu_s"] = r.cpu_s;
+  if (run.keep_series) writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
+  return rec;
+}
+
+// ---- transfer: amos emulate + amos robot as child processes ----
+
+struct Child {
+  pid_t pid = -1;
+  int out = -1;  // read end of its stdout
+};
+
+Child spawn(const std::string& exe, const std::vector<std::string>& args, const std::string& stderr_path) {
+  int p[2];
+  if (::pipe2(p, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, p[1], 1);
+  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all = {exe};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  Child c;
+  const int rc = posix_spawn(&c.pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(p[1]);
+  if (rc != 0) {
+    ::close(p[0]);
+    throw std::runtime_error("cannot start " + exe + ": " + std::strerror(rc));
+  }
+  c.out = p[0];
+  return c;
+}
+
+// Reads until EOF, or until a newline when first_line, or the deadline.
+std::string readOut(int fd, double deadline, bool first_line) {
+  std::string s;
+  char buf[4096];
+  while (true) {
+    const double left = deadline - wallNow();
+    if (left <= 0) break;
+    pollfd pf{fd, POLLIN, 0};
+    const int pr = ::poll(&pf, 1, static_cast<int>(std::min(left, 1.0) * 1000) + 1);
+    if (pr < 0 && errno == EINTR) continue;
+    if (pr <= 0) continue;
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    s.append(buf, static_cast<size_t>(n));
+    if (first_line && s.find('\n') != std::string::npos) break;
+  }
+  return s;
+}
+
+int reap(pid_t pid, double timeout_s) {
+  const double deadline = wallNow() + timeout_s;
+  int status = 0;
+  while (true) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0) return -1;
+    if (wallNow() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return status;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+std::string lastLine(const std::string& s) {
+  size_t end = s.find_last_not_of("\n");
+  if (end == std::string::npos) return "";
+  const size_t start = s.rfind('\n', end);
+  return s.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+// First and last trunk x of the emulator's ground-truth log.
+std::pair<double, double> trunkTravel(const std::string& path, double& lateral) {
+  std::ifstream in(path);
+  std::string header, line, first, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) (first.empty() ? first : last) = line, last = line;
+  std::vector<std::string> cols;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  auto col = [&](const std::string& row, const std::string& name) {
+    std::stringstream rs(row);
+    std::string v;
+    for (size_t i = 0; std::getline(rs, v, ','); ++i)
+      if (i < cols.size() && cols[i] == name) return std::stod(v);
+    throw std::runtime_error(path + ": no column " + name);
+  };
+  if (first.empty()) throw std::runtime_error(path + ": the emulator logged no request");
+  lateral = col(last, "y_m") - col(first, "y_m");
+  return {col(first, "x_m"), col(last, "x_m")};
+}
+
+json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
+  const ExperimentConfig& c = ctx.cfg;
+  const std::string rel = seriesDir(run);
+  const std::string dir = ctx.out_dir + "/" + rel;
+  makeDirectories(dir);
+  rec["series"] = rel;
+  const std::string rate = formatNumber(c.control_rate_hz);
+  Child emu = spawn(ctx.amos_exe,
+                    {"emulate", "--pacing", "lockstep", "--control-rate", rate, "--obstacle",
+                     run.params["obstacle"].get<std::string>(), "--seed", std::to_string(run.seed), "--noise",
+                     formatNumber(c.noise), "--log", dir + "/emulator.csv", "--description", ctx.description_path},
+                    dir + "/emulate.stderr");
+  std::string port = readOut(emu.out, wallNow() + 60, true);
+  port = port.substr(0, port.find('\n'));
+  if (port.empty()) {
+    ::kill(emu.pid, SIGKILL);
+    reap(emu.pid, 5);
+    ::close(emu.out);
+    throw std::runtime_error("amos emulate did not print its pty (see " + dir + "/emulate.stderr)");
+  }
+  const double rho1 = rec["params"]["rho1"].get<double>();
+  Child bot = spawn(ctx.amos_exe,
+                    {"robot", "--port", port, "--c", formatNumber(run.params["c"].get<double>()), "--rho1",
+                     formatNumber(rho1), "--omega", formatNumber(run.params.value("omega", 1.0)), "--control-rate", rate,
+                     "--duration", formatNumber(c.duration_s), "--log", dir + "/current.csv", "--json"},
+                    dir + "/robot.stderr");
+  const std::string botOut = readOut(bot.out, wallNow() + c.duration_s * 2 + 60, false);
+  const int botStatus = reap(bot.pid, 10);
+  ::close(bot.out);
+  ::kill(emu.pid, SIGTERM);
+  reap(emu.pid, 10);
+  ::close(emu.out);
+  json bj;
+  try {
+    bj = json::parse(lastLine(botOut));
+  } catch (const json::exception&) {
+    throw std::runtime_error("amos robot gave no JSON summary (exit status " + std::to_string(botStatus) + ", see " +
+                             dir + "/robot.stderr)");
+  }
+  writeFileAtomic(dir + "/robot.json", bj.dump(2) + "\n");
+  double lateral = 0;
+  const auto [x0, x1] = trunkTravel(dir + "/emulator.csv", lateral);
+  const double dist = x1 - x0;
+  const std::string stop = bj.value("stop", "");
+  const bool linkOk = stop == "duration";
+  rec["outcome"] = !linkOk ? "link-failed" : dist >= c.distance_m ? "success" : "ended";
+  rec["reason"] = !linkOk ? "amos robot stopped by " + stop + ": " + bj.value("message", "")
+                          : dist >= c.distance_m ? "the trunk advanced the goal distance on the emulated robot"
+                                                 : "duration over before the goal distance";
+  rec["time_s"] = c.duration_s;
+  rec["distance_m"] = dist;
+  rec["lateral_m"] = lateral;
+  rec["link"] = bj.value("link", json::object());
+  if (bj.contains("log_summary")) {
+    const json& ls = bj["log_summary"];
+    rec["energy_ws"] = numOrNull(ls, "energy_ws");
+    rec["mean_current_a"] = numOrNull(ls, "mean_current_a");
+    rec["mean_power_w"] = numOrNull(ls, "mean_power_w");
+  }
+  return rec;
+}
+
+}  // namespace
+
+double learnedRho1(const RunContext& ctx, const RunSpec& run) {
+  if (ctx.cfg.rho1 >= 0) return ctx.cfg.rho1;
+  if (!ctx.weights) throw std::runtime_error("no weights table and no fixed rho1");
+  return ctx.weights->lookup(run.params["h_m"].get<double>(), run.params["c"].get<double>());
+}
+
+json executeRun(const RunContext& ctx, const RunSpec& run) {
+  const double t0 = wallNow();
+  json rec = {{"key", run.key}, {"experiment", ctx.cfg.experiment}, {"kind", run.kind == "transfer" ? "trial" : run.kind},
+              {"params", run.params}};
+  if (run.kind != "learn") {
+    const bool off = run.params.value("config", "") == "off";
+    rec["params"]["rho1"] = off ? json(nullptr) : json(learnedRho1(ctx, run));
+  }
+  if (run.kind == "learn") rec = learnRecord(ctx, run, rec);
+  else if (run.kind == "trial") rec = trialRecord(ctx, run, rec);
+  else rec = transferRecord(ctx, run, rec);
+  rec["wall_s"] = wallNow() - t0;
+  return rec;
+}
+
+}  // namespace amos::app

@@ -1,0 +1,27 @@
+// Aggregated tables of a results directory, computed from its records only (so `amos run`
+// at the end and `amos merge` produce the same files): tables/*.csv (+ .md), and for the
+// weights experiment weights.json.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/Experiment.h"
+#include "app/Weights.h"
+
+namespace amos::app {
+
+// The learned-weights table of weights (or complex/convergence) records: one cell per
+// (h, c) in the configuration's order, cells without records left out.
+WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<nlohmann::json>& records);
+
+// Writes DIR/tables/... (and DIR/weights.json for "weights"); returns the paths written
+// (relative to dir).
+std::vector<std::string> writeTables(const std::string& dir, const ExperimentConfig& cfg,
+                                     const std::vector<nlohmann::json>& records);
+
+// mean and sample SD (n - 1; 0 for one value).
+std::pair<double, double> meanSd(const std::vector<double>& v);
+
+}  // namespace amos::app

@@ -1,0 +1,165 @@
+// amos merge OUT SHARD_DIR... (or SHARD_DIR... --out OUT): joins the results directories of
+// the shards of one experiment (`amos run --shard K/N`) into one, refusing directories made
+// with different configurations and runs recorded twice; recomputes the tables (and the
+// weights table) from the joined records.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "app/AtomicFile.h"
+#include "app/Cli.h"
+#include "app/Experiment.h"
+#include "app/ExperimentTables.h"
+#include "app/FileSystem.h"
+#include "app/ResultsStore.h"
+#include "app/RunSupport.h"
+
+namespace amos::app {
+
+using nlohmann::json;
+
+int mergeCommand(const std::vector<std::string>& args);
+const CommandRegistration kMergeRegistration{"merge", "join the shard results of one experiment into one directory",
+                                             mergeCommand};
+
+int mergeCommand(const std::vector<std::string>& argsIn) {
+  // Directories are positional; parseOptions takes none, so split them off first.
+  std::vector<std::string> positional, args;
+  for (size_t i = 0; i < argsIn.size(); ++i) {
+    const std::string& a = argsIn[i];
+    if (a == "--out" && i + 1 < argsIn.size()) {
+      args.push_back(a), args.push_back(argsIn[++i]);
+    } else if (!a.empty() && a[0] == '-') {
+      args.push_back(a);
+    } else {
+      positional.push_back(a);
+    }
+  }
+  po::options_description o("merge options");
+  o.add_options()
+      ("out", po::value<std::string>(), "merged results directory (else the first directory given)")
+      ("allow-incomplete", "write the merge even if runs of the experiment are missing (manifest complete: false)");
+  po::variables_map vm;
+  if (!parseOptions("merge", "OUT SHARD_DIR... | SHARD_DIR... --out OUT", o, args, vm,
+                    "\nEvery SHARD_DIR must hold a manifest.json and records.jsonl of the same experiment and\n"
+                    "configuration (config_hash); a run key found twice, a missing run (unless\n"
+                    "--allow-incomplete) or an OUT that already has results is refused (exit 2).\n"))
+    return 0;
+  std::string out;
+  if (vm.count("out")) out = vm["out"].as<std::string>();
+  else if (!positional.empty()) out = positional.front(), positional.erase(positional.begin());
+  if (out.empty() || positional.empty()) throw UsageError("merge: give OUT and at least one SHARD_DIR");
+  if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
+    throw UsageError("merge: " + out + " already holds results; merge into a new directory");
+
+  struct Shard {
+    std::string dir;
+    json manifest;
+    std::vector<json> records;
+  };
+  std::vector<Shard> shards;
+  for (const std::string& d : positional) {
+    if (!fileExists(d + "/manifest.json")) throw UsageError("merge: " + d + " has no manifest.json (not a results directory)");
+    Shard s{d, readJsonFile(d + "/manifest.json"), {}};
+    const RecordsFile rf = readRecords(d + "/records.jsonl", false);
+    if (rf.had_partial_line)
+      std::cerr << "amos merge: " << d << "/records.jsonl ends in a partial line (a run in flight when it stopped); skipped\n";
+    if (!rf.duplicates.empty()) throw UsageError("merge: " + d + " records '" + rf.duplicates.front() + "' twice");
+    s.records = rf.records;
+    shards.push_back(std::move(s));
+  }
+  const json& first = shards.front().manifest;
+  for (const Shard& s : shards) {
+    if (s.manifest.value("experiment", "") != first.value("experiment", ""))
+      throw UsageError("merge: " + s.dir + " is experiment '" + s.manifest.value("experiment", "") + "', " +
+                       shards.front().dir + " is '" + first.value("experiment", "") + "'");
+    if (s.manifest.value("config_hash", "") != first.value("config_hash", "")) {
+      std::string diff = configDifferences(first.value("config", json::object()), s.manifest.value("config", json::object()));
+      if (diff.empty()) diff = "the robot or electrical data files differ";
+      throw UsageError("merge: " + s.dir + " was made with a different configuration than " + shards.front().dir + " (" +
+                       diff + ")");
+    }
+    if (s.manifest.value("git_commit", "") != first.value("git_commit", ""))
+      std::cerr << "amos merge: warning: " << s.dir << " was made by commit " << s.manifest.value("git_commit", "")
+                << ", " << shards.front().dir << " by " << first.value("git_commit", "") << "\n";
+  }
+  std::map<std::string, std::string> owner;  // key -> dir
+  std::vector<const json*> all;
+  for (const Shard& s : shards)
+    for (const json& r : s.records) {
+      const std::string k = r["key"].get<std::string>();
+      if (owner.count(k))
+        throw UsageError("merge: run '" + k + "' is recorded in both " + owner[k] + " and " + s.dir +
+                         " (the same shard twice, or overlapping runs)");
+      owner[k] = s.dir;
+      all.push_back(&r);
+    }
+  ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], shards.front().dir + "/manifest.json: config");
+  validate(cfg);
+  const std::vector<RunSpec> runs = makeRuns(cfg, 0);
+  std::map<std::string, size_t> order;
+  for (size_t i = 0; i < runs.size(); ++i) order[runs[i].key] = i;
+  for (const auto& [k, d] : owner)
+    if (!order.count(k)) throw UsageError("merge: " + d + " records '" + k + "', which is not a run of its configuration");
+  std::vector<std::string> missing;
+  for (const RunSpec& r : runs)
+    if (!owner.count(r.key)) missing.push_back(r.key);
+  if (!missing.empty() && !vm.count("allow-incomplete"))
+    throw UsageError("merge: " + std::to_string(missing.size()) + " of " + std::to_string(runs.size()) +
+                     " runs are missing (first: " + missing.front() +
+                     "); run the missing shards (or resume them), or pass --allow-incomplete");
+
+  std::sort(all.begin(), all.end(), [&](const json* a, const json* b) {
+    return order[(*a)["key"].get<std::string>()] < order[(*b)["key"].get<std::string>()];
+  });
+  makeDirectories(out);
+  {
+    std::string text;
+    for (const json* r : all) text += r->dump() + "\n";
+    writeFileAtomic(out + "/records.jsonl", text);
+  }
+  // Kept time series: copied.
+  namespace fs = std::filesystem;
+  for (const Shard& s : shards)
+    if (fs::exists(s.dir + "/series"))
+      fs::copy(s.dir + "/series", out + "/series", fs::copy_options::recursive | fs::copy_options::skip_existing);
+  std::vector<json> recs;
+  for (const json* r : all) recs.push_back(*r);
+  writeTables(out, cfg, recs);
+
+  json m = first;
+  std::string started = first.value("started", ""), finished;
+  json from = json::array();
+  json seeds = json::object();
+  for (const Shard& s : shards) {
+    started = std::min(started, s.manifest.value("started", started));
+    if (s.manifest["finished"].is_string()) finished = std::max(finished, s.manifest["finished"].get<std::string>());
+    from.push_back({{"dir", s.dir}, {"shard", s.manifest["shard"]}, {"records", s.records.size()},
+                    {"started", s.manifest["started"]}, {"finished", s.manifest["finished"]},
+                    {"complete", s.manifest.value("complete", false)}, {"machine", s.manifest["machine"]},
+                    {"amos_version", s.manifest["amos_version"]}, {"git_commit", s.manifest["git_commit"]},
+                    {"sessions", s.manifest.value("sessions", json::array())}});
+    if (s.manifest.contains("seeds") && s.manifest["seeds"].contains("runs"))
+      for (const auto& [k, v] : s.manifest["seeds"]["runs"].items()) seeds[k] = v;
+  }
+  m["shard"] = nullptr;
+  m["shard_runs"] = runs.size();
+  m["seeds"]["runs"] = seeds;
+  m["started"] = started;
+  m["finished"] = finished.empty() ? json(nullptr) : json(finished);
+  m["merged"] = utcNow();
+  m["merged_by"] = {{"amos_version", versionString()}, {"machine", machineInfo()}};
+  m["merged_from"] = from;
+  m["records"] = all.size();
+  m["complete"] = missing.empty();
+  m["missing"] = missing.size();
+  m.erase("sessions");
+  writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
+  std::cout << "merged " << all.size() << " of " << runs.size() << " runs of " << cfg.experiment << " from "
+            << shards.size() << " directories into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
+  return 0;
+}
+
+}  // namespace amos::app

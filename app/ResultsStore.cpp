@@ -1,0 +1,133 @@
+#include "app/ResultsStore.h"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/stat.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace amos::app {
+
+RecordsFile readRecords(const std::string& path, bool truncate_partial) {
+  RecordsFile out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  in.close();
+  size_t complete = text.rfind('\n');
+  complete = complete == std::string::npos ? 0 : complete + 1;  // bytes of complete lines
+  if (complete < text.size()) {
+    out.had_partial_line = true;
+    out.partial_bytes = static_cast<long>(text.size() - complete);
+    if (truncate_partial && ::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
+      throw std::runtime_error(path + ": cannot cut off the partial last line: " + std::strerror(errno));
+  }
+  std::map<std::string, int> seen;
+  size_t pos = 0;
+  int line = 0;
+  while (pos < complete) {
+    const size_t nl = text.find('\n', pos);
+    const std::string l = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line;
+    if (l.empty()) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(l);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": not a JSON record (" + e.what() + ")");
+    }
+    if (!j.is_object() || !j.contains("key") || !j["key"].is_string())
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": a record needs a string \"key\"");
+    if (seen[j["key"].get<std::string>()]++ == 1) out.duplicates.push_back(j["key"].get<std::string>());
+    out.records.push_back(std::move(j));
+  }
+  return out;
+}
+
+RecordWriter::RecordWriter(const std::string& path) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path + ": cannot open for appending: " + std::strerror(errno));
+}
+
+RecordWriter::~RecordWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RecordWriter::append(const nlohmann::json& record) {
+  const std::string line = record.dump() + "\n";
+  std::lock_guard<std::mutex> lock(mutex_);
+  // One write(2): with O_APPEND the line lands whole at the end. A short write (disk full)
+  // is finished by further writes; a crash in between leaves a partial last line, which
+  // readers skip and resuming cuts off.
+  size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(path_ + ": cannot append a record: " + std::strerror(errno));
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd_) != 0 && errno != EINVAL)
+    throw std::runtime_error(path_ + ": fsync failed: " + std::strerror(errno));
+}
+
+std::string utcNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+int usableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    const int n = CPU_COUNT(&set);
+    if (n > 0) return n;
+  }
+  const unsigned h = std::thread::hardware_concurrency();
+  return h > 0 ? static_cast<int>(h) : 1;
+}
+
+nlohmann::json machineInfo() {
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  struct utsname u {};
+  ::uname(&u);
+  return {{"hostname", host},
+          {"cores", usableCores()},
+          {"hardware_threads", std::thread::hardware_concurrency()},
+          {"os", std::string(u.sysname) + " " + u.release + " " + u.machine}};
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  }
+}
+
+bool fileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+}  // namespace amos::app

@@ -1,0 +1,48 @@
+// A results directory (docs/results.md): records.jsonl appended one complete line per
+// finished run (one write(2) with O_APPEND, then fsync), manifest.json and the tables
+// written atomically.
+#pragma once
+
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace amos::app {
+
+struct RecordsFile {
+  std::vector<nlohmann::json> records;  // in file order
+  std::vector<std::string> duplicates;  // keys seen more than once
+  bool had_partial_line = false;        // a trailing line without its newline (skipped)
+  long partial_bytes = 0;
+};
+
+// Reads DIR/records.jsonl (absent: no records). A trailing partial line is skipped (and,
+// with truncate_partial, cut off the file). Any other line that is not a JSON object with a
+// string "key" is an error naming the line.
+RecordsFile readRecords(const std::string& path, bool truncate_partial);
+
+// Appends records to a records.jsonl; thread-safe.
+class RecordWriter {
+ public:
+  explicit RecordWriter(const std::string& path);
+  ~RecordWriter();
+  RecordWriter(const RecordWriter&) = delete;
+  RecordWriter& operator=(const RecordWriter&) = delete;
+  void append(const nlohmann::json& record);  // one line, one write, fsync
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+std::string utcNow();         // 2014-01-30T12:00:00Z
+nlohmann::json machineInfo();  // hostname, cores (usable by this process), hardware threads, os
+int usableCores();             // CPUs in this process's affinity mask (>= 1)
+
+nlohmann::json readJsonFile(const std::string& path);  // throws naming the file
+bool fileExists(const std::string& path);
+
+}  // namespace amos::app

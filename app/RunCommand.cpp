@@ -1,0 +1,325 @@
+// amos run NAME: one of the study's six experiments as a grid of runs, in parallel,
+// resumable, optionally one shard of it (docs/experiments.md, docs/results.md).
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "app/AtomicFile.h"
+#include "app/Cli.h"
+#include "app/Experiment.h"
+#include "app/ExperimentRuns.h"
+#include "app/ExperimentTables.h"
+#include "app/FileSystem.h"
+#include "app/Progress.h"
+#include "app/ResultsStore.h"
+#include "app/RunSupport.h"
+#include "model/Obstacles.h"
+
+namespace amos::app {
+namespace {
+
+using nlohmann::json;
+
+template <class T, class F>
+std::vector<T> splitList(const std::string& text, const std::string& opt, F convert) {
+  std::vector<T> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (item.empty()) throw UsageError("run: --" + opt + ": empty entry in '" + text + "'");
+    try {
+      out.push_back(convert(item));
+    } catch (const std::exception&) {
+      throw UsageError("run: --" + opt + ": '" + item + "' is not valid");
+    }
+  }
+  if (out.empty()) throw UsageError("run: --" + opt + " needs at least one value");
+  return out;
+}
+
+double toDouble(const std::string& s) {
+  size_t p = 0;
+  const double v = std::stod(s, &p);
+  if (p != s.size() || !std::isfinite(v)) throw std::invalid_argument(s);
+  return v;
+}
+
+std::string selfExe() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("cannot find the amos executable (/proc/self/exe)");
+  return std::string(buf, static_cast<size_t>(n));
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args);
+const CommandRegistration kRunRegistration{"run", "run one of the six experiments (parallel, resumable, sharded)",
+                                           runCommand};
+
+int runCommand(const std::vector<std::string>& argsIn) {
+  std::vector<std::string> args = argsIn;
+  std::string name;
+  if (!args.empty() && !args[0].empty() && args[0][0] != '-') name = args[0], args.erase(args.begin());
+
+  po::options_description o("run options");
+  o.add_options()
+      ("out", po::value<std::string>(), "results directory (required); re-running into it resumes")
+      ("quick", "the experiment file's small version (minutes)")
+      ("experiment-file", po::value<std::string>(), "experiment definition JSON instead of data/experiments/NAME.json")
+      ("jobs", po::value<int>(), "parallel runs (default: the cores this process may use)")
+      ("shard", po::value<std::string>(), "K/N: run only the K-th (0-based) of N disjoint slices")
+      ("list", "print the runs (key and seed) of this slice and exit")
+      ("seed", po::value<unsigned long long>(), "experiment seed (run seeds derive from it and the run key)")
+      ("trials", po::value<int>(), "repetitions per cell")
+      ("heights", po::value<std::string>(), "obstacle heights in metres, e.g. 0.02,0.05")
+      ("gaits", po::value<std::string>(), "gaits, e.g. wave,fast-tripod (or c values)")
+      ("configs", po::value<std::string>(), "heatmap: learned,learned-x5,off")
+      ("obstacles", po::value<std::string>(), "complex/energy: names of the file's obstacles to keep, e.g. step8,stairs")
+      ("omegas", po::value<std::string>(), "energy: factors on rho1, e.g. 0.1,1,10")
+      ("mu", po::value<double>(), "ICO learning rate of learning runs")
+      ("time-limit", po::value<double>(), "trial time limit; for learning runs the simulated time budget [s]")
+      ("episode-limit", po::value<double>(), "learning: one approach ends after this long [s]")
+      ("convergence-time", po::value<double>(), "learning: rho1 unchanged this long counts as converged [s]")
+      ("distance", po::value<double>(), "goal distance of a trial / success distance of an approach [m]")
+      ("obstacle", po::value<std::string>(), "obstacle spec template ({h} = height, {d} = distance to the face)")
+      ("autonomous", "learning without resets (obstacle default then pen:h={h},d=0.75)")
+      ("noise", po::value<double>(), "uniform sensor noise amplitude")
+      ("control-rate", po::value<double>(), "control rate [Hz]")
+      ("rho1", po::value<double>(), "heatmap/energy/transfer: this fixed rho1 instead of the weights table")
+      ("weights", po::value<std::string>(), "learned-weights table (default: data/learned_weights.json)")
+      ("series", po::value<std::string>(), "time series to keep: none, first (rep 0 of each cell), all")
+      ("duration", po::value<double>(), "transfer: seconds of amos robot per run")
+      ("energy-resolution", po::value<std::string>(), "trials: step (servo bus at every physics step) or period (control-period means, ~6x cheaper)");
+  po::variables_map vm;
+  if (!parseOptions("run", "NAME [options] --out DIR", o, args, vm,
+                    "\nNAME: convergence | weights | complex | heatmap | transfer | energy (docs/experiments.md).\n"
+                    "Records go to DIR/records.jsonl one line per finished run; re-running the same command resumes\n"
+                    "(finished runs are skipped). Tables are rewritten at the end. Exit 1 if a run failed.\n"))
+    return 0;
+
+  // --- configuration: file, quick block, command line
+  std::string file;
+  if (vm.count("experiment-file")) file = vm["experiment-file"].as<std::string>();
+  else if (!name.empty()) {
+    const auto& names = experimentNames();
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw UsageError("run: unknown experiment '" + name + "' (convergence, weights, complex, heatmap, transfer, energy)");
+    file = experimentFilePath(name);
+  } else
+    throw UsageError("run: give an experiment NAME (convergence, weights, complex, heatmap, transfer, energy)");
+  ExperimentConfig cfg;
+  try {
+    cfg = loadExperiment(file, vm.count("quick") > 0);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("run: ") + e.what());
+  }
+  if (!name.empty() && cfg.experiment != name)
+    throw UsageError("run: " + file + " defines experiment '" + cfg.experiment + "', not '" + name + "'");
+  if (vm.count("seed")) cfg.seed = vm["seed"].as<unsigned long long>();
+  if (vm.count("trials")) cfg.trials = vm["trials"].as<int>();
+  if (vm.count("heights")) cfg.heights_m = splitList<double>(vm["heights"].as<std::string>(), "heights", toDouble);
+  if (vm.count("gaits"))
+    cfg.gaits = splitList<std::string>(vm["gaits"].as<std::string>(), "gaits", [](const std::string& s) { return s; });
+  if (vm.count("configs"))
+    cfg.configs = splitList<std::string>(vm["configs"].as<std::string>(), "configs", [](const std::string& s) { return s; });
+  if (vm.count("omegas")) cfg.omegas = splitList<double>(vm["omegas"].as<std::string>(), "omegas", toDouble);
+  if (vm.count("obstacles")) {
+    std::vector<NamedObstacle> keep;
+    for (const std::string& n :
+         splitList<std::string>(vm["obstacles"].as<std::string>(), "obstacles", [](const std::string& s) { return s; })) {
+      auto it = std::find_if(cfg.obstacles.begin(), cfg.obstacles.end(), [&](const NamedObstacle& x) { return x.name == n; });
+      if (it == cfg.obstacles.end()) {
+        std::string known;
+        for (const NamedObstacle& x : cfg.obstacles) known += (known.empty() ? "" : ", ") + x.name;
+        throw UsageError("run: --obstacles: '" + n + "' is not an obstacle of " + file + " (" + known + ")");
+      }
+      keep.push_back(*it);
+    }
+    cfg.obstacles = keep;
+  }
+  if (vm.count("mu")) cfg.mu = vm["mu"].as<double>();
+  if (vm.count("time-limit")) cfg.time_limit_s = vm["time-limit"].as<double>();
+  if (vm.count("episode-limit")) cfg.episode_limit_s = vm["episode-limit"].as<double>();
+  if (vm.count("convergence-time")) cfg.convergence_time_s = vm["convergence-time"].as<double>();
+  if (vm.count("distance")) cfg.distance_m = vm["distance"].as<double>();
+  if (vm.count("autonomous")) {
+    if (cfg.kind() != "learn") throw UsageError("run: --autonomous is for convergence, weights and complex");
+    cfg.autonomous = true;
+    if (!vm.count("obstacle") && cfg.obstacle.rfind("step:", 0) == 0) cfg.obstacle = "pen:h={h},d=0.75";
+  }
+  if (vm.count("obstacle")) cfg.obstacle = vm["obstacle"].as<std::string>();
+  if (vm.count("noise")) cfg.noise = vm["noise"].as<double>();
+  if (vm.count("control-rate")) cfg.control_rate_hz = vm["control-rate"].as<double>();
+  if (vm.count("rho1")) cfg.rho1 = vm["rho1"].as<double>();
+  if (vm.count("series")) cfg.series = vm["series"].as<std::string>();
+  if (vm.count("duration")) cfg.duration_s = vm["duration"].as<double>();
+  if (vm.count("energy-resolution")) cfg.energy_resolution = vm["energy-resolution"].as<std::string>();
+  try {
+    validate(cfg);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("run: ") + e.what());
+  }
+
+  // --- data: description, electrical parameters, weights table
+  RunContext ctx;
+  ctx.description_path = model::defaultDescriptionPath();
+  ctx.desc = model::loadDescription(ctx.description_path);
+  const std::string elPath = energetics::defaultParameterFile();
+  ctx.electrical = energetics::loadElectricalParams(elPath);
+  if (cfg.needsWeights() && !vm.count("list")) {
+    const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
+                           : !cfg.weights_file.empty() ? cfg.weights_file
+                                                       : defaultWeightsPath();
+    if (!fileExists(wp))
+      throw UsageError("run: " + cfg.experiment + " needs the learned-weights table, and there is none at " + wp +
+                       ": run `amos run weights --out DIR` and pass --weights DIR/weights.json (or copy it to " +
+                       defaultWeightsPath() + "), or give a fixed --rho1");
+    try {
+      ctx.weights = loadWeights(wp);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("run: --weights: ") + e.what());
+    }
+    cfg.weights_file = wp;
+    cfg.weights_fingerprint = fileHash(wp);
+  } else if (vm.count("weights")) {
+    throw UsageError("run: --weights is not used by " + cfg.experiment +
+                     (cfg.rho1 >= 0 ? " with a fixed --rho1" : std::string()));
+  }
+  ctx.cfg = cfg;
+  ctx.amos_exe = selfExe();
+
+  // --- runs and the slice
+  std::vector<RunSpec> all;
+  try {
+    all = makeRuns(cfg, ctx.desc.trunk.length / 2);
+    std::set<std::string> specs;
+    for (const RunSpec& r : all) specs.insert(r.params["obstacle"].get<std::string>());
+    for (const std::string& s : specs) model::makeTerrain(s, ctx.desc.trunk.length / 2);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("run: obstacle: ") + e.what());
+  }
+  std::string shardText;
+  std::vector<RunSpec> slice = all;
+  if (vm.count("shard")) {
+    try {
+      const auto [k, n] = parseShard(vm["shard"].as<std::string>());
+      slice = shardOf(all, k, n);
+      shardText = std::to_string(k) + "/" + std::to_string(n);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("run: ") + e.what());
+    }
+  }
+  if (vm.count("list")) {
+    for (const RunSpec& r : slice) std::cout << r.key << " seed=" << r.seed << "\n";
+    return 0;
+  }
+  if (!vm.count("out")) throw UsageError("run: --out DIR is required");
+  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : usableCores();
+  if (!(jobs >= 1 && jobs <= 1024)) throw UsageError("run: --jobs must be in [1, 1024]");
+  const std::string out = vm["out"].as<std::string>();
+  ctx.out_dir = out;
+
+  // --- the results directory: new, or resumed with the same configuration
+  const std::string started = utcNow();
+  const std::string hash = configHash(cfg, ctx.description_path, elPath);
+  json manifest;
+  const std::string manifestPath = out + "/manifest.json";
+  if (fileExists(manifestPath)) {
+    manifest = readJsonFile(manifestPath);
+    checkResumable(manifest, cfg, hash, shardText, out);
+  } else {
+    makeDirectories(out);
+    manifest = newManifest(cfg, hash, ctx.description_path, elPath, all.size(), slice, shardText, argsIn, started);
+  }
+  json session = {{"started", started}, {"finished", nullptr}, {"jobs", jobs}, {"machine", machineInfo()},
+                  {"amos_version", versionString()}, {"git_commit", AMOS_GIT_COMMIT}};
+  manifest["sessions"].push_back(session);
+  manifest["finished"] = nullptr;
+  writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
+
+  const std::string recordsPath = out + "/records.jsonl";
+  RecordsFile existing = readRecords(recordsPath, true);
+  if (existing.had_partial_line)
+    std::cerr << "amos run: discarded a partial last line of " << recordsPath << " (" << existing.partial_bytes
+              << " bytes: a run that was being written when the last session stopped)\n";
+  std::set<std::string> done;
+  std::set<std::string> sliceKeys;
+  for (const RunSpec& r : slice) sliceKeys.insert(r.key);
+  for (const json& r : existing.records) {
+    const std::string k = r["key"].get<std::string>();
+    if (!sliceKeys.count(k))
+      throw std::runtime_error(recordsPath + ": has a record for '" + k + "', which is not a run of this configuration");
+    done.insert(k);
+  }
+  if (!existing.duplicates.empty())
+    std::cerr << "amos run: warning: " << recordsPath << " has " << existing.duplicates.size()
+              << " duplicate keys (first: " << existing.duplicates.front() << "); the first record of each counts\n";
+  std::vector<RunSpec> pending;
+  for (const RunSpec& r : slice)
+    if (!done.count(r.key)) pending.push_back(r);
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<size_t>(pending.size(), 1))));
+  std::cerr << "amos run " << cfg.experiment << (vm.count("quick") ? " (quick)" : "") << ": " << slice.size() << " runs"
+            << (shardText.empty() ? "" : " in shard " + shardText + " of " + std::to_string(all.size())) << ", "
+            << done.size() << " already done, " << pending.size() << " to run on " << jobs << " jobs -> " << out << "\n";
+
+  // --- workers
+  RecordWriter writer(recordsPath);
+  Progress progress(std::cerr, ::isatty(2) == 1, static_cast<long>(slice.size()), static_cast<long>(done.size()));
+  std::atomic<size_t> next{0};
+  std::atomic<long> errors{0};
+  std::mutex errMutex;
+  std::vector<std::string> errorLines;
+  auto worker = [&]() {
+    while (true) {
+      const size_t i = next++;
+      if (i >= pending.size()) return;
+      const RunSpec& run = pending[i];
+      try {
+        const json rec = executeRun(ctx, run);
+        writer.append(rec);
+        const std::string outcome = rec.value("outcome", "");
+        progress.finished(run.key, outcome, outcome == "diverged", rec.value("wall_s", 0.0));
+      } catch (const std::exception& e) {
+        ++errors;
+        {
+          std::lock_guard<std::mutex> lock(errMutex);
+          errorLines.push_back(run.key + ": " + e.what());
+        }
+        progress.finished(run.key, std::string("error: ") + e.what(), true, 0);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  progress.close();
+
+  // --- tables and the manifest
+  const RecordsFile final = readRecords(recordsPath, false);
+  writeTables(out, cfg, final.records);
+  std::set<std::string> have;
+  for (const json& r : final.records) have.insert(r["key"].get<std::string>());
+  const bool complete = have.size() == sliceKeys.size();
+  const std::string finished = utcNow();
+  manifest["sessions"].back()["finished"] = finished;
+  manifest["sessions"].back()["ran"] = static_cast<long>(pending.size()) - errors.load();
+  manifest["sessions"].back()["errors"] = errors.load();
+  manifest["finished"] = finished;
+  manifest["complete"] = complete;
+  manifest["records"] = have.size();
+  writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
+  for (const std::string& l : errorLines) std::cerr << "amos run: error: " << l << "\n";
+  std::cerr << "amos run " << cfg.experiment << ": " << have.size() << "/" << slice.size() << " runs recorded"
+            << (errors ? ", " + std::to_string(errors.load()) + " failed (re-run the same command to retry them)" : "")
+            << "; tables in " << out << "/tables" << (cfg.experiment == "weights" ? ", weights in " + out + "/weights.json" : "")
+            << "\n";
+  return errors ? 1 : 0;
+}
+
+}  // namespace amos::app

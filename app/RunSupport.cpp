@@ -1,0 +1,77 @@
+#include "app/RunSupport.h"
+
+#include "app/Cli.h"
+#include "app/ResultsStore.h"
+#include "app/Weights.h"
+
+namespace amos::app {
+
+using nlohmann::json;
+
+std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
+                       const std::string& electrical_path) {
+  return fnv1aHex(cfg.hash() + ":" + fileHash(description_path) + ":" + fileHash(electrical_path));
+}
+
+json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
+                 const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
+                 const std::string& shard, const std::vector<std::string>& args, const std::string& started) {
+  json seeds = json::object();
+  for (const RunSpec& r : slice) seeds[r.key] = r.seed;
+  json command = json::array({"amos", "run"});
+  for (const std::string& a : args) command.push_back(a);
+  return {{"format", "amos-results-1"},
+          {"experiment", cfg.experiment},
+          {"amos_version", versionString()},
+          {"git_commit", AMOS_GIT_COMMIT},
+          {"config", cfg.toJson()},
+          {"config_hash", hash},
+          {"data", {{"description", {{"path", description_path}, {"fnv1a", fileHash(description_path)}}},
+                    {"electrical", {{"path", electrical_path}, {"fnv1a", fileHash(electrical_path)}}},
+                    {"weights", cfg.weights_file.empty()
+                                    ? json(nullptr)
+                                    : json{{"path", cfg.weights_file}, {"fnv1a", cfg.weights_fingerprint}}}}},
+          {"seeds", {{"experiment", cfg.seed},
+                     {"rule", "run seed = splitmix64(FNV-1a(\"SEED/EXPERIMENT/KEY\")) mod (2^31 - 1) + 1"},
+                     {"runs", seeds}}},
+          {"runs_total", runs_total},
+          {"shard", shard.empty() ? json(nullptr) : json(shard)},
+          {"shard_runs", slice.size()},
+          {"started", started},
+          {"finished", nullptr},
+          {"complete", false},
+          {"machine", machineInfo()},
+          {"command", command},
+          {"sessions", json::array()}};
+}
+
+std::string configDifferences(const json& a, const json& b) {
+  std::string d;
+  for (const auto& [k, v] : a.items()) {
+    if (k == "weights_file") continue;
+    if (!b.contains(k) || b[k] != v)
+      d += (d.empty() ? "" : "; ") + k + ": " + v.dump() + " vs " + (b.contains(k) ? b[k].dump() : "absent");
+  }
+  for (const auto& [k, v] : b.items())
+    if (!a.contains(k)) d += (d.empty() ? "" : "; ") + k + ": absent vs " + v.dump();
+  return d;
+}
+
+void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std::string& hash, const std::string& shard,
+                    const std::string& dir) {
+  if (manifest.value("experiment", "") != cfg.experiment)
+    throw UsageError("run: " + dir + " holds results of experiment '" + manifest.value("experiment", "") +
+                     "'; use another --out");
+  if (manifest.value("config_hash", "") != hash) {
+    std::string diff = manifest.contains("config") ? configDifferences(manifest["config"], cfg.toJson()) : "";
+    if (diff.empty()) diff = "the robot or electrical data files changed";
+    throw UsageError("run: " + dir + " was made with a different configuration (" + diff +
+                     "); resume with the same options, or use another --out");
+  }
+  const std::string was = manifest["shard"].is_string() ? manifest["shard"].get<std::string>() : "";
+  if (was != shard)
+    throw UsageError("run: " + dir + " holds " + (was.empty() ? "the whole experiment" : "shard " + was) + ", not " +
+                     (shard.empty() ? "the whole experiment" : "shard " + shard) + "; use another --out");
+}
+
+}  // namespace amos::app

@@ -1,0 +1,29 @@
+// Manifest and configuration checks shared by `amos run` and `amos merge`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/Experiment.h"
+
+namespace amos::app {
+
+// Hash of everything that determines the records: the configuration (without where the
+// weights table was found, but with its fingerprint) and the robot and electrical data files.
+std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
+                       const std::string& electrical_path);
+
+nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
+                           const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
+                           const std::string& shard, const std::vector<std::string>& args, const std::string& started);
+
+// Throws UsageError unless `manifest` (of an existing results directory) was made with
+// this configuration hash and shard; names the fields that differ.
+void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg, const std::string& hash,
+                    const std::string& shard, const std::string& dir);
+
+// "a: 1 vs 2; b: ..." for the top-level fields of two configuration objects that differ.
+std::string configDifferences(const nlohmann::json& a, const nlohmann::json& b);
+
+}  // namespace amos::app

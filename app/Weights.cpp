@@ -1,0 +1,202 @@
+#include "app/Weights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/AtomicFile.h"
+#include "model/Description.h"
+
+namespace amos::app {
+namespace {
+
+constexpr const char* kFormat = "amos-weights-1";
+
+// Linear interpolation in sorted (x, y) points, clamped at the ends.
+double interp(const std::vector<std::pair<double, double>>& pts, double x) {
+  if (x <= pts.front().first) return pts.front().second;
+  if (x >= pts.back().first) return pts.back().second;
+  for (size_t i = 1; i < pts.size(); ++i)
+    if (x <= pts[i].first) {
+      const auto& [x0, y0] = pts[i - 1];
+      const auto& [x1, y1] = pts[i];
+      return x1 == x0 ? y1 : y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+    }
+  return pts.back().second;
+}
+
+double number(const nlohmann::json& cell, const char* key, const std::string& where, bool required = true,
+              double fallback = 0) {
+  if (!cell.contains(key) || cell[key].is_null()) {
+    if (required) throw std::runtime_error(where + "." + key + ": missing");
+    return fallback;
+  }
+  if (!cell[key].is_number()) throw std::runtime_error(where + "." + key + ": expected a number");
+  const double v = cell[key].get<double>();
+  if (!std::isfinite(v)) throw std::runtime_error(where + "." + key + ": not finite");
+  return v;
+}
+
+}  // namespace
+
+double WeightsTable::lookup(double h_m, double c) const {
+  if (cells.empty()) throw std::runtime_error((source.empty() ? "weights table" : source) + ": no cells");
+  std::map<double, std::vector<std::pair<double, double>>> rows;  // h -> (c, mean)
+  for (const WeightsCell& cell : cells) rows[cell.h_m].push_back({cell.c, cell.mean});
+  std::vector<std::pair<double, double>> byH;
+  for (auto& [h, pts] : rows) {
+    std::sort(pts.begin(), pts.end());
+    byH.push_back({h, interp(pts, c)});
+  }
+  return interp(byH, h_m);
+}
+
+nlohmann::json WeightsTable::toJson() const {
+  nlohmann::json cs = nlohmann::json::array();
+  for (const WeightsCell& c : cells) {
+    auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    cs.push_back({{"h_m", c.h_m},
+                  {"c", c.c},
+                  {"gait", c.gait},
+                  {"n", c.n},
+                  {"n_converged", c.n_converged},
+                  {"mean", c.mean},
+                  {"sd", c.sd},
+                  {"basis", c.basis},
+                  {"converged_fraction", c.converged_fraction},
+                  {"convergence_time_mean_s", opt(c.convergence_time_mean_s)},
+                  {"convergence_time_sd_s", opt(c.convergence_time_sd_s)}});
+  }
+  return {{"format", kFormat}, {"mu", mu}, {"cells", cs}};
+}
+
+WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& source) {
+  WeightsTable t;
+  t.source = source;
+  if (!j.is_object()) throw std::runtime_error(source + ": expected a JSON object");
+  if (!j.contains("format") || j["format"] != kFormat)
+    throw std::runtime_error(source + ": format must be \"" + kFormat + "\"");
+  t.mu = number(j, "mu", source);
+  if (!j.contains("cells") || !j["cells"].is_array() || j["cells"].empty())
+    throw std::runtime_error(source + ": cells must be a non-empty array");
+  for (size_t i = 0; i < j["cells"].size(); ++i) {
+    const nlohmann::json& cj = j["cells"][i];
+    const std::string where = source + ": cells[" + std::to_string(i) + "]";
+    if (!cj.is_object()) throw std::runtime_error(where + ": expected an object");
+    WeightsCell c;
+    c.h_m = number(cj, "h_m", where);
+    c.c = number(cj, "c", where);
+    c.mean = number(cj, "mean", where);
+    c.sd = number(cj, "sd", where, false);
+    c.n = static_cast<int>(number(cj, "n", where, false));
+    c.n_converged = static_cast<int>(number(cj, "n_converged", where, false));
+    c.converged_fraction = number(cj, "converged_fraction", where, false);
+    if (cj.contains("gait") && cj["gait"].is_string()) c.gait = cj["gait"].get<std::string>();
+    if (cj.contains("basis") && cj["basis"].is_string()) c.basis = cj["basis"].get<std::string>();
+    if (cj.contains("convergence_time_mean_s") && cj["convergence_time_mean_s"].is_number())
+      c.convergence_time_mean_s = cj["convergence_time_mean_s"].get<double>();
+    if (cj.contains("convergence_time_sd_s") && cj["convergence_time_sd_s"].is_number())
+      c.convergence_time_sd_s = cj["convergence_time_sd_s"].get<double>();
+    if (!(c.h_m >= 0 && c.h_m <= 1)) throw std::runtime_error(where + ".h_m: must be in [0, 1] m");
+    if (!(c.c > 0 && c.c <= 0.19)) throw std::runtime_error(where + ".c: must be in (0, 0.19]");
+    if (!(c.mean >= 0 && c.mean <= 100)) throw std::runtime_error(where + ".mean: rho1 must be in [0, 100]");
+    for (const WeightsCell& o : t.cells)
+      if (o.h_m == c.h_m && o.c == c.c) throw std::runtime_error(where + ": a second cell for the same (h_m, c)");
+    t.cells.push_back(c);
+  }
+  return t;
+}
+
+WeightsTable loadWeights(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the weights table");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  }
+  return WeightsTable::fromJson(j, path);
+}
+
+void saveWeights(const std::string& path, const WeightsTable& t) { writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
+
+std::string defaultWeightsPath() { return model::dataDir() + "/learned_weights.json"; }
+
+double obstacleHeight(const std::string& spec) {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  if (kind == "none" || kind.empty()) return 0;
+  std::map<std::string, double> kv;
+  if (colon != std::string::npos) {
+    std::stringstream ss(spec.substr(colon + 1));
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos) continue;
+      try {
+        kv[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+      } catch (const std::exception&) {
+        // lists (stairs lengths) and bad numbers: not a height; makeTerrain reports them
+      }
+    }
+  }
+  if (kind == "hetero") {
+    if (!kv.count("left") && !kv.count("right")) throw std::invalid_argument("obstacle '" + spec + "' has no height");
+    return std::max(kv.count("left") ? kv["left"] : 0.0, kv.count("right") ? kv["right"] : 0.0);
+  }
+  if (!kv.count("h")) throw std::invalid_argument("obstacle '" + spec + "' has no height h");
+  return kv["h"];
+}
+
+std::string fnv1aHex(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream os;
+  os << std::hex << std::setw(16) << std::setfill('0') << h;
+  return os.str();
+}
+
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return fnv1aHex(ss.str());
+}
+
+}  // namespace amos::app
+
+#include "control/Controller.h"
+
+namespace amos::app {
+
+std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& weights_file,
+                             const std::string& obstacle) {
+  const std::string path = weights_file.empty() ? defaultWeightsPath() : weights_file;
+  if (weights_file.empty()) {
+    std::ifstream probe(path);
+    if (!probe) return "0 (no learned-weights table at " + path + ")";
+  }
+  const WeightsTable t = loadWeights(path);
+  double h = 0;
+  try {
+    h = obstacleHeight(obstacle);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("the learned-weights lookup needs the obstacle height: ") + e.what());
+  }
+  cfg.rho1_initial = t.lookup(h, cfg.c);
+  std::ostringstream os;
+  os << path << " at h = " << h << " m, c = " << cfg.c;
+  return os.str();
+}
+
+}  // namespace amos::app

@@ -1,0 +1,75 @@
+// The learned-weights table rho1*(h, c) (docs/results.md "weights.json"): written by
+// `amos run weights`, read by `amos trial --bjc ico` (default rho1), `amos run heatmap`,
+// `energy` and `transfer`. Lookup interpolates linearly in the obstacle height h and the
+// CPG parameter c between stored cells; outside the stored range the nearest value is
+// used (clamped per axis).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace amos::app {
+
+struct WeightsCell {
+  double h_m = 0;
+  double c = 0;
+  std::string gait;              // gait name, or "" for a c not named by a gait
+  int n = 0;                     // convergence runs in the cell (diverged ones included)
+  int n_converged = 0;
+  double mean = 0, sd = 0;       // rho1* over the runs of `basis`
+  std::string basis = "converged";  // converged: over the converged runs; all: none converged,
+                                    // over every run that did not diverge
+  double converged_fraction = 0;
+  std::optional<double> convergence_time_mean_s, convergence_time_sd_s;  // converged runs only
+};
+
+struct WeightsTable {
+  double mu = 0.01;
+  std::vector<WeightsCell> cells;
+  std::string source;  // where it was read from (not stored)
+
+  // rho1 at (h, c): linear in c within each stored height row (clamped to the row's c
+  // range), then linear in h between the two rows around h (clamped). Throws
+  // std::runtime_error if the table has no cells.
+  double lookup(double h_m, double c) const;
+
+  nlohmann::json toJson() const;
+  static WeightsTable fromJson(const nlohmann::json& j, const std::string& source);
+};
+
+// Reads and validates a table (format "amos-weights-1"); errors name the file and field.
+WeightsTable loadWeights(const std::string& path);
+void saveWeights(const std::string& path, const WeightsTable& t);  // atomically
+
+// data/learned_weights.json (in model::dataDir(), so AMOS_DATA_DIR moves it too).
+std::string defaultWeightsPath();
+
+// The obstacle height an obstacle spec presents to the robot [m]: step, pen, slanted,
+// valley (outer), stairs (one step), ramp: h; hetero: the higher half; none: 0.
+// Throws std::invalid_argument for a spec without a height.
+double obstacleHeight(const std::string& spec);
+
+// 64-bit FNV-1a of a string / of a file's bytes, as 16 hex digits.
+std::string fnv1aHex(const std::string& bytes);
+std::string fileHash(const std::string& path);  // throws std::runtime_error if unreadable
+
+}  // namespace amos::app
+
+namespace amos::control {
+struct ControllerConfig;
+}
+
+namespace amos::app {
+
+// The default rho1 of a trial with --bjc ico and neither --rho1 nor --rho1-file: the
+// table `weights_file` (or, when empty, data/learned_weights.json if it exists) at the
+// obstacle's height and the configuration's c. Sets cfg.rho1_initial and returns where the
+// value came from ("0 (no learned-weights table at ...)" when there is none). A given
+// weights_file that cannot be read, or an obstacle without a height, throws
+// std::runtime_error.
+std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& weights_file,
+                             const std::string& obstacle);
+
+}  // namespace amos::app
