@@ -1,1 +1,7 @@
-# amos_reports: filled in by its issue.
+# amos_reports: report bundles from result files (amos report). Reads what amos run, trial,
+# learn and validate write; never runs a simulation, so it links no model/control/energetics.
+# Figures are drawn by the gnuplot executable (Debian gnuplot-nox) at run time.
+add_library(amos_reports Inputs.cpp Gnuplot.cpp Climb.cpp Report.cpp)
+target_include_directories(amos_reports PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(amos_reports PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(amos_reports PRIVATE AMOS_DATA_DIR="${AMOS_DATA_DIR}")

@@ -1,0 +1,60 @@
+// amos report: a report bundle (index.html, README.md, tables, gnuplot figures) from result
+// files; the work is in reports/ (docs/reports.md).
+#include <iostream>
+
+#include "app/Cli.h"
+#include "reports/Inputs.h"
+#include "reports/Report.h"
+
+namespace amos::app {
+
+int reportCommand(const std::vector<std::string>& args);
+const CommandRegistration kReportRegistration{"report", "a report bundle (tables and figures) from result files",
+                                              reportCommand};
+
+int reportCommand(const std::vector<std::string>& args) {
+  po::options_description o("report options");
+  o.add_options()
+      ("out", po::value<std::string>(), "the bundle directory to write (replaced atomically if it is an earlier bundle)")
+      ("description", po::value<std::string>(), "robot description for the climbing picture (default: the trial's, else data/amos2.json)")
+      ("gnuplot", po::value<std::string>()->default_value("gnuplot"), "the gnuplot executable");
+  // RESULTS... are positional: every argument that is neither an option nor an option's value.
+  std::vector<std::string> opts, inputs;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--") {
+      inputs.insert(inputs.end(), args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+      break;
+    }
+    if (a.rfind("-", 0) == 0 && a.size() > 1) {
+      opts.push_back(a);
+      const bool takesValue = a == "--out" || a == "--description" || a == "--gnuplot";
+      if (takesValue && i + 1 < args.size()) opts.push_back(args[++i]);
+    } else {
+      inputs.push_back(a);
+    }
+  }
+  po::variables_map vm;
+  const std::string epilog =
+      "\nRESULTS are directories: results of amos run (manifest.json, records.jsonl), or the --out\n"
+      "directories of amos trial, amos learn and amos validate. Each table and figure is made from the\n"
+      "matching results and skipped with a notice where they are absent (docs/reports.md).\n"
+      "Needs gnuplot (Debian: gnuplot-nox).\n";
+  if (!parseOptions("report", "RESULTS... --out BUNDLE [options]", o, opts, vm, epilog)) return 0;
+  if (inputs.empty()) throw UsageError("report: give at least one RESULTS directory");
+  if (!vm.count("out")) throw UsageError("report: missing --out BUNDLE");
+
+  reports::ReportOptions ro;
+  ro.inputs = inputs;
+  ro.out = vm["out"].as<std::string>();
+  if (vm.count("description")) ro.description = vm["description"].as<std::string>();
+  ro.gnuplot = vm["gnuplot"].as<std::string>();
+  ro.generator = versionString();
+  const reports::ReportResult r = reports::makeReport(ro, std::cerr);
+  std::cout << "wrote " << ro.out << ": " << r.made.size() << " sections (";
+  for (std::size_t i = 0; i < r.made.size(); ++i) std::cout << (i ? ", " : "") << r.made[i];
+  std::cout << "), " << r.files.size() << " files, " << r.notices.size() << " notices\n";
+  return 0;
+}
+
+}  // namespace amos::app

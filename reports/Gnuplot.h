@@ -1,0 +1,37 @@
+// gnuplot figures: the shared style file, one script per figure writing SVG, PNG and PDF,
+// running gnuplot in the figure directory and making its PDF reproducible.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace amos::reports {
+
+// Number as text for CSV files and scripts: %.6g, NaN/inf as "NaN".
+std::string num(double v);
+std::string num(double v, const char* fmt);
+
+// A CSV file's text from a header and rows of already formatted fields.
+std::string csvText(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
+
+// The bundle's figures/style.gp: fonts, Okabe-Ito line colours (linetypes 1-8), viridis
+// palette, grid, and term(fmt, w, h) used by every figure script.
+std::string styleScript();
+
+// A figure script: header comment, `load "style.gp"`, then `body` once per format
+// (svg, png, pdf) with the terminal and output set. w, h in pixels (PDF: w/100 inches).
+std::string figureScript(const std::string& id, const std::string& title, const std::string& data_files, int w, int h,
+                         const std::string& body);
+
+// Runs `gnuplot SCRIPT` with `dir` as working directory; throws std::runtime_error with
+// gnuplot's messages when it fails or cannot be started.
+void runGnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script);
+
+// Overwrites the date cairo puts in a PDF (/CreationDate, /ModDate) with a fixed one of the
+// same length, so the file's byte offsets stay valid and re-runs give identical bytes.
+void stripPdfDates(const std::string& path);
+
+// Escaping for a gnuplot double-quoted string / an enhanced-text label.
+std::string gpString(const std::string& s);
+
+}  // namespace amos::reports

@@ -1,0 +1,322 @@
+#include "reports/Inputs.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace amos::reports {
+namespace fs = std::filesystem;
+namespace {
+
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string readWhole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Splits on newlines; `complete` tells whether the text ended with one.
+std::vector<std::string> splitLines(const std::string& text, bool* complete) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t nl = text.find('\n', start);
+    if (nl == std::string::npos) {
+      lines.push_back(text.substr(start));
+      *complete = false;
+      return lines;
+    }
+    std::string l = text.substr(start, nl - start);
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(l);
+    start = nl + 1;
+  }
+  *complete = true;
+  return lines;
+}
+
+std::vector<std::string> splitCommas(const std::string& line) {
+  std::vector<std::string> f;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return f;
+    start = comma + 1;
+  }
+}
+
+bool parseNumber(const std::string& s, double* out) {
+  if (s.empty() || s == "nan" || s == "NaN" || s == "-nan") {
+    *out = kNaN;
+    return true;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') return false;
+  *out = v;
+  return true;
+}
+
+int lineOfOffset(const std::string& text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+bool isFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+nlohmann::json readJsonIfExists(const fs::path& p) {
+  return isFile(p) ? readJsonFile(p.string()) : nlohmann::json();
+}
+
+}  // namespace
+
+int CsvTable::index(const std::string& name) const {
+  const auto it = col.find(name);
+  if (it == col.end()) throw InputError(path + ":1: missing column " + name);
+  return it->second;
+}
+
+CsvTable readCsv(const std::string& path, const std::vector<std::string>& text_columns) {
+  CsvTable t;
+  t.path = path;
+  const std::string text = readWhole(path);
+  bool complete = true;
+  std::vector<std::string> lines = splitLines(text, &complete);
+  if (lines.empty() || lines[0].empty()) throw InputError(path + ":1: empty file (no header line)");
+  if (!complete && lines.size() > 1) {
+    t.skipped_partial = path + ":" + std::to_string(lines.size()) + ": last line has no newline (an interrupted write); skipped";
+    lines.pop_back();
+  } else if (!complete) {
+    throw InputError(path + ":1: header line without newline (an interrupted write)");
+  }
+  t.header = splitCommas(lines[0]);
+  std::vector<bool> isText(t.header.size(), false);
+  for (std::size_t i = 0; i < t.header.size(); ++i) {
+    if (t.header[i].empty()) throw InputError(path + ":1: column " + std::to_string(i + 1) + " has an empty name");
+    if (t.col.count(t.header[i])) throw InputError(path + ":1: column " + t.header[i] + " appears twice");
+    t.col[t.header[i]] = static_cast<int>(i);
+    isText[i] = std::find(text_columns.begin(), text_columns.end(), t.header[i]) != text_columns.end();
+    if (isText[i]) t.text[t.header[i]];
+  }
+  for (std::size_t li = 1; li < lines.size(); ++li) {
+    const std::string& line = lines[li];
+    const std::string where = path + ":" + std::to_string(li + 1);
+    if (line.empty()) {
+      if (li + 1 == lines.size()) break;
+      throw InputError(where + ": empty line");
+    }
+    const std::vector<std::string> f = splitCommas(line);
+    if (f.size() != t.header.size())
+      throw InputError(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(t.header.size()));
+    std::vector<double> row(f.size(), kNaN);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (isText[i]) {
+        t.text[t.header[i]].push_back(f[i]);
+        continue;
+      }
+      if (!parseNumber(f[i], &row[i])) throw InputError(where + ": column " + t.header[i] + ": '" + f[i] + "' is not a number");
+    }
+    t.rows.push_back(std::move(row));
+    t.lines.push_back(static_cast<int>(li + 1));
+  }
+  return t;
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+  const std::string text = readWhole(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(lineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0)) + ": not valid JSON (" +
+                     e.what() + ")");
+  }
+}
+
+double Record::param(const std::string& name) const {
+  if (!j.contains("params") || !j["params"].is_object()) return kNaN;
+  const auto& p = j["params"];
+  return p.contains(name) && p[name].is_number() ? p[name].get<double>() : kNaN;
+}
+
+std::string Record::paramText(const std::string& name) const {
+  if (!j.contains("params") || !j["params"].is_object()) return "";
+  const auto& p = j["params"];
+  if (!p.contains(name)) return "";
+  return p[name].is_string() ? p[name].get<std::string>() : p[name].dump();
+}
+
+double Record::num(const std::string& name) const {
+  return j.contains(name) && j[name].is_number() ? j[name].get<double>() : kNaN;
+}
+
+const std::vector<std::string>& gaitNames() {
+  static const std::vector<std::string> n = {"wave", "tetrapod", "caterpillar", "intermixed", "slow-tripod", "fast-tripod"};
+  return n;
+}
+int gaitIndex(const std::string& name) {
+  const auto& n = gaitNames();
+  const auto it = std::find(n.begin(), n.end(), name);
+  return it == n.end() ? -1 : static_cast<int>(it - n.begin());
+}
+double gaitC(int index) { return 0.03 * (index + 1); }
+
+std::string gaitOf(const Record& r) {
+  const std::string g = r.paramText("gait");
+  if (!g.empty()) return g;
+  const double c = r.param("c");
+  if (std::isnan(c)) return "";
+  for (int i = 0; i < 6; ++i)
+    if (std::abs(c - gaitC(i)) < 1e-6) return gaitNames()[i];
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "c=%.3g", c);
+  return buf;
+}
+
+namespace {
+
+ResultsDir readResultsDir(const fs::path& dir) {
+  ResultsDir r;
+  r.path = dir.string();
+  r.manifest = readJsonIfExists(dir / "manifest.json");
+  if (!r.manifest.is_null() && !r.manifest.is_object())
+    throw InputError((dir / "manifest.json").string() + ":1: expected a JSON object");
+  const fs::path rec = dir / "records.jsonl";
+  if (isFile(rec)) {
+    const std::string text = readWhole(rec.string());
+    bool complete = true;
+    std::vector<std::string> lines = splitLines(text, &complete);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const std::string where = rec.string() + ":" + std::to_string(i + 1);
+      if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
+      const bool last = i + 1 == lines.size();
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(lines[i]);
+      } catch (const nlohmann::json::parse_error& e) {
+        if (last && !complete) {  // docs/results.md: a crash leaves a trailing partial line
+          r.partial_notices.push_back(where + ": partial last line (an interrupted run); skipped");
+          break;
+        }
+        throw InputError(where + ": not valid JSON (" + e.what() + ")");
+      }
+      if (!j.is_object()) throw InputError(where + ": expected a JSON object per line");
+      Record R;
+      R.file = rec.string();
+      R.line = static_cast<int>(i + 1);
+      for (const char* k : {"key", "experiment", "kind"})
+        if (!j.contains(k) || !j[k].is_string()) throw InputError(where + ": missing string \"" + k + "\"");
+      if (j.contains("params") && !j["params"].is_object()) throw InputError(where + ": \"params\" must be an object");
+      R.key = j["key"];
+      R.experiment = j["experiment"];
+      R.kind = j["kind"];
+      if (j.contains("outcome") && j["outcome"].is_string()) R.outcome = j["outcome"];
+      R.j = std::move(j);
+      r.records.push_back(std::move(R));
+    }
+  }
+  const fs::path w = dir / "weights.json";
+  if (isFile(w)) {
+    r.weights = readJsonFile(w.string());
+    r.weights_path = w.string();
+    if (!r.weights.is_object() || !r.weights.contains("cells") || !r.weights["cells"].is_array())
+      throw InputError(w.string() + ":1: expected an object with a \"cells\" array (format amos-weights-1)");
+  }
+  const fs::path series = dir / "series";
+  std::error_code ec;
+  if (fs::is_directory(series, ec)) {
+    std::vector<fs::path> found;
+    for (auto it = fs::recursive_directory_iterator(series, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (ec) break;
+      const std::string name = it->path().filename().string();
+      if (name == "learning.csv" || name == "timeseries.csv") found.push_back(it->path());
+    }
+    std::sort(found.begin(), found.end());
+    std::map<std::string, std::string> experimentOfSeries;
+    for (const Record& R : r.records)
+      if (R.j.contains("series") && R.j["series"].is_string()) {
+        std::string s = R.j["series"];
+        while (!s.empty() && s.back() == '/') s.pop_back();
+        experimentOfSeries[s] = R.experiment;
+      }
+    for (const fs::path& f : found) {
+      Series s;
+      s.dir = f.parent_path().string();
+      s.key = fs::relative(f.parent_path(), series).generic_string();
+      s.learning = f.filename() == "learning.csv";
+      for (const std::string& cand : {"series/" + s.key, s.key, "series/" + s.key + "/" + f.filename().string()})
+        if (experimentOfSeries.count(cand)) s.experiment = experimentOfSeries[cand];
+      r.series.push_back(s);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+Inputs readInputs(const std::vector<std::string>& paths) {
+  Inputs in;
+  if (paths.empty()) throw InputError("no results given");
+  for (const std::string& p : paths) {
+    const fs::path dir(p);
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) throw InputError(p + ": no such file or directory");
+    if (!fs::is_directory(dir, ec)) throw InputError(p + ": not a directory (give the directory that holds the results)");
+    if (isFile(dir / "manifest.json") || isFile(dir / "records.jsonl")) {
+      ResultsDir r = readResultsDir(dir);
+      std::map<std::string, int> counts;
+      for (const Record& R : r.records) ++counts[R.experiment];
+      std::string what = "results directory";
+      if (r.manifest.is_object() && r.manifest.contains("experiment"))
+        what += " of experiment " + (r.manifest["experiment"].is_string() ? r.manifest["experiment"].get<std::string>()
+                                                                          : r.manifest["experiment"].dump());
+      what += " (" + std::to_string(r.records.size()) + " records";
+      for (const auto& [e, n] : counts) what += ", " + e + ": " + std::to_string(n);
+      if (!r.weights.is_null()) what += ", weights.json";
+      if (!r.series.empty()) what += ", " + std::to_string(r.series.size()) + " kept series";
+      what += ")";
+      in.recognised.push_back(p + ": " + what);
+      for (const Series& s : r.series) {
+        const nlohmann::json summary = readJsonIfExists(fs::path(s.dir) / "summary.json");
+        const std::string label = p + " series " + s.key;
+        if (s.learning) in.learns.push_back({s.dir, label, summary});
+        else in.trials.push_back({s.dir, label, summary});
+      }
+      in.results.push_back(std::move(r));
+    } else if (isFile(dir / "validation.json")) {
+      in.validations.push_back({p, readJsonFile((dir / "validation.json").string())});
+      in.recognised.push_back(p + ": validation (amos validate --out)");
+    } else if (isFile(dir / "learning.csv")) {
+      in.learns.push_back({p, p, readJsonIfExists(dir / "summary.json")});
+      in.recognised.push_back(p + ": learning run (amos learn --out)");
+    } else if (isFile(dir / "timeseries.csv") || isFile(dir / "summary.json")) {
+      in.trials.push_back({p, p, readJsonIfExists(dir / "summary.json")});
+      in.recognised.push_back(p + ": single trial (amos trial --out)");
+    } else {
+      throw InputError(p + ": not a results directory: none of manifest.json, records.jsonl (amos run), validation.json "
+                           "(amos validate), learning.csv (amos learn), summary.json/timeseries.csv (amos trial)");
+    }
+  }
+  for (const auto& t : in.trials)
+    if (!t.summary.is_null() && !t.summary.is_object()) throw InputError(t.dir + "/summary.json:1: expected a JSON object");
+  for (const auto& l : in.learns)
+    if (!l.summary.is_null() && !l.summary.is_object()) throw InputError(l.dir + "/summary.json:1: expected a JSON object");
+  for (const auto& v : in.validations)
+    if (!v.summary.is_object()) throw InputError(v.dir + "/validation.json:1: expected a JSON object");
+  return in;
+}
+
+}  // namespace amos::reports

@@ -1,0 +1,104 @@
+// Reading what amos writes: results directories (docs/results.md), single-trial outputs
+// (amos trial --out), learning runs (amos learn --out) and validations (amos validate --out).
+// Every parse error names the file and, where there is one, the line.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace amos::reports {
+
+// A malformed or unreadable input file; what() starts with "FILE:LINE: " (or "FILE: ").
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A CSV file with a header line. Numeric columns hold NaN for empty or nan fields;
+// columns named in `text` keep their strings. A last line without its newline (a run that
+// was killed mid-write) is skipped with a notice.
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::map<std::string, int> col;
+  std::vector<std::vector<double>> rows;
+  std::map<std::string, std::vector<std::string>> text;  // text column -> one value per row
+  std::vector<int> lines;                                // source line of each row
+  std::string skipped_partial;                           // notice, empty if none
+
+  bool has(const std::string& name) const { return col.count(name) > 0; }
+  int index(const std::string& name) const;  // throws InputError naming the file
+  double at(std::size_t row, const std::string& name) const { return rows[row][index(name)]; }
+};
+CsvTable readCsv(const std::string& path, const std::vector<std::string>& text_columns = {});
+
+// A whole JSON file; a syntax error names file and line.
+nlohmann::json readJsonFile(const std::string& path);
+
+struct Record {
+  std::string file;
+  int line = 0;
+  std::string key, experiment, kind, outcome;
+  nlohmann::json j;
+  // params.NAME as a number (NaN when absent or not a number).
+  double param(const std::string& name) const;
+  std::string paramText(const std::string& name) const;  // "" when absent
+  double num(const std::string& name) const;              // top-level number or NaN
+  std::string where() const { return file + ":" + std::to_string(line); }
+};
+
+// One kept time series of a results directory (series/<key>/...).
+struct Series {
+  std::string dir;    // directory holding the files
+  std::string key;    // path below series/
+  std::string experiment;  // of the record that names it, "" if none does
+  bool learning = false;   // learning.csv (else timeseries.csv)
+};
+
+struct ResultsDir {
+  std::string path;
+  nlohmann::json manifest;  // null when absent
+  std::vector<Record> records;
+  nlohmann::json weights;   // null when absent
+  std::string weights_path;
+  std::vector<Series> series;
+  std::vector<std::string> partial_notices;
+};
+
+struct TrialOutput {  // amos trial --out DIR, or a kept trial series
+  std::string dir, label;
+  nlohmann::json summary;  // null when absent
+};
+
+struct LearnOutput {  // amos learn --out DIR, or a kept learning series
+  std::string dir, label;
+  nlohmann::json summary;
+};
+
+struct ValidationOutput {  // amos validate --out DIR
+  std::string dir;
+  nlohmann::json summary;
+};
+
+struct Inputs {
+  std::vector<ResultsDir> results;
+  std::vector<TrialOutput> trials;
+  std::vector<LearnOutput> learns;
+  std::vector<ValidationOutput> validations;
+  std::vector<std::string> recognised;  // one line per input path: "PATH: what"
+};
+
+// Recognises every path (see docs/reports.md) and reads its small files; large time series
+// are read when a figure needs them. Throws InputError.
+Inputs readInputs(const std::vector<std::string>& paths);
+
+// Gait name of a record (params.gait, else from params.c), "" if neither.
+std::string gaitOf(const Record& r);
+// The six gaits of the study in order of c; index or -1.
+const std::vector<std::string>& gaitNames();
+int gaitIndex(const std::string& name);
+double gaitC(int index);
+
+}  // namespace amos::reports
