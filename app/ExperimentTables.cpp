@@ -1,5 +1,6 @@
 #include "app/ExperimentTables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -54,6 +55,8 @@ Groups group(const ExperimentConfig& cfg, const std::vector<json>& records) {
   Groups g;
   std::map<std::string, std::vector<const json*>> tmp;
   for (const json& r : records) tmp[cellOf(r["key"].get<std::string>())].push_back(&r);
+  for (auto& [c, v] : tmp)  // within a cell by key: the same tables whatever order the runs finished in
+    std::stable_sort(v.begin(), v.end(), [](const json* a, const json* b) { return (*a)["key"] < (*b)["key"]; });
   for (const std::string& c : canonicalCells(cfg))
     if (tmp.count(c)) g.order.push_back(c), g.by[c] = tmp[c], tmp.erase(c);
   for (auto& [c, v] : tmp) g.order.push_back(c), g.by[c] = v;  // not in the grid (should not happen)

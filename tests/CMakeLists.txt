@@ -22,3 +22,7 @@ endif()
 if(TARGET amos_app AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/closedloop/CMakeLists.txt)
   add_subdirectory(closedloop)
 endif()
+# amos run / amos merge: experiments, resume, shards (the --quick end to end is `long`).
+if(TARGET amos_app AND TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/run/CMakeLists.txt)
+  add_subdirectory(run)
+endif()

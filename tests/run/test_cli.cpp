@@ -1,0 +1,288 @@
+// amos run / amos merge through the executable, on tiny real runs (a few seconds each):
+// resume after SIGKILL, shard + merge equals a single run, refusals, tables from records,
+// the learned-weights table used by later trials; Quick.*: --quick end to end (long).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "RunHelpers.h"
+#include "app/Weights.h"
+
+using namespace amos::runtest;
+using nlohmann::json;
+
+namespace {
+
+// 16 trials of 5 simulated seconds.
+std::vector<std::string> tinyHeatmap(const std::string& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {"run",     "heatmap", "--heights", "0.02,0.05",   "--gaits",
+                                "wave,tetrapod",      "--configs", "learned,off", "--trials",
+                                "2",       "--time-limit",         "5",           "--rho1",
+                                "0.1",     "--energy-resolution",  "period",      "--out",
+                                out};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// Records by key without the wall-clock fields.
+std::map<std::string, json> byKey(const std::vector<json>& rs) {
+  std::map<std::string, json> m;
+  for (json r : rs) {
+    r.erase("wall_s");
+    r.erase("cpu_s");
+    const std::string k = r["key"];
+    EXPECT_FALSE(m.count(k)) << "duplicate " << k;
+    m[k] = r;
+  }
+  return m;
+}
+
+// The uninterrupted reference run, made once.
+const std::string& reference() {
+  static TempDir dir;
+  static std::string out;
+  if (out.empty()) {
+    out = dir.path() + "/single";
+    const Result r = runAmos(tinyHeatmap(out, {"--jobs", "2"}));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Run, RecordsManifestAndTablesOfATinyRealRun) {
+  const std::string& out = reference();
+  const auto rs = records(out);
+  ASSERT_EQ(rs.size(), 16u);
+  const json m = json::parse(readFile(out + "/manifest.json"));
+  EXPECT_EQ(m["experiment"], "heatmap");
+  EXPECT_EQ(m["complete"], true);
+  EXPECT_TRUE(m["shard"].is_null());
+  EXPECT_EQ(m["runs_total"], 16);
+  EXPECT_EQ(m["config"]["trials"], 2);
+  EXPECT_EQ(m["seeds"]["runs"].size(), 16u);
+  EXPECT_TRUE(m["machine"].contains("hostname"));
+  EXPECT_TRUE(m["git_commit"].is_string());
+  EXPECT_TRUE(m["started"].is_string() && m["finished"].is_string());
+  for (const json& r : rs) {
+    EXPECT_EQ(r["experiment"], "heatmap");
+    EXPECT_EQ(r["kind"], "trial");
+    EXPECT_EQ(r["params"]["seed"], m["seeds"]["runs"][r["key"].get<std::string>()]);
+    EXPECT_TRUE(r.contains("outcome") && r.contains("time_s") && r.contains("energy_ws"));
+    EXPECT_EQ(r["outcome"], "timeout");  // 5 s are not enough for 1 m
+  }
+  // tables/heatmap.csv from the records: n and the outcome counts per cell
+  std::map<std::string, std::map<std::string, int>> cells;
+  for (const json& r : rs) {
+    const json& p = r["params"];
+    std::ostringstream id;
+    id << p["config"].get<std::string>() << "," << p["h_m"].get<double>() << "," << p["c"].get<double>();
+    ++cells[id.str()]["n"];
+    ++cells[id.str()][r["outcome"].get<std::string>()];
+  }
+  std::istringstream csv(readFile(out + "/tables/heatmap.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("config,h_m,gait,c,n,successes,success_rate,reflex,timeout", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 9u);
+    const std::string id = f[0] + "," + f[1] + "," + f[3];
+    ASSERT_TRUE(cells.count(id)) << id;
+    EXPECT_EQ(std::stoi(f[4]), cells[id]["n"]);
+    EXPECT_EQ(std::stoi(f[5]), cells[id]["success"]);
+    EXPECT_EQ(std::stoi(f[8]), cells[id]["timeout"]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables/heatmap_learned.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables/heatmap.md"));
+}
+
+TEST(Run, ResumeAfterSigkillGivesTheRecordsOfAnUninterruptedRun) {
+  TempDir t;
+  const std::string out = t.path() + "/killed";
+  const pid_t pid = spawnAmos(tinyHeatmap(out, {"--jobs", "1"}), t.path() + "/log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (lineCount(out + "/records.jsonl") < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "finished before the kill";
+  const long before = lineCount(out + "/records.jsonl");
+  EXPECT_GE(before, 3);
+  EXPECT_LT(before, 16);
+  // as if killed in the middle of a write: a partial last line
+  { std::ofstream(out + "/records.jsonl", std::ios::app) << R"({"key":"h=0.050/c=0.06/con)"; }
+  const Result r = runAmos(tinyHeatmap(out, {"--jobs", "2"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("partial last line"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(std::to_string(before) + " already done"), std::string::npos) << r.err;
+  const auto resumed = byKey(records(out));
+  const auto single = byKey(records(reference()));
+  EXPECT_EQ(lineCount(out + "/records.jsonl"), 16);
+  ASSERT_EQ(resumed.size(), single.size());
+  for (const auto& [k, rec] : single) {
+    ASSERT_TRUE(resumed.count(k)) << k;
+    EXPECT_EQ(resumed.at(k), rec) << k;
+  }
+  // once more: nothing to do, nothing duplicated
+  const Result again = runAmos(tinyHeatmap(out, {"--jobs", "2"}));
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.err.find("16 already done, 0 to run"), std::string::npos) << again.err;
+  EXPECT_EQ(lineCount(out + "/records.jsonl"), 16);
+  const json m = json::parse(readFile(out + "/manifest.json"));
+  EXPECT_EQ(m["sessions"].size(), 3u);
+  EXPECT_EQ(m["complete"], true);
+}
+
+TEST(Run, ResumeRefusesAnotherConfiguration) {
+  TempDir t;
+  const std::string out = t.path() + "/r";
+  ASSERT_EQ(runAmos(tinyHeatmap(out, {"--jobs", "2", "--shard", "0/8"})).exit_code, 0);
+  Result r = runAmos(tinyHeatmap(out, {"--shard", "0/8", "--noise", "0.03"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different configuration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("noise"), std::string::npos) << r.err;
+  r = runAmos(tinyHeatmap(out, {"--shard", "1/8"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("shard 0/8"), std::string::npos) << r.err;
+}
+
+TEST(Merge, ShardsMergeIntoTheSingleRun) {
+  TempDir t;
+  std::vector<std::string> dirs;
+  for (int k = 0; k < 3; ++k) {
+    dirs.push_back(t.path() + "/shard" + std::to_string(k));
+    const Result r = runAmos(tinyHeatmap(dirs.back(), {"--jobs", "1", "--shard", std::to_string(k) + "/3"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string merged = t.path() + "/merged";
+  Result r = runAmos({"merge", merged, dirs[0], dirs[1], dirs[2]});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(byKey(records(merged)), byKey(records(reference())));
+  for (const char* table : {"tables/heatmap.csv", "tables/heatmap_learned.csv", "tables/heatmap_off.csv", "tables/heatmap.md"})
+    EXPECT_EQ(readFile(merged + "/" + table), readFile(reference() + "/" + table)) << table;
+  const json m = json::parse(readFile(merged + "/manifest.json"));
+  EXPECT_EQ(m["complete"], true);
+  EXPECT_EQ(m["merged_from"].size(), 3u);
+  EXPECT_EQ(m["config_hash"], json::parse(readFile(reference() + "/manifest.json"))["config_hash"]);
+  // the --out form
+  r = runAmos({"merge", dirs[0], dirs[1], dirs[2], "--out", t.path() + "/merged2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // refusals: a shard twice, a missing shard, an existing OUT, another configuration
+  r = runAmos({"merge", t.path() + "/m3", dirs[0], dirs[0], dirs[1], dirs[2]});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("recorded in both"), std::string::npos) << r.err;
+  r = runAmos({"merge", t.path() + "/m4", dirs[0], dirs[1]});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_EQ(runAmos({"merge", t.path() + "/m5", dirs[0], dirs[1], "--allow-incomplete"}).exit_code, 0);
+  r = runAmos({"merge", merged, dirs[0], dirs[1], dirs[2]});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("already holds results"), std::string::npos) << r.err;
+  const std::string other = t.path() + "/other";
+  ASSERT_EQ(runAmos(tinyHeatmap(other, {"--shard", "2/3", "--seed", "2"})).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m6", dirs[0], dirs[1], other});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different configuration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("seed"), std::string::npos) << r.err;
+}
+
+TEST(Run, BadExperimentFileOrGridGetsAClearError) {
+  TempDir t;
+  auto expect2 = [&](std::vector<std::string> args, const std::string& what) {
+    args.push_back("--out");
+    args.push_back(t.path() + "/x");
+    const Result r = runAmos(args, 60);
+    EXPECT_EQ(r.exit_code, 2) << what << ": " << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  };
+  writeFile(t.path() + "/bad.json", R"({"experiment": "heatmap", "heigths_m": [0.02]})");
+  expect2({"run", "--experiment-file", t.path() + "/bad.json"}, "heigths_m");
+  writeFile(t.path() + "/bad2.json", "{\"experiment\": ");
+  expect2({"run", "--experiment-file", t.path() + "/bad2.json"}, "not valid JSON");
+  expect2({"run", "heatmap", "--heights", "8", "--rho1", "0.1"}, "metres");
+  expect2({"run", "heatmap", "--gaits", "wave,gallop", "--rho1", "0.1"}, "gallop");
+  expect2({"run", "heatmap", "--heights", "0.02,,0.05", "--rho1", "0.1"}, "empty entry");
+  expect2({"run", "heatmap", "--shard", "2/2", "--rho1", "0.1"}, "--shard");
+  expect2({"run", "complex", "--obstacles", "step8,cliff"}, "cliff");
+  expect2({"run", "dance"}, "unknown experiment");
+  expect2({"run", "heatmap", "--weights", t.path() + "/none.json"}, "learned-weights table");
+  expect2({"run", "weights", "--experiment-file", t.path() + "/bad.json"}, "heigths_m");
+}
+
+TEST(Weights, LearnedTableIsUsedByLaterTrials) {
+  TempDir t;
+  const std::string w = t.path() + "/weights";
+  // 2 cells x 2 runs of short learning (real runs; rho1 grows when the reflex fires)
+  Result r = runAmos({"run", "weights", "--heights", "0.06,0.10", "--gaits", "wave", "--trials", "2", "--convergence-time",
+                   "20", "--time-limit", "60", "--episode-limit", "30", "--jobs", "2", "--out", w});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(w + "/weights.json"));
+  const amos::app::WeightsTable table = amos::app::loadWeights(w + "/weights.json");
+  ASSERT_EQ(table.cells.size(), 2u);
+  EXPECT_EQ(table.cells[0].n, 2);
+  // the table's cell values are the statistics of its records
+  for (const amos::app::WeightsCell& c : table.cells) {
+    std::vector<double> v;
+    for (const json& rec : records(w))
+      if (std::abs(rec["params"]["h_m"].get<double>() - c.h_m) < 1e-9 &&
+          (c.basis == "all" || rec["outcome"] == "converged"))
+        v.push_back(rec["rho1"].get<double>());
+    ASSERT_FALSE(v.empty());
+    double mean = 0;
+    for (double x : v) mean += x / double(v.size());
+    EXPECT_NEAR(c.mean, mean, 1e-12);
+  }
+  // amos trial --bjc ico without --rho1: the table at the obstacle's h and the gait's c
+  r = runAmos({"trial", "--weights", w + "/weights.json", "--obstacle", "step:h=0.08,d=0.3", "--time-limit", "1",
+            "--energy-resolution", "period", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string last = r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1);
+  const json s = json::parse(last);
+  EXPECT_NEAR(s["rho1"].get<double>(), table.lookup(0.08, 0.03), 1e-12);
+  EXPECT_NE(s["rho1_source"].get<std::string>().find("weights.json"), std::string::npos);
+  // an explicit --rho1 wins
+  r = runAmos({"trial", "--rho1", "0.5", "--time-limit", "1", "--energy-resolution", "period", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1))["rho1"], 0.5);
+  // the heatmap takes the learned rho1 (x5 for learned-x5) from the table
+  const std::string h = t.path() + "/heatmap";
+  r = runAmos({"run", "heatmap", "--heights", "0.08", "--gaits", "wave", "--configs", "learned,learned-x5", "--trials", "1",
+            "--time-limit", "1", "--energy-resolution", "period", "--weights", w + "/weights.json", "--out", h});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const json& rec : records(h)) {
+    EXPECT_NEAR(rec["params"]["rho1"].get<double>(), table.lookup(0.08, 0.03), 1e-12);
+    EXPECT_EQ(rec["params"]["omega"], rec["params"]["config"] == "learned" ? 1.0 : 5.0);
+  }
+  const json m = json::parse(readFile(h + "/manifest.json"));
+  EXPECT_EQ(m["data"]["weights"]["fnv1a"], amos::app::fileHash(w + "/weights.json"));
+}
+
+// --quick end to end (label long): the weights experiment's small grid.
+TEST(Quick, WeightsEndToEnd) {
+  TempDir t;
+  const std::string out = t.path() + "/q";
+  const Result r = runAmos({"run", "weights", "--quick", "--jobs", "2", "--out", out}, 1700);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(records(out).size(), 4u);
+  const amos::app::WeightsTable table = amos::app::loadWeights(out + "/weights.json");
+  EXPECT_EQ(table.cells.size(), 4u);
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables/weights.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/tables/weights.md"));
+}

@@ -1,0 +1,259 @@
+// amos run building blocks in-process: keys, shards, seeds, configuration checks, the
+// learned-weights table, the records store.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "app/Experiment.h"
+#include "app/ExperimentTables.h"
+#include "app/ResultsStore.h"
+#include "app/Weights.h"
+#include "model/Description.h"
+
+using namespace amos::app;
+
+namespace {
+
+ExperimentConfig fileConfig(const std::string& name, bool quick = false) {
+  return loadExperiment(experimentFilePath(name), quick);
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("amos_run_unit_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+}  // namespace
+
+TEST(Experiments, EveryFileAndItsQuickBlockIsValid) {
+  for (const std::string& n : experimentNames()) {
+    for (bool quick : {false, true}) {
+      const ExperimentConfig c = fileConfig(n, quick);
+      EXPECT_EQ(c.experiment, n);
+      EXPECT_NO_THROW(validate(c)) << n;
+      EXPECT_FALSE(makeRuns(c, 0.215).empty()) << n;
+    }
+  }
+}
+
+TEST(Experiments, FullScaleGridsHaveThePaperSizes) {
+  EXPECT_EQ(makeRuns(fileConfig("weights"), 0.215).size(), 15u * 6 * 20);
+  EXPECT_EQ(makeRuns(fileConfig("heatmap"), 0.215).size(), 15u * 6 * 3 * 20);
+  EXPECT_EQ(makeRuns(fileConfig("complex"), 0.215).size(), 5u * 5);
+  EXPECT_EQ(makeRuns(fileConfig("energy"), 0.215).size(), 3u * 3 + 3);  // ramp x 3 omegas + none
+  EXPECT_EQ(makeRuns(fileConfig("convergence"), 0.215).size(), 1u);
+  const ExperimentConfig c = fileConfig("complex");
+  EXPECT_DOUBLE_EQ(c.mu, 0.1);
+  EXPECT_DOUBLE_EQ(fileConfig("weights").mu, 0.01);
+}
+
+TEST(Keys, UniqueDeterministicAndReadable) {
+  const ExperimentConfig c = fileConfig("heatmap");
+  const auto a = makeRuns(c, 0.215), b = makeRuns(c, 0.215);
+  std::set<std::string> keys;
+  std::set<std::uint64_t> seeds;
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].key, b[i].key);
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    keys.insert(a[i].key);
+    seeds.insert(a[i].seed);
+  }
+  EXPECT_EQ(keys.size(), a.size());
+  EXPECT_GT(seeds.size(), a.size() - 3);  // 31-bit seeds: collisions are possible, but rare
+  EXPECT_TRUE(keys.count("h=0.080/c=0.03/config=learned/rep=3"));
+  EXPECT_TRUE(keys.count("h=0.150/c=0.18/config=off/rep=19"));
+  // the step face in the middle of the 1 m traverse: d = 0.5 - front offset
+  EXPECT_EQ(a.front().params["obstacle"], "step:h=0.01,d=0.285");
+  EXPECT_EQ(a.front().params["seed"], a.front().seed);
+}
+
+TEST(Seeds, DependOnExperimentSeedAndKeyOnly) {
+  EXPECT_EQ(runSeed(1, "heatmap", "h=0.080/c=0.03/config=learned/rep=3"),
+            runSeed(1, "heatmap", "h=0.080/c=0.03/config=learned/rep=3"));
+  EXPECT_NE(runSeed(1, "heatmap", "h=0.080/c=0.03/config=learned/rep=3"),
+            runSeed(2, "heatmap", "h=0.080/c=0.03/config=learned/rep=3"));
+  EXPECT_NE(runSeed(1, "heatmap", "h=0.080/c=0.03/config=learned/rep=3"),
+            runSeed(1, "heatmap", "h=0.080/c=0.03/config=learned/rep=4"));
+  // narrowing the grid does not change the seed of a run that stays in it
+  ExperimentConfig c = fileConfig("heatmap");
+  const auto full = makeRuns(c, 0.215);
+  c.heights_m = {0.08};
+  c.gaits = {"wave"};
+  c.trials = 4;
+  for (const RunSpec& r : makeRuns(c, 0.215)) {
+    const auto it = std::find_if(full.begin(), full.end(), [&](const RunSpec& f) { return f.key == r.key; });
+    ASSERT_NE(it, full.end()) << r.key;
+    EXPECT_EQ(it->seed, r.seed);
+  }
+}
+
+TEST(Shards, DisjointCompleteAndBalanced) {
+  const auto runs = makeRuns(fileConfig("heatmap"), 0.215);
+  for (int n : {1, 2, 3, 7, 64}) {
+    std::multiset<std::string> seen;
+    size_t smallest = runs.size(), largest = 0;
+    for (int k = 0; k < n; ++k) {
+      const auto s = shardOf(runs, k, n);
+      smallest = std::min(smallest, s.size());
+      largest = std::max(largest, s.size());
+      for (const RunSpec& r : s) seen.insert(r.key);
+    }
+    EXPECT_EQ(seen.size(), runs.size()) << n;
+    for (const RunSpec& r : runs) EXPECT_EQ(seen.count(r.key), 1u) << r.key;
+    EXPECT_LE(largest - smallest, 1u);
+  }
+  EXPECT_EQ(parseShard("0/2"), std::make_pair(0, 2));
+  EXPECT_EQ(parseShard("6/7"), std::make_pair(6, 7));
+  for (const char* bad : {"2/2", "-1/2", "1", "a/b", "1/0", "1/2x", "/2"}) EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
+}
+
+TEST(Config, BadValuesAreNamed) {
+  auto expectError = [](ExperimentConfig c, const std::string& what) {
+    try {
+      validate(c);
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  const ExperimentConfig base = fileConfig("heatmap");
+  ExperimentConfig c = base;
+  c.heights_m = {8};  // centimetres by mistake
+  expectError(c, "metres");
+  c = base;
+  c.gaits = {"gallop"};
+  expectError(c, "gallop");
+  c = base;
+  c.configs = {"learned", "x5"};
+  expectError(c, "x5");
+  c = base;
+  c.trials = 0;
+  expectError(c, "trials");
+  c = base;
+  c.gaits = {"wave", "0.03"};
+  expectError(c, "twice");
+  // unknown field in a file
+  const std::string p = tempPath("bad.json");
+  std::ofstream(p) << R"({"experiment": "heatmap", "heigths_m": [0.02]})";
+  try {
+    loadExperiment(p, false);
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("heigths_m"), std::string::npos) << e.what();
+  }
+  std::ofstream(p) << R"({"experiment": "heatmap", "trials": "many"})";
+  EXPECT_THROW(loadExperiment(p, false), std::runtime_error);
+  std::remove(p.c_str());
+}
+
+TEST(Config, HashCoversEveryValueButNotTheWeightsPath) {
+  ExperimentConfig a = fileConfig("heatmap"), b = a;
+  EXPECT_EQ(a.hash(), b.hash());
+  b.weights_file = "/elsewhere/weights.json";
+  EXPECT_EQ(a.hash(), b.hash());
+  b.weights_fingerprint = "0123";
+  EXPECT_NE(a.hash(), b.hash());
+  b = a;
+  b.time_limit_s = 120;
+  EXPECT_NE(a.hash(), b.hash());
+  // JSON round trip (the manifest) keeps it
+  EXPECT_EQ(ExperimentConfig::fromJson(a.toJson(), "m").hash(), a.hash());
+}
+
+TEST(Weights, InterpolatesLinearlyInHAndCAndClampsOutside) {
+  WeightsTable t;
+  auto cell = [](double h, double c, double mean) {
+    WeightsCell x;
+    x.h_m = h, x.c = c, x.mean = mean, x.n = 1;
+    return x;
+  };
+  t.cells = {cell(0.02, 0.03, 0.1), cell(0.02, 0.09, 0.3), cell(0.08, 0.03, 0.4), cell(0.08, 0.09, 0.8)};
+  EXPECT_NEAR(t.lookup(0.02, 0.03), 0.1, 1e-12);
+  EXPECT_NEAR(t.lookup(0.02, 0.06), 0.2, 1e-12);
+  EXPECT_NEAR(t.lookup(0.05, 0.03), 0.25, 1e-12);
+  EXPECT_NEAR(t.lookup(0.05, 0.06), 0.5 * (0.2 + 0.6), 1e-12);
+  EXPECT_NEAR(t.lookup(0.00, 0.03), 0.1, 1e-12);   // below the grid: nearest height
+  EXPECT_NEAR(t.lookup(0.15, 0.18), 0.8, 1e-12);   // above both: the corner
+  EXPECT_NEAR(t.lookup(0.08, 0.01), 0.4, 1e-12);
+  // an irregular grid: a row with one cell is constant in c
+  t.cells.push_back(cell(0.11, 0.06, 1.0));
+  EXPECT_NEAR(t.lookup(0.11, 0.18), 1.0, 1e-12);
+  EXPECT_NEAR(t.lookup(0.095, 0.03), 0.5 * (0.4 + 1.0), 1e-12);
+
+  const std::string p = tempPath("w.json");
+  saveWeights(p, t);
+  const WeightsTable back = loadWeights(p);
+  EXPECT_EQ(back.cells.size(), t.cells.size());
+  EXPECT_NEAR(back.lookup(0.05, 0.06), t.lookup(0.05, 0.06), 1e-15);
+  std::ofstream(p) << R"({"format": "amos-weights-1", "mu": 0.01, "cells": [{"h_m": 0.02, "c": 0.5, "mean": 0.1}]})";
+  EXPECT_THROW(loadWeights(p), std::runtime_error);
+  std::ofstream(p) << R"({"format": "other", "mu": 0.01, "cells": []})";
+  EXPECT_THROW(loadWeights(p), std::runtime_error);
+  std::remove(p.c_str());
+  EXPECT_THROW(WeightsTable{}.lookup(0.1, 0.1), std::runtime_error);
+}
+
+TEST(Weights, ObstacleHeights) {
+  EXPECT_DOUBLE_EQ(obstacleHeight("step:h=0.08,d=0.5"), 0.08);
+  EXPECT_DOUBLE_EQ(obstacleHeight("ramp:h=0.11,length=0.3,d=0.5"), 0.11);
+  EXPECT_DOUBLE_EQ(obstacleHeight("hetero:left=0.05,right=0.08"), 0.08);
+  EXPECT_DOUBLE_EQ(obstacleHeight("stairs:h=0.06,lengths=0.1/0.2"), 0.06);
+  EXPECT_DOUBLE_EQ(obstacleHeight("none"), 0.0);
+}
+
+TEST(Weights, TableFromLearningRecords) {
+  ExperimentConfig c = fileConfig("weights");
+  c.heights_m = {0.04};
+  c.gaits = {"wave"};
+  std::vector<nlohmann::json> recs;
+  auto rec = [](int rep, const char* outcome, double rho, double t) {
+    return nlohmann::json{{"key", "h=0.040/c=0.03/rep=" + std::to_string(rep)},
+                          {"params", {{"h_m", 0.04}, {"c", 0.03}, {"gait", "wave"}}},
+                          {"outcome", outcome},
+                          {"rho1", rho},
+                          {"convergence_time_s", t}};
+  };
+  recs = {rec(0, "converged", 0.1, 100), rec(1, "converged", 0.3, 300), rec(2, "not-converged", 5, 0), rec(3, "diverged", 9, 0)};
+  const WeightsTable t = weightsFromRecords(c, recs);
+  ASSERT_EQ(t.cells.size(), 1u);
+  EXPECT_EQ(t.cells[0].n, 4);
+  EXPECT_EQ(t.cells[0].n_converged, 2);
+  EXPECT_NEAR(t.cells[0].mean, 0.2, 1e-12);
+  EXPECT_NEAR(t.cells[0].sd, std::sqrt(0.02), 1e-12);
+  EXPECT_NEAR(t.cells[0].converged_fraction, 0.5, 1e-12);
+  EXPECT_NEAR(*t.cells[0].convergence_time_mean_s, 200, 1e-9);
+  EXPECT_EQ(t.cells[0].gait, "wave");
+}
+
+TEST(Records, PartialLastLineIsSkippedAndCutOff) {
+  const std::string p = tempPath("records.jsonl");
+  std::remove(p.c_str());
+  {
+    RecordWriter w(p);
+    w.append({{"key", "a"}, {"x", 1}});
+    w.append({{"key", "b"}, {"x", 2}});
+  }
+  { std::ofstream(p, std::ios::app) << R"({"key": "c", "x")"; }  // killed mid-write
+  RecordsFile r = readRecords(p, false);
+  EXPECT_EQ(r.records.size(), 2u);
+  EXPECT_TRUE(r.had_partial_line);
+  r = readRecords(p, true);
+  EXPECT_TRUE(r.had_partial_line);
+  r = readRecords(p, false);
+  EXPECT_FALSE(r.had_partial_line);
+  EXPECT_EQ(r.records.size(), 2u);
+  {
+    RecordWriter w(p);
+    w.append({{"key", "a"}, {"x", 3}});
+  }
+  r = readRecords(p, false);
+  ASSERT_EQ(r.duplicates.size(), 1u);
+  EXPECT_EQ(r.duplicates[0], "a");
+  { std::ofstream(p, std::ios::app) << "not json\n"; }
+  EXPECT_THROW(readRecords(p, false), std::runtime_error);
+  std::remove(p.c_str());
+}
