@@ -155,7 +155,7 @@ double Record::param(const std::string& name) const {
 std::string Record::paramText(const std::string& name) const {
   if (!j.contains("params") || !j["params"].is_object()) return "";
   const auto& p = j["params"];
-  if (!p.contains(name)) return "";
+  if (!p.contains(name) || p[name].is_null()) return "";
   return p[name].is_string() ? p[name].get<std::string>() : p[name].dump();
 }
 

@@ -717,10 +717,12 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> rho;
   std::map<std::string, int> n, conv;
+  std::map<std::string, std::string> names;  // params.obstacle_name (amos run), else from the spec
   for (const Record* R : recs) {
     const std::string o = R->paramText("obstacle");
     if (o.empty()) throw InputError(R->where() + ": complex record without params.obstacle");
     if (!rho.count(o)) order.push_back(o);
+    if (!R->paramText("obstacle_name").empty()) names[o] = R->paramText("obstacle_name");
     const double r = R->num("rho1");
     rho[o];
     if (std::isfinite(r)) rho[o].push_back(r);
@@ -731,13 +733,14 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::vector<std::vector<std::string>> rows;
   Table tab{{"#", "obstacle", "spec", "runs", "converged", "ρ1* (mean ± SD)"}, {}};
   std::string tics;
+  auto label = [&](const std::string& o) { return names.count(o) ? names[o] + " (" + shortObstacle(o) + ")" : shortObstacle(o); };
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Stat st = stat(rho[order[i]]);
         std::string specField = order[i];  // commas would split the CSV field
     std::replace(specField.begin(), specField.end(), ',', ';');
-    rows.push_back({std::to_string(i), shortObstacle(order[i]), specField, std::to_string(n[order[i]]),
+    rows.push_back({std::to_string(i), label(order[i]), specField, std::to_string(n[order[i]]),
                     std::to_string(conv[order[i]]), num(st.mean), num(st.sd)});
-    tab.rows.push_back({std::to_string(i + 1), shortObstacle(order[i]), order[i], std::to_string(n[order[i]]),
+    tab.rows.push_back({std::to_string(i + 1), label(order[i]), order[i], std::to_string(n[order[i]]),
                         std::to_string(conv[order[i]]), pm(st, "%.4f")});
     std::string lab = std::to_string(i + 1) + ": " + shortObstacle(order[i]);
     const auto sp = lab.find(' ', lab.find(' ') + 1);  // "1: box" / "8 cm" on two lines

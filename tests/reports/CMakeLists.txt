@@ -1,0 +1,9 @@
+# amos report on results the tests make (a documented toy process and tiny real amos
+# trial/learn runs through the built binary); needs gnuplot at run time.
+if(TARGET amos)
+  add_executable(test_reports test_reports.cpp)
+  target_link_libraries(test_reports PRIVATE amos_reports GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_reports PRIVATE AMOS_EXE="$<TARGET_FILE:amos>" AMOS_DATA_DIR="${AMOS_DATA_DIR}")
+  add_dependencies(test_reports amos)
+  gtest_discover_tests(test_reports DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS reports)
+endif()

@@ -1,0 +1,463 @@
+// amos report on results made here: a documented toy process writes results directories in
+// the format of docs/results.md (every number drawn from a seeded generator, never typed in),
+// tiny real `amos trial` / `amos learn` runs give the single-run outputs, and the expected
+// tables are recomputed independently from the generated values.
+//
+// Toy process (seed fixed per test): experiment energy: omega in {0.1, 1, 10} x 3 repetitions
+// plus 3 without obstacle; energy_ws = 300 + 60 log10(omega) + U(-15, 15) (no obstacle: 200 +
+// U(-5, 5)), specific_resistance = energy_ws / 56.9, energy_by_group = fixed shares (TC 0.3,
+// CTr 0.4, FTi 0.25, BJ 0.05) and by leg (0.95/6 each, BJ 0.05). Experiment heatmap: h in {2, 8,
+// 14} cm x {wave, fast-tripod} x {learned, learned-x5, off} x 4 repetitions, success with
+// probability max(0, 1 - h (6 + gait index) (2 when off)). Experiment weights: h in {2, 5, 8} cm
+// x {wave, tetrapod} x 3 runs, rho1 = 5 h (1 + 0.3 gait index) + U(-0.02, 0.02), converged with
+// probability 1 - 6 h gait index, convergence time 400 + 3000 h + U(-50, 50) s. Experiment
+// complex: three obstacles x 4 runs, rho1 = 0.3 + U(-0.05, 0.05). Validation: 200 samples of a
+// measured current 1 + 0.5 sin(t) + U(-0.1, 0.1) and its prediction 1 + 0.5 sin(t - 0.1).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "reports/Inputs.h"
+#include "reports/Report.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace amos::reports;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string t = (fs::temp_directory_path() / "amos-report-test-XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~TempDir() {
+    if (!std::getenv("AMOS_REPORT_TEST_KEEP")) fs::remove_all(path);
+  }
+};
+
+void writeText(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << s;
+}
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Expected {
+  std::map<std::string, std::vector<double>> energy;  // "0.1", "1", "10", "none"
+  std::map<std::string, std::pair<int, int>> heat;    // "config/h_cm/gait" -> (n, successes)
+  std::map<std::string, std::vector<double>> rho;     // "gait/h_cm" -> rho1 of converged runs
+};
+
+double meanOf(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+double sdOf(const std::vector<double>& v) {
+  const double m = meanOf(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+// The toy process of the header comment; `experiments` selects which ones are written.
+Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7) {
+  Expected e;
+  std::mt19937 rng(seed);
+  auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  std::ostringstream rec;
+  auto put = [&](const json& j) { rec << j.dump() << "\n"; };
+  if (experiments.count("energy")) {
+    for (double om : {0.1, 1.0, 10.0})
+      for (int rep = 0; rep < 3; ++rep) {
+        const double en = 300 + 60 * std::log10(om) + U(-15, 15);
+        std::ostringstream k;
+        k << om;
+        e.energy[k.str()].push_back(en);
+        const json groups = {{"TC", 0.3 * en}, {"CTr", 0.4 * en}, {"FTi", 0.25 * en}, {"BJ", 0.05 * en}};
+        json legs = {{"BJ", 0.05 * en}};
+        for (const char* l : {"R0", "R1", "R2", "L0", "L1", "L2"}) legs[l] = 0.95 * en / 6;
+        put({{"key", "obstacle=ramp11/c=0.03/omega=" + k.str() + "/rep=" + std::to_string(rep)},
+             {"experiment", "energy"},
+             {"kind", "trial"},
+             {"params", {{"obstacle", "ramp:h=0.11,length=0.3,d=0.285"}, {"omega", om}, {"config", "omega"}, {"h_m", 0.11}, {"rep", rep}}},
+             {"outcome", "success"},
+             {"energy_ws", en},
+             {"specific_resistance", en / 56.9},
+             {"energy_by_group", groups},
+             {"energy_by_leg", legs}});
+      }
+    for (int rep = 0; rep < 3; ++rep) {
+      const double en = 200 + U(-5, 5);
+      e.energy["none"].push_back(en);
+      put({{"key", "obstacle=none/c=0.03/omega=1/rep=" + std::to_string(rep)},
+           {"experiment", "energy"},
+           {"kind", "trial"},
+           {"params", {{"obstacle", "none"}, {"omega", 1.0}, {"config", "omega"}, {"h_m", 0.0}, {"rep", rep}}},
+           {"outcome", "success"},
+           {"energy_ws", en},
+           {"specific_resistance", en / 56.9}});
+    }
+  }
+  if (experiments.count("heatmap")) {
+    const char* gaits[] = {"wave", "fast-tripod"};
+    const int gi[] = {0, 5};
+    for (const char* cfg : {"learned", "learned-x5", "off"})
+      for (double h : {0.02, 0.08, 0.14})
+        for (int g = 0; g < 2; ++g)
+          for (int rep = 0; rep < 4; ++rep) {
+            const double p = std::max(0.0, 1 - h * (6 + gi[g]) * (std::string(cfg) == "off" ? 2 : 1));
+            const bool ok = U(0, 1) < p;
+            std::ostringstream k;
+            k << cfg << "/" << h * 100 << "/" << gaits[g];
+            auto& c = e.heat[k.str()];
+            ++c.first;
+            c.second += ok;
+            put({{"key", k.str() + "/rep=" + std::to_string(rep)},
+                 {"experiment", "heatmap"},
+                 {"kind", "trial"},
+                 {"params", {{"h_m", h}, {"c", 0.03 * (gi[g] + 1)}, {"gait", gaits[g]}, {"config", cfg}, {"rep", rep}}},
+                 {"outcome", ok ? "success" : "reflex"}});
+          }
+  }
+  if (experiments.count("weights")) {
+    for (double h : {0.02, 0.05, 0.08})
+      for (int g = 0; g < 2; ++g)
+        for (int rep = 0; rep < 3; ++rep) {
+          const double rho = 5 * h * (1 + 0.3 * g) + U(-0.02, 0.02);
+          const bool conv = U(0, 1) < 1 - 6 * h * g;
+          std::ostringstream k;
+          k << (g ? "tetrapod" : "wave") << "/" << h * 100;
+          if (conv) e.rho[k.str()].push_back(rho);
+          put({{"key", k.str() + "/rep=" + std::to_string(rep)},
+               {"experiment", "weights"},
+               {"kind", "learn"},
+               {"params", {{"h_m", h}, {"c", 0.03 * (g + 1)}, {"gait", g ? "tetrapod" : "wave"}, {"rep", rep}}},
+               {"outcome", conv ? "converged" : "not-converged"},
+               {"converged", conv},
+               {"rho1", rho},
+               {"convergence_time_s", conv ? json(400 + 3000 * h + U(-50, 50)) : json(nullptr)}});
+        }
+  }
+  if (experiments.count("complex")) {
+    for (const char* o : {"step:h=0.08,d=0.5", "hetero:left=0.05,right=0.08,d=0.5", "stairs:h=0.06,lengths=0.1/0.2,d=0.5"})
+      for (int rep = 0; rep < 4; ++rep)
+        put({{"key", std::string(o) + "/rep=" + std::to_string(rep)},
+             {"experiment", "complex"},
+             {"kind", "learn"},
+             {"params", {{"obstacle", o}, {"mu", 0.1}, {"rep", rep}}},
+             {"outcome", "converged"},
+             {"converged", true},
+             {"rho1", 0.3 + U(-0.05, 0.05)}});
+  }
+  writeText(dir / "records.jsonl", rec.str());
+  writeText(dir / "manifest.json", json({{"experiment", "toy"},
+                                         {"version", "amos toy"},
+                                         {"commit", "toy"},
+                                         {"configuration", {{"seed", seed}}},
+                                         {"seeds", {seed}},
+                                         {"shard", nullptr},
+                                         {"started", "2000-01-01T00:00:00Z"},
+                                         {"finished", "2000-01-01T00:01:00Z"},
+                                         {"machine", {{"hostname", "test"}, {"cores", 1}}}})
+                                       .dump(2));
+  return e;
+}
+
+void makeToyValidation(const fs::path& dir) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-0.1, 0.1);
+  std::ostringstream csv;
+  csv << "t_s,cycle,fresh,measured_raw,measured_a,predicted_a,predicted_raw,predicted_mean_a,phase,model_x_m\n";
+  double se = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.1 * i, m = 1 + 0.5 * std::sin(t) + U(rng), p = 1 + 0.5 * std::sin(t - 0.1);
+    se += (m - p) * (m - p);
+    csv << t << "," << i << ",1,128," << m << "," << p << ",128," << p << ",stance,0\n";
+  }
+  writeText(dir / "validation.csv", csv.str());
+  writeText(dir / "validation.json",
+            json({{"log", "toy.csv"}, {"method", "toy"}, {"overall", {{"n", 200}, {"rmse_a", std::sqrt(se / 200)}}}}).dump(2));
+}
+
+int run(const std::string& cmd) {
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::vector<std::vector<std::string>> readCsvText(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readText(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) f.push_back(c);
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+ReportOptions options(const std::vector<fs::path>& in, const fs::path& out) {
+  ReportOptions o;
+  for (const auto& p : in) o.inputs.push_back(p.string());
+  o.out = out.string();
+  o.description = std::string(AMOS_DATA_DIR) + "/amos2.json";
+  o.generator = "amos test";
+  return o;
+}
+
+// Tiny real runs, made once for the whole suite (a few seconds).
+const fs::path& realRuns() {
+  static TempDir dir;
+  static bool made = false;
+  if (!made) {
+    made = true;
+    const std::string exe = AMOS_EXE;
+    EXPECT_EQ(run(exe + " trial --obstacle step:h=0.04,d=0.05 --rho1 1 --time-limit 12 --out " + (dir.path / "trial").string() +
+                  " > " + (dir.path / "trial.log").string() + " 2>&1"),
+              0);
+    EXPECT_EQ(run(exe + " learn --obstacle step:h=0.08,d=0.05 --max-time 25 --convergence-time 10 --out " +
+                  (dir.path / "learn").string() + " > " + (dir.path / "learn.log").string() + " 2>&1"),
+              0);
+  }
+  return dir.path;
+}
+
+const std::vector<std::string> kAllFigures = {"fig8", "fig9", "fig10", "fig11", "fig12", "fig14", "energy_breakdown", "climb",
+                                              "validation"};
+
+}  // namespace
+
+TEST(Report, EveryFileFromEveryKindOfInput) {
+  TempDir t;
+  const Expected e = makeToyResults(t.path / "results", {"energy", "heatmap", "weights", "complex"});
+  makeToyValidation(t.path / "validation");
+  const fs::path& real = realRuns();
+  std::ostringstream log;
+  const ReportResult r = makeReport(
+      options({t.path / "results", real / "trial", real / "learn", t.path / "validation"}, t.path / "bundle"), log);
+  EXPECT_TRUE(r.notices.empty()) << log.str();
+  for (const char* f : {"index.html", "README.md", "manifest.json", "tables/table1.csv", "tables/table1.md",
+                               "tables/table1.tex", "figures/style.gp"})
+    EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / f)) << f;
+  for (const std::string& id : kAllFigures)
+    for (const char* ext : {".gp", ".svg", ".png", ".pdf"}) {
+      const fs::path p = t.path / "bundle" / "figures" / (id + ext);
+      EXPECT_TRUE(fs::is_regular_file(p)) << p;
+      EXPECT_GT(fs::file_size(p), 500u) << p;
+    }
+  const std::string index = readText(t.path / "bundle" / "index.html");
+  for (const std::string& id : kAllFigures) EXPECT_NE(index.find("figures/" + id + ".png"), std::string::npos) << id;
+  EXPECT_EQ(index.find("http://"), std::string::npos);  // no network
+  EXPECT_EQ(index.find("https://"), std::string::npos);
+  EXPECT_NE(index.find("2000-01-01T00:01:00Z"), std::string::npos);  // the results' manifest
+  EXPECT_FALSE(fs::exists(t.path / "bundle.tmp"));
+  for (const auto& d : fs::directory_iterator(t.path))
+    EXPECT_EQ(d.path().filename().string().find(".tmp-"), std::string::npos) << d.path();
+  // A figure re-runs from its own directory with one command.
+  fs::remove(t.path / "bundle" / "figures" / "fig12.png");
+  EXPECT_EQ(run("cd " + (t.path / "bundle" / "figures").string() + " && gnuplot fig12.gp"), 0);
+  EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / "fig12.png"));
+}
+
+TEST(Report, TablesHoldTheAggregatedNumbers) {
+  TempDir t;
+  const Expected e = makeToyResults(t.path / "results", {"energy", "heatmap", "weights"});
+  std::ostringstream log;
+  makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  // Table 1: mean and sample SD per omega and without obstacle.
+  const auto t1 = readCsvText(t.path / "bundle" / "tables" / "table1.csv");
+  ASSERT_EQ(t1.size(), 5u);
+  EXPECT_EQ(t1[0][0], "omega");
+  std::set<std::string> seen;
+  for (std::size_t i = 1; i < t1.size(); ++i) {
+    const std::string k = t1[i][0];
+    ASSERT_TRUE(e.energy.count(k)) << k;
+    seen.insert(k);
+    const auto& v = e.energy.at(k);
+    EXPECT_EQ(std::stoi(t1[i][1]), static_cast<int>(v.size()));
+    EXPECT_NEAR(std::stod(t1[i][3]), meanOf(v), 1e-5 * meanOf(v)) << k;
+    EXPECT_NEAR(std::stod(t1[i][4]), sdOf(v), 1e-4 * sdOf(v) + 1e-9) << k;
+    EXPECT_NEAR(std::stod(t1[i][6]), meanOf(v) / 56.9, 1e-5 * meanOf(v) / 56.9) << k;
+  }
+  EXPECT_EQ(seen.size(), 4u);
+  const std::string md = readText(t.path / "bundle" / "tables" / "table1.md");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f ± %.1f", meanOf(e.energy.at("10")), sdOf(e.energy.at("10")));
+  EXPECT_NE(md.find(buf), std::string::npos) << md;
+  EXPECT_NE(readText(t.path / "bundle" / "tables" / "table1.tex").find("\\begin{tabular}"), std::string::npos);
+  // Fig. 12: success rate per cell.
+  const auto f12 = readCsvText(t.path / "bundle" / "figures" / "fig12.csv");
+  ASSERT_EQ(f12.size(), e.heat.size() + 1);
+  for (std::size_t i = 1; i < f12.size(); ++i) {
+    const std::string k = f12[i][0] + "/" + f12[i][2] + "/" + f12[i][4];
+    ASSERT_TRUE(e.heat.count(k)) << k;
+    const auto [n, ok] = e.heat.at(k);
+    EXPECT_EQ(std::stoi(f12[i][6]), n) << k;
+    EXPECT_EQ(std::stoi(f12[i][7]), ok) << k;
+    EXPECT_NEAR(std::stod(f12[i][8]), static_cast<double>(ok) / n, 1e-4) << k;
+  }
+  // Fig. 9: rho1* over the converged runs.
+  const auto f9 = readCsvText(t.path / "bundle" / "figures" / "fig9.csv");
+  int checked = 0;
+  for (std::size_t i = 1; i < f9.size(); ++i) {
+    const std::string k = f9[i][0] + "/" + f9[i][2];
+    if (!e.rho.count(k) || e.rho.at(k).size() < 2) continue;
+    EXPECT_NEAR(std::stod(f9[i][5]), meanOf(e.rho.at(k)), 1e-5) << k;
+    EXPECT_NEAR(std::stod(f9[i][6]), sdOf(e.rho.at(k)), 1e-5) << k;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(Report, MissingExperimentsGiveNoticesNotCrashes) {
+  TempDir t;
+  makeToyResults(t.path / "results", {"heatmap"});
+  std::ostringstream log;
+  const ReportResult r = makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  EXPECT_EQ(r.made, std::vector<std::string>{"fig12"});
+  EXPECT_GE(r.notices.size(), 8u);
+  EXPECT_NE(log.str().find("Table 1"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("Fig. 8"), std::string::npos);
+  const std::string index = readText(t.path / "bundle" / "index.html");
+  EXPECT_NE(index.find("Skipped:"), std::string::npos);
+  EXPECT_NE(readText(t.path / "bundle" / "README.md").find("Skipped:"), std::string::npos);
+  EXPECT_FALSE(fs::exists(t.path / "bundle" / "tables" / "table1.csv"));
+  // Only a manifest: every section is a notice.
+  writeText(t.path / "empty" / "manifest.json", "{\"experiment\": \"energy\"}\n");
+  const ReportResult r2 = makeReport(options({t.path / "empty"}, t.path / "bundle2"), log);
+  EXPECT_TRUE(r2.made.empty());
+  EXPECT_TRUE(fs::exists(t.path / "bundle2" / "index.html"));
+}
+
+TEST(Report, MalformedFilesNameFileAndLine) {
+  TempDir t;
+  makeToyResults(t.path / "results", {"heatmap"});
+  std::string rec = readText(t.path / "results" / "records.jsonl");
+  std::size_t second = rec.find('\n', rec.find('\n') + 1) + 1;
+  rec.insert(second, "{\"key\": \"broken\", \"experiment\": \n");  // line 3
+  writeText(t.path / "results" / "records.jsonl", rec);
+  std::ostringstream log;
+  try {
+    makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((t.path / "results" / "records.jsonl").string() + ":3:"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(t.path / "bundle"));
+  for (const auto& d : fs::directory_iterator(t.path))
+    EXPECT_EQ(d.path().filename().string().find(".tmp-"), std::string::npos) << d.path();
+
+  // A record without its experiment.
+  writeText(t.path / "r2" / "records.jsonl", "{\"key\": \"a\", \"kind\": \"trial\"}\n");
+  EXPECT_THROW(
+      {
+        try {
+          makeReport(options({t.path / "r2"}, t.path / "bundle"), log);
+        } catch (const InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("records.jsonl:1: missing string \"experiment\""), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      InputError);
+
+  // A trailing partial line (a killed run) is skipped with a notice.
+  makeToyResults(t.path / "r3", {"heatmap"});
+  std::ofstream(t.path / "r3" / "records.jsonl", std::ios::app) << "{\"key\": \"half";
+  const ReportResult r = makeReport(options({t.path / "r3"}, t.path / "b3"), log);
+  ASSERT_FALSE(r.notices.empty());
+  EXPECT_NE(r.notices.front().find("records.jsonl:"), std::string::npos);
+
+  // A damaged learning.csv: the line and the column.
+  const fs::path& real = realRuns();
+  fs::copy(real / "learn", t.path / "learn");
+  std::string csv = readText(t.path / "learn" / "learning.csv");
+  std::size_t p = 0;
+  for (int i = 0; i < 4; ++i) p = csv.find('\n', p) + 1;  // start of line 5
+  csv.replace(p, csv.find(',', p) - p, "12x");
+  writeText(t.path / "learn" / "learning.csv", csv);
+  try {
+    makeReport(options({t.path / "learn"}, t.path / "b4"), log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("learning.csv:5: column time_s: '12x' is not a number"), std::string::npos) << e.what();
+  }
+  // Bad JSON in a manifest names the line.
+  writeText(t.path / "r5" / "manifest.json", "{\n  \"experiment\": \"x\",\n  oops\n}\n");
+  try {
+    makeReport(options({t.path / "r5"}, t.path / "b5"), log);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.json:3:"), std::string::npos) << e.what();
+  }
+  // Not a results directory at all.
+  fs::create_directories(t.path / "nothing");
+  EXPECT_THROW(makeReport(options({t.path / "nothing"}, t.path / "b6"), log), InputError);
+}
+
+TEST(Report, RerunGivesIdenticalFilesAndReplacesTheBundle) {
+  TempDir t;
+  makeToyResults(t.path / "results", {"energy", "heatmap", "weights", "complex"});
+  makeToyValidation(t.path / "validation");
+  const fs::path& real = realRuns();
+  const std::vector<fs::path> in = {t.path / "results", real / "trial", real / "learn", t.path / "validation"};
+  std::ostringstream log;
+  const ReportResult a = makeReport(options(in, t.path / "a"), log);
+  const ReportResult b = makeReport(options(in, t.path / "b"), log);
+  ASSERT_EQ(a.files, b.files);
+  for (const std::string& f : a.files) EXPECT_EQ(readText(t.path / "a" / f), readText(t.path / "b" / f)) << f;
+  // Into an existing bundle: replaced whole, still identical.
+  writeText(t.path / "a" / "stale.txt", "old");
+  const ReportResult c = makeReport(options(in, t.path / "a"), log);
+  EXPECT_FALSE(fs::exists(t.path / "a" / "stale.txt"));
+  for (const std::string& f : c.files) EXPECT_EQ(readText(t.path / "a" / f), readText(t.path / "b" / f)) << f;
+  // Something that is not a bundle is never replaced.
+  writeText(t.path / "mine" / "thesis.tex", "precious");
+  EXPECT_THROW(makeReport(options(in, t.path / "mine"), log), std::runtime_error);
+  EXPECT_EQ(readText(t.path / "mine" / "thesis.tex"), "precious");
+  for (const auto& d : fs::directory_iterator(t.path)) {
+    EXPECT_EQ(d.path().filename().string().find(".tmp-"), std::string::npos) << d.path();
+    EXPECT_EQ(d.path().filename().string().find(".old-"), std::string::npos) << d.path();
+  }
+  // For scripts/browser_test.sh: keep a full bundle when asked.
+  if (const char* keep = std::getenv("AMOS_REPORT_BROWSER_BUNDLE")) {
+    fs::remove_all(keep);
+    fs::copy(t.path / "b", keep, fs::copy_options::recursive);
+  }
+}
+
+TEST(ReportCommand, RealRunsThroughTheBinary) {
+  TempDir t;
+  const fs::path& real = realRuns();
+  const std::string exe = AMOS_EXE;
+  const std::string out = (t.path / "bundle").string();
+  EXPECT_EQ(run(exe + " report " + (real / "trial").string() + " " + (real / "learn").string() + " --out " + out + " > " +
+                (t.path / "log").string() + " 2>&1"),
+            0)
+      << readText(t.path / "log");
+  const std::string log = readText(t.path / "log");
+  EXPECT_NE(log.find("notice: Table 1"), std::string::npos) << log;  // on stderr
+  for (const char* f : {"figures/climb.png", "figures/fig8.png", "figures/energy_breakdown.png", "index.html"})
+    EXPECT_TRUE(fs::exists(t.path / "bundle" / f)) << f;
+  EXPECT_EQ(run(exe + " report " + (real / "trial").string() + " > /dev/null 2>&1"), 2);  // no --out
+  EXPECT_EQ(run(exe + " report --out " + out + " > /dev/null 2>&1"), 2);                  // no results
+  EXPECT_EQ(run(exe + " report " + (t.path / "nope").string() + " --out " + out + " > /dev/null 2>&1"), 1);
+  EXPECT_TRUE(fs::exists(t.path / "bundle" / "index.html"));  // the old bundle survives a failed run
+}
