@@ -135,7 +135,9 @@ std::string energyHelp() {
          "mean_power_W, specific_resistance = P_t/(m*g*distance_m) with m*g of the model, and 'energetics'\n"
          "(what the ZAP 25 sensor would report, energy by joint group TC/CTr/FTi/BJ, by leg and by motor).\n"
          "Time series: supply_current_a (period mean), current_adc (ZAP 25 8-bit count at the period's end),\n"
-         "sensor_current_a (decoded count), power_w, energy_ws (cumulative).\n";
+         "sensor_current_a (decoded count), power_w, energy_ws (cumulative).\n"
+         "The fit reproduces the real robot's epsilon = 23.6 for --gait wave --distance 1 at its 27 Hz loop\n"
+         "(--control-rate 27); at the default 10 Hz the robot walks ~2.9x slower and epsilon is ~59.\n";
 }
 
 void printEnergyLine(std::ostream& out, const nlohmann::json& j) {
