@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "reports/Climb.h"
 #include "reports/Gnuplot.h"
@@ -519,7 +520,7 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     }
   }
   const int np = static_cast<int>(configs.size());
-  const int H = 60 + np * (90 + 42 * static_cast<int>(gaits.size()));
+  const int H = 60 + np * (140 + 50 * static_cast<int>(gaits.size()));
   const int W = std::max(900, 260 + 62 * static_cast<int>(hs.size()));
   std::ostringstream g;
   g << "set cbrange [0:1]\nset cblabel \"success rate\"\nset cbtics 0.2\n"
@@ -638,7 +639,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                           pm({2, p.mean, p.sd}, "%.4f") + (mark ? " (not converged)" : ""), pm({2, p.tmean, p.tsd}, "%.0f")});
     }
   std::ostringstream g;
-  g << "set title \"Learned weight ρ_1^* (mean ± SD over the runs of each pair)\"\n"
+  g << "set title \"Learned weight ρ_1^* (mean ± SD per pair)\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key outside right top\nset xrange [0:*]\n"
     << "plot ";
   for (std::size_t ig = 0; ig < gaits.size(); ++ig)
@@ -976,8 +977,11 @@ void validationSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     for (const json& p : j["phases"])
       if (p.is_object()) metricRow(p.contains("phase") && p["phase"].is_string() ? p["phase"].get<std::string>() : "?", p);
   std::ostringstream g;
-  g << "set title \"Supply current: measured (ZAP 25) and predicted (model), RMSE " << num(m("rmse_a"), "%.3f") << " A, bias "
-    << num(m("bias_a"), "%.3f") << " A, r = " << num(m("correlation"), "%.3f") << "\" noenhanced\n"
+  std::string errs;
+  for (const auto& [k, label, unit] : std::vector<std::tuple<const char*, const char*, const char*>>{
+           {"rmse_a", "RMSE", " A"}, {"bias_a", "bias", " A"}, {"correlation", "r", ""}, {"energy_diff_pct", "energy", " %"}})
+    if (std::isfinite(m(k))) errs += (errs.empty() ? ": " : ", ") + std::string(label) + " " + num(m(k), "%.3g") + unit;
+  g << "set title \"Supply current, measured (ZAP 25) and predicted (model)" << gpString(errs) << "\" noenhanced\n"
     << "set xlabel \"time [s]\"\nset ylabel \"current [A]\"\nset key top right\n"
     << "plot \"validation.csv\" using 1:2 with lines lt 1 lw 1.5 title \"measured\", \"\" using 1:3 with lines lt 2 lw 1.5 title \"predicted\"\n";
   s.figures.push_back(b.figure("validation", "Measured vs predicted current", "",
@@ -1005,9 +1009,14 @@ Provenance provenance(const Inputs& in) {
   };
   std::string details_md, details_html;
   for (const ResultsDir& r : in.results) {
-    tab.rows.push_back({r.path, str(r.manifest, "experiment"), str(r.manifest, "version"), str(r.manifest, "commit"),
+    auto either = [&](const char* a, const char* b) { return str(r.manifest, a) != "–" ? str(r.manifest, a) : str(r.manifest, b); };
+    tab.rows.push_back({r.path, str(r.manifest, "experiment"), either("amos_version", "version"), either("git_commit", "commit"),
                         str(r.manifest, "shard"), str(r.manifest, "started"), str(r.manifest, "finished"),
-                        str(r.manifest, "machine"), std::to_string(r.records.size())});
+                        r.manifest.is_object() && r.manifest.contains("machine") && r.manifest["machine"].is_object() &&
+                                r.manifest["machine"].contains("hostname")
+                            ? str(r.manifest["machine"], "hostname") + " (" + str(r.manifest["machine"], "cores") + " cores)"
+                            : str(r.manifest, "machine"),
+                        std::to_string(r.records.size())});
     const std::string text = r.manifest.is_null() ? "(no manifest.json)" : r.manifest.dump(2);
     details_md += "\n`" + r.path + "/manifest.json` (configuration and seeds):\n\n```json\n" + text + "\n```\n";
     details_html += "<details><summary>" + html(r.path) + "/manifest.json (configuration, seeds)</summary><pre>" + html(text) +
