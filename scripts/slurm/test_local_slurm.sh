@@ -54,11 +54,11 @@ host="$(hostname -s)"
 
 # munge: a private key, socket and daemon.
 mkdir -p "$t/munge"
-chmod 700 "$t/munge"
+chmod 711 "$t/munge"
 dd if=/dev/urandom of="$t/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$t/munge/munge.key"
 munged --force --key-file="$t/munge/munge.key" --socket="$t/munge/munge.sock" --pid-file="$t/munge/munged.pid" \
-  --log-file="$t/munge/munged.log" --seed-file="$t/munge/munged.seed" --foreground &
+  --log-file="$t/munge/munged.log" --seed-file="$t/munge/munged.seed" --foreground 2>"$t/munge/munged.stderr" &
 pids+=($!)
 for _ in $(seq 50); do [[ -S "$t/munge/munge.sock" ]] && break; sleep 0.1; done
 [[ -S "$t/munge/munge.sock" ]] || { echo "test_local_slurm: munged did not start" >&2; exit 1; }
