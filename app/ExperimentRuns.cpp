@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -26,6 +27,13 @@ namespace amos::app {
 namespace {
 
 using nlohmann::json;
+
+// CPU time of the calling thread (std::clock() would count every worker).
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -123,7 +131,6 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     if (e.contains("energy_by_group_ws")) rec["energy_by_group"] = e["energy_by_group_ws"];
     if (e.contains("energy_by_leg_ws")) rec["energy_by_leg"] = e["energy_by_leg_ws"];
   }
-  rec["cpu_s"] = r.cpu_s;
   if (run.keep_series) writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
   return rec;
 }
@@ -295,7 +302,7 @@ double learnedRho1(const RunContext& ctx, const RunSpec& run) {
 }
 
 json executeRun(const RunContext& ctx, const RunSpec& run) {
-  const double t0 = wallNow();
+  const double t0 = wallNow(), c0 = threadCpu();
   json rec = {{"key", run.key}, {"experiment", ctx.cfg.experiment}, {"kind", run.kind == "transfer" ? "trial" : run.kind},
               {"params", run.params}};
   if (run.kind != "learn") {
@@ -306,6 +313,7 @@ json executeRun(const RunContext& ctx, const RunSpec& run) {
   else if (run.kind == "trial") rec = trialRecord(ctx, run, rec);
   else rec = transferRecord(ctx, run, rec);
   rec["wall_s"] = wallNow() - t0;
+  rec["cpu_s"] = threadCpu() - c0;  // of this worker thread (transfer: without its child processes)
   return rec;
 }
 

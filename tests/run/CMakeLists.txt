@@ -4,12 +4,12 @@
 # --quick of an experiment end to end (label long).
 add_executable(run_unit_tests test_unit.cpp)
 target_link_libraries(run_unit_tests PRIVATE amos_app GTest::gtest_main)
-gtest_discover_tests(run_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(run_unit_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 add_executable(run_cli_tests test_cli.cpp RunHelpers.cpp)
 target_link_libraries(run_cli_tests PRIVATE amos_app GTest::gtest_main)
 target_compile_definitions(run_cli_tests PRIVATE AMOS_EXE="$<TARGET_FILE:amos>")
 add_dependencies(run_cli_tests amos)
-gtest_discover_tests(run_cli_tests TEST_FILTER -Quick.* DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS cli)
+gtest_discover_tests(run_cli_tests TEST_PREFIX "run." TEST_FILTER -Quick.* DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS cli)
 add_test(NAME RunQuickEndToEnd COMMAND run_cli_tests --gtest_filter=Quick.*)
 set_tests_properties(RunQuickEndToEnd PROPERTIES LABELS long TIMEOUT 1800)
