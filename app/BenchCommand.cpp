@@ -10,6 +10,7 @@
 
 #include "app/Cli.h"
 #include "app/OpenLoopGait.h"
+#include "model/Obstacles.h"
 #include "model/SimRobot.h"
 
 namespace amos::app {
@@ -56,6 +57,11 @@ int benchCommand(const std::vector<std::string>& args) {
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
   model::SimOptions so;
   so.obstacle = vm["obstacle"].as<std::string>();
+  try {  // a bad spec is a usage error, as in amos trial
+    model::makeTerrain(so.obstacle, desc.trunk.length / 2);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("bench: --obstacle: ") + e.what());
+  }
   const Run r = walk(desc, so, seconds);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

@@ -31,7 +31,10 @@ control::ControllerConfig controllerConfigFromOptions(const po::variables_map& v
     if (!(cfg.rho1_initial >= 0 && cfg.rho1_initial <= 100)) throw UsageError(cmd + ": --rho1 must be in [0, 100]");
   }
   if (vm.count("rho1-file")) {
-    const auto rho = control::loadRho1(vm["rho1-file"].as<std::string>());
+    const std::string file = vm["rho1-file"].as<std::string>();
+    const auto rho = control::loadRho1(file);
+    for (double v : {rho.right, rho.left})  // the same range as --rho1
+      if (!(v >= 0 && v <= 100)) throw std::runtime_error(file + ": rho1 must be in [0, 100], got " + std::to_string(v));
     cfg.rho1_initial = 0.5 * (rho.right + rho.left);
   }
   if (vm.count("omega")) {

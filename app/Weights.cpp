@@ -120,6 +120,8 @@ WeightsTable loadWeights(const std::string& path) {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   return WeightsTable::fromJson(j, path);
 }

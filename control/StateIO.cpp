@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -18,6 +19,8 @@ json readFile(const std::string& path) {
     return json::parse(f);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read (" + e.what() + ")");
   }
 }
 
@@ -67,6 +70,7 @@ struct Reader {
   void integer(const char* k, int& v) const {
     long l = 0;
     integer(k, l);
+    if (l < std::numeric_limits<int>::min() || l > std::numeric_limits<int>::max()) fail(k, "is out of range");
     v = static_cast<int>(l);
   }
   void flag(const char* k, bool& v) const {
@@ -191,6 +195,19 @@ ControllerState loadState(const std::string& path, const ControllerConfig& cfg) 
   ControllerState s = makeState(cfg);
   Reader rd{&j, path, ""};
   stateIO(rd, s);
+  // A delay line's write position indexes its buffer: out of range it would write outside
+  // it on the next step (found by fuzzing, tests/fuzz/regressions/controller_state/).
+  auto position = [&](const DelayLine& d, const std::string& field) {
+    if (d.pos < 0 || d.pos >= static_cast<int>(d.buffer.size()))
+      throw std::runtime_error(path + ": field '" + field + "' must be in [0, " + std::to_string(d.buffer.size()) + ")");
+  };
+  position(s.ico[0].delay, "ico_right.delay_pos");
+  position(s.ico[1].delay, "ico_left.delay_pos");
+  position(s.delays.tr, "delays.tr_pos");
+  position(s.delays.tl, "delays.tl_pos");
+  position(s.delays.ctr, "delays.ctr_pos");
+  position(s.delays.fti, "delays.fti_pos");
+  position(s.delays.ftim, "delays.ftim_pos");
   return s;
 }
 

@@ -228,6 +228,8 @@ ElectricalParams loadElectricalParams(const std::string& path) {
     in >> j;
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   return parseElectricalParams(j, path);
 }

@@ -115,7 +115,10 @@ Description loadDescription(const std::string& path) {
     u.name = m.string("name");
     const auto& pos = m.at("position");
     if (!pos.is_array() || pos.size() != 3) f.fail(p + std::to_string(i) + ".position", "expected [x, y, z]");
-    for (int k = 0; k < 3; ++k) u.position[k] = pos[k].get<double>();
+    for (int k = 0; k < 3; ++k) {
+      if (!pos[k].is_number()) f.fail(p + std::to_string(i) + ".position", "expected [x, y, z] numbers");
+      u.position[k] = pos[k].get<double>();
+    }
     u.yaw_deg = m.inRange("yaw_deg", -90, 90);
     u.pitch_deg = m.inRange("pitch_deg", -90, 90);
     d.sensors.us[i] = u;

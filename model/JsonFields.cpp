@@ -62,6 +62,8 @@ nlohmann::json parseJsonFile(const std::string& path) {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(path + ": malformed JSON: " + e.what());
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
 }
 

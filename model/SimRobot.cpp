@@ -205,37 +205,52 @@ void SimRobot::step() {
 
 void SimRobot::advance() {
   ServoSample acc{};
-  refactorMassMatrix();
-  for (int i = 0; i < substeps_; ++i) {
-    const ServoOutput o = servo_->evaluate(state_);
-    if (stepListener_) stepListener_(h_, o);
-    for (int m = 0; m < kMotors; ++m) {
-      acc.torque_nm[m] += o.torque[m] / substeps_;
-      acc.omega_rad_s[m] += o.omega[m] / substeps_;
-      acc.duty[m] += o.duty[m] / substeps_;
+  try {
+    refactorMassMatrix();
+    for (int i = 0; i < substeps_; ++i) {
+      const ServoOutput o = servo_->evaluate(state_);
+      if (stepListener_) stepListener_(h_, o);
+      for (int m = 0; m < kMotors; ++m) {
+        acc.torque_nm[m] += o.torque[m] / substeps_;
+        acc.omega_rad_s[m] += o.omega[m] / substeps_;
+        acc.duty[m] += o.duty[m] / substeps_;
+      }
+      step();
+      // Every substep: a blown-up state must not reach the step listener (the energetics
+      // integrates the servo outputs) nor the next substep.
+      checkFinite();
     }
-    step();
+  } catch (const SimTK::Exception::Base& e) {
+    // A state that blows up within a substep can make Simbody throw (e.g. "Inertia matrix
+    // contains a NaN") before checkFinite() sees it: that is a divergence too.
+    checkFinite();
+    std::string what = e.getMessageText();
+    what = what.substr(0, what.find('\n'));
+    std::ostringstream os;
+    os << "Simbody failed at t=" << state_.getTime() << " s: " << what;
+    throw Diverged(os.str());
   }
   sample_ = acc;
-  checkFinite();
 }
 
 void SimRobot::checkFinite() const {
   const Vector& q = state_.getQ();
   const Vector& u = state_.getU();
-  std::ostringstream os;
   for (int i = 0; i < q.size(); ++i)
     if (!std::isfinite(q[i])) {
+      std::ostringstream os;  // only when failing: this runs every substep
       os << "coordinate " << i << " is not finite at t=" << state_.getTime() << " s";
       throw Diverged(os.str());
     }
   for (int i = 0; i < u.size(); ++i)
     if (!std::isfinite(u[i]) || std::abs(u[i]) > 200.0) {
+      std::ostringstream os;
       os << "speed " << i << " = " << u[i] << " beyond 200 (rad or m)/s at t=" << state_.getTime() << " s";
       throw Diverged(os.str());
     }
   const double over = worstJointOvershoot();
   if (over > 0.5) {
+    std::ostringstream os;
     os << "a joint is " << over * 180 / M_PI << " degrees beyond its stop at t=" << state_.getTime() << " s";
     throw Diverged(os.str());
   }

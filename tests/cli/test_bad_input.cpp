@@ -31,6 +31,8 @@ struct BadInput {
   const char* needs = nullptr;
 };
 
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 std::string repeat(const std::string& s, int n, const char* sep) {
   std::string out;
   for (int i = 0; i < n; ++i) out += (i ? sep : "") + s;
@@ -135,6 +137,7 @@ const std::vector<BadInput>& cases() {
       {"DescriptionTextInPosition", {"trial", "--description", "{tmp}/desc_position.json"}, 1, "position"},
       {"DescriptionBadRange", {"trial", "--description", "{tmp}/desc_range.json"}, 1, "joints.CTr"},
       {"Rho1FileMissing", {"trial", "--rho1-file", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"Rho1FileIsDirectory", {"trial", "--rho1-file", "{tmp}/adir"}, 1, "adir"},
       {"Rho1FileMalformed", {"trial", "--rho1-file", "{tmp}/malformed.json"}, 1, "malformed.json"},
       {"Rho1FileMissingField", {"trial", "--rho1-file", "{tmp}/rho1_missing.json"}, 1, "rho1_left"},
       {"Rho1FileWrongType", {"trial", "--rho1-file", "{tmp}/rho1_type.json"}, 1, "rho1_right"},
@@ -142,8 +145,16 @@ const std::vector<BadInput>& cases() {
       {"OutUnderRegularFile", {"trial", "--out", "{tmp}/afile/x"}, 1, "afile"},
       {"OutIsRegularFile", {"trial", "--out", "{tmp}/afile"}, 1, "afile"},
       {"OutUnderDevNull", {"trial", "--out", "/dev/null/x"}, 1, "/dev/null/x"},
+      // ---- amos trial: learned-weights table
+      {"WeightsMissingFile", {"trial", "--weights", "{tmp}/nope.json"}, 1, "nope.json", true, "trial --weights"},
+      {"WeightsIsDirectory", {"trial", "--weights", "{tmp}/adir"}, 1, "adir", true, "trial --weights"},
+      {"WeightsMalformed", {"trial", "--weights", "{tmp}/malformed.json"}, 1, "malformed.json", true, "trial --weights"},
+      {"WeightsNotATable", {"trial", "--weights", "{tmp}/rho1_ok.json"}, 1, "rho1_ok.json", true, "trial --weights"},
+      {"WeightsWithRho1", {"trial", "--weights", "{tmp}/rho1_ok.json", "--rho1", "1"}, 2, "--weights", true, "trial --weights"},
+      {"WeightsOpenLoop", {"trial", "--controller", "open-loop", "--weights", "{tmp}/rho1_ok.json"}, 2, "--weights", true, "trial --weights"},
       // ---- amos trial: energetics
       {"ElectricalMissingFile", {"trial", "--electrical", "{tmp}/nope.json"}, 1, "nope.json", true, "trial --electrical"},
+      {"ElectricalIsDirectory", {"trial", "--electrical", "{tmp}/adir"}, 1, "adir", true, "trial --electrical"},
       {"ElectricalMalformed", {"trial", "--electrical", "{tmp}/malformed.json"}, 1, "malformed.json", true, "trial --electrical"},
       {"ElectricalNotParameters", {"trial", "--electrical", "{tmp}/rho1_ok.json"}, 1, "rho1_ok.json", true, "trial --electrical"},
       {"EnergyResolutionUnknown", {"trial", "--energy-resolution", "fine"}, 2, "--energy-resolution", true, "trial --energy-resolution"},

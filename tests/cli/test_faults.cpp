@@ -85,6 +85,8 @@ struct Diverging {
   std::function<void(nlohmann::json&)> edit;
 };
 
+void PrintTo(const Diverging& d, std::ostream* os) { *os << d.name; }
+
 class DivergedTrial : public ::testing::TestWithParam<Diverging> {};
 
 TEST_P(DivergedTrial, IsStoppedAndRecordedAsDivergedWithItsReason) {
