@@ -172,7 +172,7 @@ SerialConfig parseSerialConfig(const std::string& text, const std::string& sourc
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(source + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) r.fail("(root)", "expected an object");

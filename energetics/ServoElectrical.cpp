@@ -226,7 +226,7 @@ ElectricalParams loadElectricalParams(const std::string& path) {
   nlohmann::json j;
   try {
     in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   } catch (const std::ios_base::failure& e) {  // e.g. a directory
     throw std::runtime_error(path + ": cannot read: " + e.what());

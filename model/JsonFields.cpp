@@ -60,7 +60,7 @@ nlohmann::json parseJsonFile(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(path + ": malformed JSON: " + e.what());
   } catch (const std::ios_base::failure& e) {  // e.g. a directory
     throw std::runtime_error(path + ": cannot read: " + e.what());

@@ -131,6 +131,7 @@ const std::vector<BadInput>& cases() {
       {"DescriptionMalformed", {"trial", "--description", "{tmp}/malformed.json"}, 1, "malformed.json"},
       {"DescriptionEmptyFile", {"trial", "--description", "{tmp}/empty.json"}, 1, "empty.json"},
       {"DescriptionNotAnObject", {"trial", "--description", "{tmp}/array.json"}, 1, "array.json"},
+      {"DescriptionNumberOverflow", {"trial", "--description", "{tmp}/desc_overflow.json"}, 1, "desc_overflow.json"},
       {"DescriptionMissingField", {"trial", "--description", "{tmp}/desc_missing.json"}, 1, "trunk.mass"},
       {"DescriptionWrongType", {"trial", "--description", "{tmp}/desc_type.json"}, 1, "trunk.mass"},
       {"DescriptionNegativeTorque", {"trial", "--description", "{tmp}/desc_negative.json"}, 1, "servo.stall_torque_nm"},
@@ -242,6 +243,13 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     variant("desc_negative.json", [](nlohmann::json& j) { j["servo"]["stall_torque_nm"] = -2.9; });
     variant("desc_position.json", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["position"] = {"a", 0, 0}; });
     variant("desc_range.json", [](nlohmann::json& j) { j["joints"]["CTr"] = {75, -75}; });
+    {  // a number no double holds: nlohmann throws out_of_range, not parse_error
+      std::string text = desc.dump(1);
+      const std::string key = "\"stall_torque_nm\": ";
+      const size_t at = text.find(key) + key.size();
+      text.replace(at, text.find(',', at) - at, "1e999");
+      writeFile(d + "/desc_overflow.json", text);
+    }
     writeFile(d + "/rho1_ok.json", R"({"rho1_right": 0.5, "rho1_left": 0.5})");
     writeFile(d + "/rho1_missing.json", R"({"rho1_right": 0.5})");
     writeFile(d + "/rho1_type.json", R"({"rho1_right": "high", "rho1_left": 0.5})");
