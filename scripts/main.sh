@@ -1,8 +1,24 @@
 #!/usr/bin/env bash
-# Builds amos and runs the main job: for now a short demonstration trial on flat ground
-# that prints its outcome.
+# Builds amos and runs the main job: a small version (--quick) of each of the study's six
+# experiments plus one climbing trial, then the report bundle made from them.
+#   scripts/main.sh [OUT_DIR]     (default out/; the bundle is OUT_DIR/report/index.html)
+# Re-running resumes: finished runs are skipped, the bundle is rebuilt.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" >/dev/null
 build="${AMOS_BUILD_DIR:-$root/build}"
-exec "$build/app/amos" trial --controller open-loop --time-limit 20 --out "${1:-$root/out/demo}" "${@:2}"
+amos="$build/app/amos"
+out="${1:-$root/out}"
+mkdir -p "$out"
+
+echo "== a climbing trial (wave gait, 8 cm step, rho1 = 0.5)"
+"$amos" trial --gait wave --obstacle step:h=0.08 --rho1 0.5 --distance 1 --time-limit 180 --out "$out/demo/climb"
+for e in convergence weights complex energy transfer; do
+  echo "== amos run $e --quick"
+  "$amos" run "$e" --quick --out "$out/quick/$e"
+done
+echo "== amos run heatmap --quick (with the weights just learned)"
+"$amos" run heatmap --quick --weights "$out/quick/weights/weights.json" --out "$out/quick/heatmap"
+echo "== amos report"
+"$amos" report "$out"/quick/* "$out/demo/climb" --out "$out/report"
+echo "report bundle: $out/report/index.html"
