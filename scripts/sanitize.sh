@@ -11,9 +11,9 @@ build="${AMOS_ASAN_BUILD_DIR:-$root/build-asan}"
 jobs="$(nproc)"; ((jobs > 2)) && jobs=2
 start=$(date +%s)
 # RelWithDebInfo is -O2 -g here (see CMakeLists.txt): line numbers in reports.
-# -Wno-array-bounds: with -fsanitize=address GCC 12 warns about Simbody's inlined Mat/Vec
-# stride loops (SimTKcommon/internal/Vec.h), a known false positive of the instrumented IR;
-# the normal build keeps the warning.
+# -Wno-array-bounds: GCC 12 warns about Simbody's inlined Mat/Vec stride loop in the
+# default Rotation() (SimTKcommon/internal/Vec.h:784, from model/Obstacles.cpp), a false
+# positive that the instrumented build multiplies; ASan checks those accesses at run time.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMOS_SANITIZE=ON \
       -DCMAKE_CXX_COMPILER=g++ -DCMAKE_CXX_FLAGS="-fno-sanitize-recover=all -Wno-array-bounds" >/dev/null
 cmake --build "$build" -j "$jobs"

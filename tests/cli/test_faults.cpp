@@ -192,14 +192,16 @@ TEST(KilledTrial, LeavesOnlyCompleteFilesOrTemporaries) {
   ASSERT_EQ(series, 1);
   const double total = r.wall_s;
 
-  constexpr int kKills = 16;
+  // 16 runs must really be killed while running; a run that had already finished (load
+  // on the machine changes the duration) is checked as well and another seed is tried.
+  constexpr int kKills = 16, kMaxRuns = 48;
   summaries = series = 0;
   int killed = 0, finished = 0;
-  for (int seed = 1; seed <= kKills; ++seed) {
+  for (int seed = 1; killed < kKills && seed <= kMaxRuns; ++seed) {
     std::mt19937 rng(static_cast<unsigned>(seed));
     // Points cluster near the end (where the files are committed) as well as anywhere.
-    const double at = seed % 4 == 0 ? total * std::uniform_real_distribution<double>(0.85, 1.05)(rng)
-                                    : total * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const double at = seed % 4 == 0 ? total * std::uniform_real_distribution<double>(0.8, 1.0)(rng)
+                                    : total * std::uniform_real_distribution<double>(0.0, 0.9)(rng);
     TempDir dir;
     std::vector<std::string> a = base;
     a.insert(a.end(), {"--seed", std::to_string(seed), "--out", dir.path() + "/out"});
@@ -214,9 +216,9 @@ TEST(KilledTrial, LeavesOnlyCompleteFilesOrTemporaries) {
     label << "seed " << seed << ", killed after " << at << " s of about " << total << " s";
     checkLeftovers(dir.path() + "/out", label.str(), &summaries, &series);
   }
-  std::cout << "kill points: " << kKills << " (" << killed << " killed, " << finished << " had finished); "
+  std::cout << "kill points: " << killed << " killed while running, " << finished << " runs had finished; "
             << "complete files found: " << series << " time series, " << summaries << " summaries\n";
-  EXPECT_GE(killed, kKills / 2) << "most kill points should land while the trial runs";
+  EXPECT_EQ(killed, kKills);
 }
 
 }  // namespace
