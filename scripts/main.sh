@@ -13,12 +13,16 @@ mkdir -p "$out"
 
 echo "== a climbing trial (wave gait, 8 cm step, rho1 = 0.5)"
 "$amos" trial --gait wave --obstacle step:h=0.08 --rho1 0.5 --distance 1 --time-limit 180 --out "$out/demo/climb"
-for e in convergence weights complex energy transfer; do
+for e in weights convergence complex; do
   echo "== amos run $e --quick"
   "$amos" run "$e" --quick --out "$out/quick/$e"
 done
-echo "== amos run heatmap --quick (with the weights just learned)"
-"$amos" run heatmap --quick --weights "$out/quick/weights/weights.json" --out "$out/quick/heatmap"
+# The later experiments use the learned-weights table just written.
+weights="$out/quick/weights/weights.json"
+for e in heatmap energy transfer; do
+  echo "== amos run $e --quick --weights $weights"
+  "$amos" run "$e" --quick --weights "$weights" --out "$out/quick/$e"
+done
 echo "== amos report"
 "$amos" report "$out"/quick/* "$out/demo/climb" --out "$out/report"
 echo "report bundle: $out/report/index.html"
