@@ -190,7 +190,7 @@ TEST(KilledTrial, LeavesOnlyCompleteFilesOrTemporaries) {
   checkLeftovers(full.path() + "/out", "uninterrupted run", &summaries, &series);
   ASSERT_EQ(summaries, 1);
   ASSERT_EQ(series, 1);
-  const double total = r.wall_s;
+  double total = r.wall_s;  // re-measured by every run that finishes
 
   // 16 runs must really be killed while running; a run that had already finished (load
   // on the machine changes the duration) is checked as well and another seed is tried.
@@ -205,13 +205,27 @@ TEST(KilledTrial, LeavesOnlyCompleteFilesOrTemporaries) {
     TempDir dir;
     std::vector<std::string> a = base;
     a.insert(a.end(), {"--seed", std::to_string(seed), "--out", dir.path() + "/out"});
+    const auto t0 = std::chrono::steady_clock::now();
     const pid_t pid = spawnAmos(a);
-    std::this_thread::sleep_for(std::chrono::duration<double>(at));
-    ::kill(pid, SIGKILL);
     int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (WIFSIGNALED(status)) ++killed;
-    else ++finished;
+    bool exited = false;
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < at) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        exited = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (!exited) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+    }
+    if (WIFSIGNALED(status)) {
+      ++killed;
+    } else {
+      ++finished;
+      total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     std::ostringstream label;
     label << "seed " << seed << ", killed after " << at << " s of about " << total << " s";
     checkLeftovers(dir.path() + "/out", label.str(), &summaries, &series);
