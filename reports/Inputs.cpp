@@ -143,6 +143,8 @@ nlohmann::json readJsonFile(const std::string& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path + ":" + std::to_string(lineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0)) + ": not valid JSON (" +
                      e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {  // out_of_range: 1e400 (found by fuzzing)
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
 }
 
@@ -211,6 +213,8 @@ ResultsDir readResultsDir(const fs::path& dir) {
           r.partial_notices.push_back(where + ": partial last line (an interrupted run); skipped");
           break;
         }
+        throw InputError(where + ": not valid JSON (" + e.what() + ")");
+      } catch (const nlohmann::json::exception& e) {  // out_of_range: 1e400
         throw InputError(where + ": not valid JSON (" + e.what() + ")");
       }
       if (!j.is_object()) throw InputError(where + ": expected a JSON object per line");

@@ -21,6 +21,9 @@ endif()
 if(TARGET amos_energetics)
   list(APPEND AMOS_FUZZ_ALL electrical_params:amos_energetics trajectory_csv:amos_energetics)
 endif()
+if(TARGET amos_reports)
+  list(APPEND AMOS_FUZZ_ALL report_inputs:amos_reports)
+endif()
 
 # The replay test: each target's source compiled again with its entry points renamed
 # (a generated wrapper per target), plus the list of targets for replay_main.cpp.

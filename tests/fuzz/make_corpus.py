@@ -70,6 +70,9 @@ def main():
         put("obstacle", "spec%02d" % i, s)
     put("rho1", "rho1.json", json.dumps({"rho1_right": 0.25, "rho1_left": 0.5}))
     put("rho1", "int.json", '{"rho1_right": 1, "rho1_left": -2e-3}')
+    # report_inputs: [mode byte: bit 0 = text columns outcome/key] + a CSV or JSON result
+    # file; its seeds (a trimmed trial time series and summary, a learning curve) are kept
+    # as they are and not rewritten here.
     # controller state: checkpoints written by control::saveState after 0 and 40 steps,
     # made by fuzz_controller_state itself (AMOS_FUZZ_WRITE_STATE_SEEDS=DIR, see its source)
     # trajectory CSVs
