@@ -25,11 +25,8 @@ supp="$root/scripts/sanitizer-suppressions"
 export ASAN_OPTIONS="abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
-# Skipped here: wall-clock assertions (they measure the optimised build, not the
-# instrumented one), and the closed-loop learning runs, which are meant to be "long"
-# (tests/closedloop/CMakeLists.txt labels them so as ClosedLoopLearning, but test discovery
-# also registers Learning.* unlabelled); under ASan one takes over ten minutes.
-skip='^(energetics\.)?ServoBus\.ControlRateTrialIsFast$|^Learning\.'
-ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE long -E "$skip" "$@"
+# The closed-loop learning runs are labelled long (their own executable), so -LE long
+# leaves them out; under ASan one takes over ten minutes.
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE long "$@"
 end=$(date +%s)
 echo "sanitize: ASan+UBSan build $((built - start)) s, tests $((end - built)) s"

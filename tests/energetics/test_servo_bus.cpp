@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -188,13 +187,14 @@ TEST(ServoBus, SensorSampleIsTheEncodedBusCurrent) {
   EXPECT_GT(r.sensor_count, 128);
 }
 
-TEST(ServoBus, ControlRateTrialIsFast) {
-  // 20 s of a 27 Hz trial with inputs jumping at random every period (worse than walking).
+TEST(ServoBus, ControlRateTrialNeedsBoundedSolverWork) {
+  // 20 s of a 27 Hz trial with inputs jumping at random every period (worse than walking):
+  // CVODE's step count per period stays bounded (speed itself is measured by amos bench,
+  // not asserted in a test).
   const ElectricalParams p = params();
   ServoBus bus(p);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> du(-1.0, 1.0), wu(-3.0, 3.0);
-  const auto t0 = std::chrono::steady_clock::now();
   long max_steps = 0;
   for (int k = 0; k < 540; ++k) {
     PeriodInput in;
@@ -204,9 +204,6 @@ TEST(ServoBus, ControlRateTrialIsFast) {
     }
     max_steps = std::max(max_steps, bus.step(in, 1.0 / 27.0).solver_steps);
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(secs, 3.0);
-  RecordProperty("ms_per_period", std::to_string(1e3 * secs / 540));
   EXPECT_LT(max_steps, 2000);
   EXPECT_NEAR(bus.time(), 20.0, 1e-9);
 }
