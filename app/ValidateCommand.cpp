@@ -35,6 +35,7 @@
 #include "app/AtomicFile.h"
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "app/FileSystem.h"
 #include "bridge/Codec.h"
 #include "energetics/Replay.h"
 #include "energetics/ServoBus.h"
@@ -308,19 +309,6 @@ std::vector<Pair> pairsFor(const RobotLog& log, int lag) {
   return v;
 }
 
-void makeDirs(const std::string& dir) {
-  std::string path;
-  std::stringstream ss(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') path = "/";
-  while (std::getline(ss, part, '/')) {
-    if (part.empty()) continue;
-    path += part + "/";
-    if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-      throw std::runtime_error(dir + ": cannot create directory: " + std::strerror(errno));
-  }
-}
-
 }  // namespace
 
 int validateCommand(const std::vector<std::string>& args);
@@ -443,7 +431,7 @@ int validateCommand(const std::vector<std::string>& args) {
 
   if (vm.count("out")) {
     const std::string dir = vm["out"].as<std::string>();
-    makeDirs(dir);
+    makeDirectories(dir);
     std::ostringstream csv;
     csv << "t_s,cycle,fresh,measured_raw,measured_a,predicted_a,predicted_raw,predicted_mean_a,phase,model_x_m\n";
     char buf[256];
