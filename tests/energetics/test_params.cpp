@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -22,7 +24,8 @@ json shippedJson() {
 
 // Writes j to a temporary file and returns the loader's error message ("" if none).
 std::string loadError(const std::string& text, std::string* path_out = nullptr) {
-  const std::string path = ::testing::TempDir() + "servo_electrical_bad.json";
+  // One file per process: ctest -j runs the Params tests side by side.
+  const std::string path = ::testing::TempDir() + "servo_electrical_bad_" + std::to_string(::getpid()) + ".json";
   {
     std::ofstream out(path);
     out << text;
