@@ -36,6 +36,7 @@
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
 #include "app/FileSystem.h"
+#include "app/RobotLog.h"
 #include "bridge/Codec.h"
 #include "energetics/Replay.h"
 #include "energetics/ServoBus.h"
@@ -46,116 +47,6 @@ namespace amos::app {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct RobotLog {
-  std::vector<double> t;
-  std::vector<long long> cycle;
-  std::vector<int> fresh, raw;
-  std::vector<double> current;
-  std::vector<MotorFrame> cmd;
-  std::vector<std::array<double, kMotors>> q;  // empty unless logged
-};
-
-double parseNumber(const std::string& s, const std::string& where, const std::string& col, bool allow_nan) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end == s.c_str() || *end != '\0' || errno == ERANGE)
-    throw std::runtime_error(where + ": column " + col + ": '" + s + "' is not a number");
-  if (std::isnan(v) && !allow_nan) throw std::runtime_error(where + ": column " + col + ": NaN");
-  if (std::isinf(v)) throw std::runtime_error(where + ": column " + col + ": infinite");
-  return v;
-}
-
-RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) header.push_back(c);
-  }
-  std::map<std::string, int> col;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (col.count(header[i])) throw std::runtime_error(path + ":1: column " + header[i] + " appears twice");
-    col[header[i]] = static_cast<int>(i);
-  }
-  auto need = [&](const std::string& name) {
-    const auto it = col.find(name);
-    if (it == col.end()) throw std::runtime_error(path + ":1: missing column " + name + " (not an amos robot log?)");
-    return it->second;
-  };
-  const int ct = need("t_s"), cc = need("cycle"), cf = need("fresh"), cr = need("current_raw"), ca = need("current_a");
-  std::array<int, kMotors> cm{}, cq{};
-  int nq = 0;
-  for (int m = 0; m < kMotors; ++m) {
-    cm[m] = need("cmd_" + motorName(m));
-    const auto it = col.find("q_" + motorName(m));
-    cq[m] = it == col.end() ? -1 : it->second;
-    nq += cq[m] >= 0;
-  }
-  if (nq != 0 && nq != kMotors) throw std::runtime_error(path + ":1: joint angle columns q_* are incomplete (" + std::to_string(nq) + " of 19)");
-
-  RobotLog log;
-  int lineno = 1;
-  std::vector<std::string> f;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string where = path + ":" + std::to_string(lineno);
-    if (line.empty()) {
-      if (in.peek() == EOF) break;  // a trailing empty line
-      throw std::runtime_error(where + ": empty line");
-    }
-    f.clear();
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = line.find(',', start);
-      f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (f.size() != header.size())
-      throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, the header has " +
-                               std::to_string(header.size()) + " (truncated or damaged record)");
-    const double t = parseNumber(f[ct], where, "t_s", false);
-    if (!log.t.empty() && !(t > log.t.back()))
-      throw std::runtime_error(where + ": t_s " + f[ct] + " does not increase");
-    const double cyc = parseNumber(f[cc], where, "cycle", false);
-    const double fr = parseNumber(f[cf], where, "fresh", false);
-    if (fr != 0 && fr != 1) throw std::runtime_error(where + ": column fresh: must be 0 or 1, got " + f[cf]);
-    const double raw = parseNumber(f[cr], where, "current_raw", false);
-    if (raw < 0 || raw > 255 || raw != std::floor(raw))
-      throw std::runtime_error(where + ": column current_raw: must be an ADC count 0..255, got " + f[cr]);
-    log.t.push_back(t);
-    log.cycle.push_back(static_cast<long long>(cyc));
-    log.fresh.push_back(static_cast<int>(fr));
-    log.raw.push_back(static_cast<int>(raw));
-    parseNumber(f[ca], where, "current_a", false);  // checked; the count is the measurement
-    log.current.push_back(cfg.current.amps(static_cast<int>(raw)));
-    MotorFrame m;
-    for (int k = 0; k < kMotors; ++k) {
-      m.cmd[k] = parseNumber(f[cm[k]], where, "cmd_" + motorName(k), true);  // NaN: sent as 0; clipped by the codec
-    }
-    log.cmd.push_back(m);
-    if (nq) {
-      std::array<double, kMotors> q{};
-      for (int k = 0; k < kMotors; ++k) q[k] = parseNumber(f[cq[k]], where, "q_" + motorName(k), false);
-      log.q.push_back(q);
-    }
-  }
-  if (log.t.size() < 2) throw std::runtime_error(path + ": fewer than 2 records");
-  bool any_cmd = false;
-  for (const MotorFrame& m : log.cmd)
-    for (double c : m.cmd) any_cmd = any_cmd || !std::isnan(c);
-  if (!any_cmd)
-    throw std::runtime_error(path + ": no commands logged (every cmd_ is NaN: a log of amos log?); nothing to predict from");
-  return log;
-}
 
 struct Prediction {
   std::vector<double> current_a, current_mean_a, x_m;
@@ -359,14 +250,7 @@ int validateCommand(const std::vector<std::string>& args) {
 
   std::vector<double> dt(log.t.size());
   for (std::size_t k = 0; k + 1 < log.t.size(); ++k) dt[k] = log.t[k + 1] - log.t[k];
-  std::vector<double> sorted(dt.begin(), dt.end() - 1);
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  // The log's median period; a control rate of a whole number of Hz within 0.5 % (the
-  // schedule's rate, the median carries clock jitter) is taken exactly.
-  const double hz = std::round(1.0 / median);
-  const double logPeriod = hz >= 1 && std::fabs(hz * median - 1.0) < 0.005 ? 1.0 / hz : median;
-  const double period = vm.count("control-rate") ? 1.0 / vm["control-rate"].as<double>() : logPeriod;
+  const double period = vm.count("control-rate") ? 1.0 / vm["control-rate"].as<double>() : logPeriod(log, path);
   dt.back() = period;
   long irregular = 0;
   for (std::size_t k = 0; k + 1 < dt.size(); ++k) irregular += std::abs(dt[k] - period) > 0.25 * period;
