@@ -28,6 +28,21 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
+// Whole numbers of a JSON file, checked before converting (a double beyond the target type,
+// or a negative number for an unsigned one, must not reach the conversion).
+std::uint64_t wholeUnsigned(const json& v) {
+  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
+  if (!v.is_number_unsigned()) throw std::runtime_error("must be >= 0");
+  return v.get<std::uint64_t>();
+}
+int wholeInt(const json& v) {
+  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 2147483647ull
+                             : (v.get<std::int64_t>() < -2147483647ll || v.get<std::int64_t>() > 2147483647ll))
+    throw std::runtime_error("out of range");
+  return static_cast<int>(v.get<std::int64_t>());
+}
+
 // Reads the fields present in j into cfg (unknown keys are errors).
 void readFields(const json& j, ExperimentConfig& c, const std::string& where) {
   if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");
@@ -37,7 +52,7 @@ void readFields(const json& j, ExperimentConfig& c, const std::string& where) {
     const std::string f = where + "." + k;
     try {
       if (k == "experiment") c.experiment = v.get<std::string>();
-      else if (k == "seed") c.seed = v.get<std::uint64_t>();
+      else if (k == "seed") c.seed = wholeUnsigned(v);
       else if (k == "heights_m") c.heights_m = v.get<std::vector<double>>();
       else if (k == "gaits") {
         c.gaits.clear();
@@ -57,7 +72,7 @@ void readFields(const json& j, ExperimentConfig& c, const std::string& where) {
           if (o.contains("omegas")) n.omegas = o["omegas"].get<std::vector<double>>();
           c.obstacles.push_back(n);
         }
-      } else if (k == "trials") c.trials = v.get<int>();
+      } else if (k == "trials") c.trials = wholeInt(v);
       else if (k == "mu") c.mu = v.get<double>();
       else if (k == "time_limit_s") c.time_limit_s = v.get<double>();
       else if (k == "episode_limit_s") c.episode_limit_s = v.get<double>();
@@ -167,6 +182,8 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
     j = json::parse(in);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   ExperimentConfig c;
   readFields(j, c, path);

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/AtomicFile.h"
 #include "app/FileSystem.h"
@@ -21,8 +22,22 @@ std::string num(double v, int prec = 6) {
   return os.str();
 }
 
+// Tolerant field access: records are read back from files, so a field may be absent or of
+// another type (docs/results.md: readers ignore what they do not know).
 double getD(const json& j, const char* k, double fallback = NAN) {
-  return j.contains(k) && j[k].is_number() ? j[k].get<double>() : fallback;
+  return j.is_object() && j.contains(k) && j[k].is_number() ? j[k].get<double>() : fallback;
+}
+std::string getS(const json& j, const char* k) {
+  return j.is_object() && j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string();
+}
+long getI(const json& j, const char* k) {
+  const double v = getD(j, k, 0);
+  return v >= -1e15 && v <= 1e15 ? static_cast<long>(v) : 0;
+}
+bool getB(const json& j, const char* k) { return j.is_object() && j.contains(k) && j[k].is_boolean() && j[k].get<bool>(); }
+const json& paramsOf(const json& r) {
+  static const json kNone = json::object();
+  return r.contains("params") && r["params"].is_object() ? r["params"] : kNone;
 }
 
 // Groups records by a cell id, in first-seen order of the ids produced by `order`.
@@ -75,7 +90,7 @@ LearnStats learnStats(const std::vector<const json*>& rs) {
   std::vector<double> conv, all, ct;
   for (const json* r : rs) {
     ++s.n;
-    const std::string o = r->value("outcome", "");
+    const std::string o = getS(*r, "outcome");
     if (o == "diverged") {
       ++s.n_diverged;
       continue;
@@ -97,12 +112,10 @@ LearnStats learnStats(const std::vector<const json*>& rs) {
   return s;
 }
 
-void write(const std::string& dir, const std::string& rel, const std::string& text, std::vector<std::string>& out) {
-  writeFileAtomic(dir + "/" + rel, text);
-  out.push_back(rel);
-}
+using Files = std::vector<std::pair<std::string, std::string>>;
+void write(const std::string&, const std::string& rel, const std::string& text, Files& out) { out.push_back({rel, text}); }
 
-std::string gaitOf(const json& p) { return p.contains("gait") && p["gait"].is_string() ? p["gait"].get<std::string>() : ""; }
+std::string gaitOf(const json& p) { return getS(p, "gait"); }
 
 }  // namespace
 
@@ -123,13 +136,14 @@ WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<j
   const Groups g = group(cfg, records);
   for (const std::string& id : g.order) {
     const auto& rs = g.by.at(id);
-    const json& p = (*rs.front())["params"];
-    if (!p.contains("h_m") || !p.contains("c")) continue;
+    const json& p = paramsOf(*rs.front());
+    const double h = getD(p, "h_m"), cv = getD(p, "c");
+    if (!std::isfinite(h) || !std::isfinite(cv)) continue;  // not a cell of the grid
     const LearnStats s = learnStats(rs);
     if (!std::isfinite(s.mean)) continue;  // every run diverged
     WeightsCell c;
-    c.h_m = p["h_m"].get<double>();
-    c.c = p["c"].get<double>();
+    c.h_m = h;
+    c.c = cv;
     c.gait = gaitOf(p);
     c.n = s.n;
     c.n_converged = s.n_converged;
@@ -138,14 +152,33 @@ WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<j
     c.basis = s.basis;
     c.converged_fraction = s.n > 0 ? double(s.n_converged) / s.n : 0;
     if (std::isfinite(s.ct_mean)) c.convergence_time_mean_s = s.ct_mean, c.convergence_time_sd_s = s.ct_sd;
+    // What the reader of the table (WeightsTable::fromJson) accepts; damaged records are named.
+    if (!(c.h_m >= 0 && c.h_m <= 1) || !(c.c > 0 && c.c <= 0.19) || !(c.mean >= 0 && c.mean <= 100) ||
+        !std::isfinite(c.sd))
+      throw std::runtime_error("records of " + id + ": h_m " + num(c.h_m) + ", c " + num(c.c) + ", rho1* " + num(c.mean) +
+                               " are not a learned weight (h_m in [0, 1] m, c in (0, 0.19], rho1 in [0, 100])");
+    for (const WeightsCell& o : t.cells)
+      if (o.h_m == c.h_m && o.c == c.c)
+        throw std::runtime_error("records of " + id + ": a second cell for h_m " + num(c.h_m) + ", c " + num(c.c));
     t.cells.push_back(c);
   }
   return t;
 }
 
 std::vector<std::string> writeTables(const std::string& dir, const ExperimentConfig& cfg, const std::vector<json>& records) {
-  std::vector<std::string> out;
+  const Files files = tableFiles(cfg, records);  // everything computed before anything is written
   makeDirectories(dir + "/tables");
+  std::vector<std::string> out;
+  for (const auto& [rel, text] : files) {
+    writeFileAtomic(dir + "/" + rel, text);
+    out.push_back(rel);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConfig& cfg, const std::vector<json>& records) {
+  const std::string dir;
+  Files out;
   const Groups g = group(cfg, records);
   const std::string e = cfg.experiment;
 
@@ -159,15 +192,15 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
        << "convergence time [s] |\n|---|---|---|---|---|---|---|---|\n";
     for (const std::string& id : g.order) {
       const auto& rs = g.by.at(id);
-      const json& p = (*rs.front())["params"];
+      const json& p = paramsOf(*rs.front());
       const LearnStats s = learnStats(rs);
       const double frac = s.n ? double(s.n_converged) / s.n : 0;
-      if (byObstacle) csv << p.value("obstacle_name", "") << ",\"" << p.value("obstacle", "") << "\",";
+      if (byObstacle) csv << getS(p, "obstacle_name") << ",\"" << getS(p, "obstacle") << "\",";
       else csv << num(getD(p, "h_m")) << ',';
       csv << gaitOf(p) << ',' << num(getD(p, "c")) << ',' << s.n << ',' << s.n_converged << ',' << num(frac) << ','
           << s.n_diverged << ',' << s.basis << ',' << num(s.mean) << ',' << num(s.sd) << ',' << num(s.ct_mean) << ','
           << num(s.ct_sd) << '\n';
-      md << "| " << (byObstacle ? p.value("obstacle_name", "") : num(getD(p, "h_m") * 100, 3)) << " | " << gaitOf(p)
+      md << "| " << (byObstacle ? getS(p, "obstacle_name") : num(getD(p, "h_m") * 100, 3)) << " | " << gaitOf(p)
          << " | " << num(getD(p, "c")) << " | " << s.n << " | " << s.n_converged << " | " << num(s.mean, 4) << " | "
          << num(s.sd, 4) << " | "
          << (std::isfinite(s.ct_mean) ? num(s.ct_mean, 4) + " ± " + num(s.ct_sd, 3) : std::string("—")) << " |\n";
@@ -179,16 +212,13 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
     runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,time_s,trials,reflexes,successes,wall_s\n";
     for (const std::string& id : g.order)
       for (const json* r : g.by.at(id))
-        runs << (*r)["key"].get<std::string>() << ',' << r->value("outcome", "") << ',' << num(getD(*r, "rho1"), 9)
+        runs << (*r)["key"].get<std::string>() << ',' << getS(*r, "outcome") << ',' << num(getD(*r, "rho1"), 9)
              << ',' << num(getD(*r, "rho1_right"), 9) << ',' << num(getD(*r, "rho1_left"), 9) << ','
-             << (r->value("converged", false) ? "true" : "false") << ',' << num(getD(*r, "convergence_time_s")) << ','
-             << num(getD(*r, "time_s")) << ',' << r->value("trials", 0) << ',' << r->value("reflexes", 0) << ','
-             << r->value("successes", 0) << ',' << num(getD(*r, "wall_s"), 4) << '\n';
+             << (getB(*r, "converged") ? "true" : "false") << ',' << num(getD(*r, "convergence_time_s")) << ','
+             << num(getD(*r, "time_s")) << ',' << getI(*r, "trials") << ',' << getI(*r, "reflexes") << ','
+             << getI(*r, "successes") << ',' << num(getD(*r, "wall_s"), 4) << '\n';
     write(dir, "tables/runs.csv", runs.str(), out);
-    if (e == "weights") {
-      saveWeights(dir + "/weights.json", weightsFromRecords(cfg, records));
-      out.push_back("weights.json");
-    }
+    if (e == "weights") out.push_back({"weights.json", weightsFromRecords(cfg, records).toJson().dump(2) + "\n"});
     return out;
   }
 
@@ -199,17 +229,18 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
     std::map<std::string, std::map<double, std::map<double, double>>> rate;
     for (const std::string& id : g.order) {
       const auto& rs = g.by.at(id);
-      const json& p = (*rs.front())["params"];
+      const json& p = paramsOf(*rs.front());
       std::map<std::string, int> n;
       std::vector<double> ts;
       for (const json* r : rs) {
-        const std::string o = r->value("outcome", "");
+        const std::string o = getS(*r, "outcome");
         ++n[o];
         if (o == "success") ts.push_back(getD(*r, "time_s"));
       }
       const double sr = double(n["success"]) / double(rs.size());
-      rate[p.value("config", "")][getD(p, "h_m")][getD(p, "c")] = sr;
-      csv << p.value("config", "") << ',' << num(getD(p, "h_m")) << ',' << gaitOf(p) << ',' << num(getD(p, "c")) << ','
+      if (std::isfinite(getD(p, "h_m")) && std::isfinite(getD(p, "c")))  // (NaN is no map key)
+        rate[getS(p, "config")][getD(p, "h_m")][getD(p, "c")] = sr;
+      csv << getS(p, "config") << ',' << num(getD(p, "h_m")) << ',' << gaitOf(p) << ',' << num(getD(p, "c")) << ','
           << rs.size() << ',' << n["success"] << ',' << num(sr) << ',' << n["reflex"] << ',' << n["timeout"] << ','
           << n["fell"] << ',' << n["left-lane"] << ',' << n["diverged"] << ',' << num(getD(p, "rho1")) << ','
           << num(getD(p, "omega")) << ',' << num(meanSd(ts).first) << '\n';
@@ -254,11 +285,11 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
     md << "| obstacle | omega | rho1 | n | reached 1 m | P_t [W·s] | epsilon | time [s] |\n|---|---|---|---|---|---|---|---|\n";
     for (const std::string& id : g.order) {
       const auto& rs = g.by.at(id);
-      const json& p = (*rs.front())["params"];
+      const json& p = paramsOf(*rs.front());
       std::vector<double> en, eps, t, pw;
       int succ = 0, refl = 0;
       for (const json* r : rs) {
-        if (r->value("outcome", "") == "success") ++succ;
+        if (getS(*r, "outcome") == "success") ++succ;
         if (getD(*r, "reflex_periods", 0) > 0) ++refl;
         for (auto [k, v] : {std::pair<const char*, std::vector<double>*>{"energy_ws", &en},
                             {"specific_resistance", &eps}, {"time_s", &t}, {"mean_power_w", &pw}})
@@ -267,11 +298,11 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
       const auto [em, es] = meanSd(en);
       const auto [xm, xs] = meanSd(eps);
       const auto [tm, tsd] = meanSd(t);
-      csv << p.value("obstacle_name", "") << ",\"" << p.value("obstacle", "") << "\"," << gaitOf(p) << ','
+      csv << getS(p, "obstacle_name") << ",\"" << getS(p, "obstacle") << "\"," << gaitOf(p) << ','
           << num(getD(p, "c")) << ',' << num(getD(p, "omega")) << ',' << num(getD(p, "rho1")) << ',' << rs.size()
           << ',' << succ << ',' << refl << ',' << num(em) << ',' << num(es) << ',' << num(xm) << ',' << num(xs) << ','
           << num(tm) << ',' << num(tsd) << ',' << num(meanSd(pw).first) << '\n';
-      md << "| " << p.value("obstacle_name", "") << " | " << num(getD(p, "omega")) << " | " << num(getD(p, "rho1"), 4)
+      md << "| " << getS(p, "obstacle_name") << " | " << num(getD(p, "omega")) << " | " << num(getD(p, "rho1"), 4)
          << " | " << rs.size() << " | " << succ << " | " << num(em, 5) << " ± " << num(es, 3) << " | " << num(xm, 4)
          << " ± " << num(xs, 3) << " | " << num(tm, 4) << " |\n";
     }
@@ -285,12 +316,13 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
   csv << "key,outcome,h_m,gait,c,rho1,distance_m,lateral_m,time_s,cycles,valid,skipped,energy_ws,mean_current_a\n";
   for (const std::string& id : g.order)
     for (const json* r : g.by.at(id)) {
-      const json& p = (*r)["params"];
-      const json link = r->value("link", json::object());
-      csv << (*r)["key"].get<std::string>() << ',' << r->value("outcome", "") << ',' << num(getD(p, "h_m")) << ','
+      const json& p = paramsOf(*r);
+      static const json kNoLink = json::object();
+      const json& link = r->contains("link") ? (*r)["link"] : kNoLink;
+      csv << (*r)["key"].get<std::string>() << ',' << getS(*r, "outcome") << ',' << num(getD(p, "h_m")) << ','
           << gaitOf(p) << ',' << num(getD(p, "c")) << ',' << num(getD(p, "rho1")) << ',' << num(getD(*r, "distance_m"))
-          << ',' << num(getD(*r, "lateral_m")) << ',' << num(getD(*r, "time_s")) << ',' << link.value("cycles", 0) << ','
-          << link.value("valid", 0) << ',' << link.value("skipped", 0) << ',' << num(getD(*r, "energy_ws")) << ','
+          << ',' << num(getD(*r, "lateral_m")) << ',' << num(getD(*r, "time_s")) << ',' << getI(link, "cycles") << ','
+          << getI(link, "valid") << ',' << getI(link, "skipped") << ',' << num(getD(*r, "energy_ws")) << ','
           << num(getD(*r, "mean_current_a")) << '\n';
     }
   write(dir, "tables/transfer.csv", csv.str(), out);

@@ -62,7 +62,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   std::vector<Shard> shards;
   for (const std::string& d : positional) {
     if (!fileExists(d + "/manifest.json")) throw UsageError("merge: " + d + " has no manifest.json (not a results directory)");
-    Shard s{d, readJsonFile(d + "/manifest.json"), {}};
+    Shard s{d, readManifest(d + "/manifest.json"), {}};
     const RecordsFile rf = readRecords(d + "/records.jsonl", false);
     if (rf.had_partial_line)
       std::cerr << "amos merge: " << d << "/records.jsonl ends in a partial line (a run in flight when it stopped); skipped\n";
@@ -96,8 +96,13 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
       owner[k] = s.dir;
       all.push_back(&r);
     }
-  ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], shards.front().dir + "/manifest.json: config");
-  validate(cfg);
+  const std::string firstManifest = shards.front().dir + "/manifest.json";
+  ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
+  try {
+    validate(cfg);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(firstManifest + ": config: " + e.what());
+  }
   const std::vector<RunSpec> runs = makeRuns(cfg, 0);
   std::map<std::string, size_t> order;
   for (size_t i = 0; i < runs.size(); ++i) order[runs[i].key] = i;
@@ -135,11 +140,12 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   json seeds = json::object();
   for (const Shard& s : shards) {
     started = std::min(started, s.manifest.value("started", started));
-    if (s.manifest["finished"].is_string()) finished = std::max(finished, s.manifest["finished"].get<std::string>());
-    from.push_back({{"dir", s.dir}, {"shard", s.manifest["shard"]}, {"records", s.records.size()},
-                    {"started", s.manifest["started"]}, {"finished", s.manifest["finished"]},
-                    {"complete", s.manifest.value("complete", false)}, {"machine", s.manifest["machine"]},
-                    {"amos_version", s.manifest["amos_version"]}, {"git_commit", s.manifest["git_commit"]},
+    auto field = [&](const char* k) { return s.manifest.contains(k) ? s.manifest[k] : json(nullptr); };
+    if (field("finished").is_string()) finished = std::max(finished, field("finished").get<std::string>());
+    from.push_back({{"dir", s.dir}, {"shard", field("shard")}, {"records", s.records.size()},
+                    {"started", field("started")}, {"finished", field("finished")},
+                    {"complete", s.manifest.value("complete", false)}, {"machine", field("machine")},
+                    {"amos_version", field("amos_version")}, {"git_commit", field("git_commit")},
                     {"sessions", s.manifest.value("sessions", json::array())}});
     if (s.manifest.contains("seeds") && s.manifest["seeds"].contains("runs"))
       for (const auto& [k, v] : s.manifest["seeds"]["runs"].items()) seeds[k] = v;

@@ -19,11 +19,19 @@ namespace amos::app {
 
 RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   RecordsFile out;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 && errno == ENOENT) return out;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+  std::string text;
+  try {
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  } catch (const std::ios_base::failure& e) {
+    throw std::runtime_error(path + ": cannot read: " + e.what());
+  }
   in.close();
   size_t complete = text.rfind('\n');
   complete = complete == std::string::npos ? 0 : complete + 1;  // bytes of complete lines
@@ -48,8 +56,14 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": not a JSON record (" + e.what() + ")");
     }
+    const std::string where = path + ":" + std::to_string(line);
     if (!j.is_object() || !j.contains("key") || !j["key"].is_string())
-      throw std::runtime_error(path + ":" + std::to_string(line) + ": a record needs a string \"key\"");
+      throw std::runtime_error(where + ": a record needs a string \"key\"");
+    if (j["key"].get<std::string>().empty()) throw std::runtime_error(where + ": empty \"key\"");
+    if (j.contains("params") && !j["params"].is_object())
+      throw std::runtime_error(where + ": \"params\" must be an object");
+    if (j.contains("outcome") && !j["outcome"].is_string())
+      throw std::runtime_error(where + ": \"outcome\" must be a string");
     if (seen[j["key"].get<std::string>()]++ == 1) out.duplicates.push_back(j["key"].get<std::string>());
     out.records.push_back(std::move(j));
   }
@@ -117,12 +131,37 @@ nlohmann::json machineInfo() {
 
 nlohmann::json readJsonFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read");
+  if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
+  } catch (const std::ios_base::failure& e) {  // e.g. a directory
+    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
+}
+
+nlohmann::json readManifest(const std::string& path) {
+  nlohmann::json m = readJsonFile(path);
+  auto bad = [&](const std::string& field, const std::string& why) {
+    return std::runtime_error(path + ": " + field + ": " + why + " (not a manifest of amos run?)");
+  };
+  if (!m.is_object()) throw std::runtime_error(path + ": expected a JSON object (not a manifest of amos run?)");
+  for (const char* k : {"experiment", "config_hash"})
+    if (!m.contains(k) || !m[k].is_string()) throw bad(k, "missing or not a string");
+  if (!m.contains("config") || !m["config"].is_object()) throw bad("config", "missing or not an object");
+  if (m.contains("format") && m["format"] != "amos-results-1") throw bad("format", "must be \"amos-results-1\"");
+  for (const char* k : {"started", "git_commit", "amos_version"})
+    if (m.contains(k) && !m[k].is_string()) throw bad(k, "must be a string");
+  for (const char* k : {"shard", "finished", "merged"})
+    if (m.contains(k) && !m[k].is_string() && !m[k].is_null()) throw bad(k, "must be a string or null");
+  if (m.contains("complete") && !m["complete"].is_boolean()) throw bad("complete", "must be true or false");
+  if (m.contains("sessions") && !m["sessions"].is_array()) throw bad("sessions", "must be an array");
+  if (m.contains("seeds")) {
+    if (!m["seeds"].is_object()) throw bad("seeds", "must be an object");
+    if (m["seeds"].contains("runs") && !m["seeds"]["runs"].is_object()) throw bad("seeds.runs", "must be an object");
+  }
+  return m;
 }
 
 bool fileExists(const std::string& path) {

@@ -20,7 +20,8 @@ struct RecordsFile {
 
 // Reads DIR/records.jsonl (absent: no records). A trailing partial line is skipped (and,
 // with truncate_partial, cut off the file). Any other line that is not a JSON object with a
-// string "key" is an error naming the line.
+// non-empty string "key" (and, when present, an object "params" and a string "outcome") is
+// an error (std::runtime_error) naming the file and the line.
 RecordsFile readRecords(const std::string& path, bool truncate_partial);
 
 // Appends records to a records.jsonl; thread-safe.
@@ -43,6 +44,14 @@ nlohmann::json machineInfo();  // hostname, cores (usable by this process), hard
 int usableCores();             // CPUs in this process's affinity mask (>= 1)
 
 nlohmann::json readJsonFile(const std::string& path);  // throws naming the file
+
+// DIR/manifest.json of a results directory: a JSON object with string "experiment" and
+// "config_hash", an object "config", and the other fields amos run and merge use of the right
+// type when present (started, git_commit, amos_version: string; shard, finished, merged:
+// string or null;
+// complete: bool; sessions: array; seeds, seeds.runs: objects). Throws std::runtime_error
+// naming the file and the field.
+nlohmann::json readManifest(const std::string& path);
 bool fileExists(const std::string& path);
 
 }  // namespace amos::app

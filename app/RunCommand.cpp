@@ -231,7 +231,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
   if (fileExists(manifestPath)) {
-    manifest = readJsonFile(manifestPath);
+    manifest = readManifest(manifestPath);
     checkResumable(manifest, cfg, hash, shardText, out);
   } else {
     makeDirectories(out);

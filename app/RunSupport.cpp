@@ -63,12 +63,14 @@ void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std
     throw UsageError("run: " + dir + " holds results of experiment '" + manifest.value("experiment", "") +
                      "'; use another --out");
   if (manifest.value("config_hash", "") != hash) {
-    std::string diff = manifest.contains("config") ? configDifferences(manifest["config"], cfg.toJson()) : "";
+    std::string diff = manifest.contains("config") && manifest["config"].is_object()
+                           ? configDifferences(manifest["config"], cfg.toJson())
+                           : "";
     if (diff.empty()) diff = "the robot or electrical data files changed";
     throw UsageError("run: " + dir + " was made with a different configuration (" + diff +
                      "); resume with the same options, or use another --out");
   }
-  const std::string was = manifest["shard"].is_string() ? manifest["shard"].get<std::string>() : "";
+  const std::string was = manifest.contains("shard") && manifest["shard"].is_string() ? manifest["shard"].get<std::string>() : "";
   if (was != shard)
     throw UsageError("run: " + dir + " holds " + (was.empty() ? "the whole experiment" : "shard " + was) + ", not " +
                      (shard.empty() ? "the whole experiment" : "shard " + shard) + "; use another --out");

@@ -42,6 +42,13 @@ double number(const nlohmann::json& cell, const char* key, const std::string& wh
   return v;
 }
 
+// A count: a whole number in [0, 1e9] (not cast from any double).
+int count(const nlohmann::json& cell, const char* key, const std::string& where) {
+  const double v = number(cell, key, where, false);
+  if (!(v >= 0 && v <= 1e9) || v != std::floor(v)) throw std::runtime_error(where + "." + key + ": must be a whole number >= 0");
+  return static_cast<int>(v);
+}
+
 }  // namespace
 
 double WeightsTable::lookup(double h_m, double c) const {
@@ -93,8 +100,8 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
     c.c = number(cj, "c", where);
     c.mean = number(cj, "mean", where);
     c.sd = number(cj, "sd", where, false);
-    c.n = static_cast<int>(number(cj, "n", where, false));
-    c.n_converged = static_cast<int>(number(cj, "n_converged", where, false));
+    c.n = count(cj, "n", where);
+    c.n_converged = count(cj, "n_converged", where);
     c.converged_fraction = number(cj, "converged_fraction", where, false);
     if (cj.contains("gait") && cj["gait"].is_string()) c.gait = cj["gait"].get<std::string>();
     if (cj.contains("basis") && cj["basis"].is_string()) c.basis = cj["basis"].get<std::string>();

@@ -27,10 +27,11 @@ fi
 build="${AMOS_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="$(nproc)"; ((jobs > 2)) && jobs=2
 t0=$(date +%s)
-# Only the libraries that have parsers are built (not app/, not the GoogleTest suites);
+# Only the libraries that have parsers are built (of app/ only its readers, amos_app_inputs;
+# not the amos executable, not the GoogleTest suites);
 # all of them instrumented for coverage (fuzzer-no-link) and with ASan/UBSan, UB fatal.
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;reports" \
+      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;reports;app" \
       -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link -fno-sanitize-recover=all" >/dev/null
 cmake --build "$build" -j "$jobs" --target amos_fuzz
 t1=$(date +%s)
@@ -39,7 +40,8 @@ echo "fuzz.sh: built the fuzz targets in $((t1 - t0)) s"
 targets=("$@")
 if ((${#targets[@]} == 0)); then
   targets=(answer_framer command_parser codec serial_config description obstacle
-           electrical_params rho1 controller_state trajectory_csv report_inputs)
+           electrical_params rho1 controller_state trajectory_csv report_inputs
+           records manifest experiment weights robot_log)
 fi
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
@@ -54,9 +56,10 @@ for t in "${targets[@]}"; do
   mkdir -p "$work"
   dict=(); maxlen=16384
   case "$t" in
-    serial_config|description|electrical_params|rho1|controller_state) dict=(-dict="$root/tests/fuzz/json.dict") ;;
+    serial_config|description|electrical_params|rho1|controller_state|records|manifest|experiment|weights)
+      dict=(-dict="$root/tests/fuzz/json.dict") ;;
     obstacle) dict=(-dict="$root/tests/fuzz/obstacle.dict"); maxlen=512 ;;
-    trajectory_csv|report_inputs) dict=(-dict="$root/tests/fuzz/csv.dict"); maxlen=4096 ;;
+    trajectory_csv|report_inputs|robot_log) dict=(-dict="$root/tests/fuzz/csv.dict"); maxlen=4096 ;;
     answer_framer|command_parser|codec) maxlen=512 ;;
   esac
   log="$build/logs/$t.log"

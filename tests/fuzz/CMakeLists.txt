@@ -24,6 +24,10 @@ endif()
 if(TARGET amos_reports)
   list(APPEND AMOS_FUZZ_ALL report_inputs:amos_reports)
 endif()
+if(TARGET amos_app_inputs)
+  list(APPEND AMOS_FUZZ_ALL records:amos_app_inputs manifest:amos_app_inputs experiment:amos_app_inputs
+       weights:amos_app_inputs robot_log:amos_app_inputs)
+endif()
 
 # The replay test: each target's source compiled again with its entry points renamed
 # (a generated wrapper per target), plus the list of targets for replay_main.cpp.

@@ -1,0 +1,41 @@
+// The manifest reader of amos run (resume) and amos merge (app::readManifest on
+// manifest.json), then what they do with an accepted manifest: the configuration in it
+// (ExperimentConfig::fromJson, validate, the grid of runs).
+#include "app/Experiment.h"
+#include "app/ResultsStore.h"
+#include "tests/fuzz/FuzzUtil.h"
+#include "tests/fuzz/GridBound.h"
+
+using namespace amos;
+using nlohmann::json;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string& path = fuzz::writeScratch(data, size, ".json");
+  json m;
+  try {
+    m = app::readManifest(path);
+  } catch (const std::runtime_error& e) {
+    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ":", 0) == 0);  // names the file
+    return 0;
+  }
+  AMOS_FUZZ_CHECK(m.is_object() && m["experiment"].is_string() && m["config"].is_object());
+  app::ExperimentConfig cfg;
+  try {
+    cfg = app::ExperimentConfig::fromJson(m["config"], path + ": config");
+  } catch (const std::runtime_error& e) {
+    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ": config", 0) == 0);
+    return 0;
+  }
+  try {
+    app::validate(cfg);
+  } catch (const std::invalid_argument&) {
+    return 0;
+  }
+  if (fuzz::gridBound(cfg) <= 20000) {  // (a grid of a million runs is valid, but slow to enumerate here)
+    try {
+      for (const app::RunSpec& r : app::makeRuns(cfg, 0.1)) AMOS_FUZZ_CHECK(!r.key.empty() && r.seed >= 1);
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return 0;
+}

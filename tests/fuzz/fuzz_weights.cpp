@@ -1,0 +1,33 @@
+// The learned-weights table (app::loadWeights on weights.json: --weights,
+// data/learned_weights.json) and its lookup at heights and c values inside, at the edges of
+// and outside the table: an accepted table gives a finite rho1 in [0, 100] everywhere.
+#include <cmath>
+
+#include "app/Weights.h"
+#include "tests/fuzz/FuzzUtil.h"
+
+using namespace amos;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string& path = fuzz::writeScratch(data, size, ".json");
+  app::WeightsTable t;
+  try {
+    t = app::loadWeights(path);
+  } catch (const std::runtime_error& e) {
+    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file (and field)
+    return 0;
+  }
+  AMOS_FUZZ_CHECK(!t.cells.empty());
+  std::vector<double> hs = {-1, 0, 0.02, 0.08, 0.5, 1, 10}, cs = {1e-9, 0.03, 0.1, 0.19, 5};
+  for (const app::WeightsCell& c : t.cells) hs.push_back(c.h_m), cs.push_back(c.c);
+  for (double h : hs)
+    for (double c : cs) {
+      const double r = t.lookup(h, c);
+      AMOS_FUZZ_CHECK(std::isfinite(r) && r >= 0 && r <= 100);
+    }
+  // Written again (as amos run weights does), it reads back to the same table.
+  const app::WeightsTable back = app::WeightsTable::fromJson(t.toJson(), "again");
+  AMOS_FUZZ_CHECK(back.cells.size() == t.cells.size());
+  for (const app::WeightsCell& c : t.cells) AMOS_FUZZ_CHECK(back.lookup(c.h_m, c.c) == t.lookup(c.h_m, c.c));
+  return 0;
+}
