@@ -19,7 +19,7 @@ const CommandRegistration kRegistration{"learn", "learn rho1 in a convergence tr
 int learnCommand(const std::vector<std::string>& args) {
   po::options_description o("learn options");
   o.add_options()
-      ("obstacle", po::value<std::string>()->default_value("step:h=0.08,d=0.75"), "obstacle SPEC (amos trial --help); autonomous mode wants a pen")
+      ("obstacle", po::value<std::string>(), "obstacle SPEC (amos trial --help); default step:h=0.08,d=0.75, with --autonomous arena:h=0.08,d=0.75")
       ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (paper: 0.01 experiments 1-2, 0.1 experiment 3)")
@@ -50,7 +50,8 @@ int learnCommand(const std::vector<std::string>& args) {
   if (!(spec.episode_limit_s > 0)) throw UsageError("learn: --episode-limit must be > 0");
   if (!(spec.success_distance_m > 0 && spec.success_distance_m <= 100)) throw UsageError("learn: --distance must be in (0, 100] m");
   spec.autonomous = vm.count("autonomous") > 0;
-  spec.sim.obstacle = vm["obstacle"].as<std::string>();
+  spec.sim.obstacle = vm.count("obstacle") ? vm["obstacle"].as<std::string>()
+                                            : spec.autonomous ? "arena:h=0.08,d=0.75" : "step:h=0.08,d=0.75";
   spec.sim.seed = vm["seed"].as<unsigned long long>();
   spec.sim.noise = vm["noise"].as<double>();
   if (!(spec.sim.noise >= 0 && spec.sim.noise <= 0.5)) throw UsageError("learn: --noise must be in [0, 0.5]");

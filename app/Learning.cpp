@@ -20,7 +20,7 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
     curve.emplace(spec.curve_path);
     curve->out() << std::setprecision(9)
                  << "time_s,trial,rho1_right,rho1_left,x1_right,x1_left,x0_right,x0_left,bj_output,us_right,us_left,"
-                    "trunk_x_m,event\n";
+                    "trunk_x_m,trunk_y_m,yaw_rad,event\n";
   }
   LearnResult r;
   double offset = 0;     // simulated time of the previous episodes (the robot's clock restarts)
@@ -30,6 +30,12 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
   r.trials = 1;
   TrunkPose start = robot.trunkPose();
   double episodeStart = 0;
+  // Autonomous mode counts a climb whenever the ground under the trunk centre rises to a
+  // higher level (arena terraces; walking back down and up again counts again), and
+  // converges only when the robot climbed at least once while rho1 stayed unchanged.
+  constexpr double kClimbRise = 0.005;  // [m]
+  double level = robot.terrain().heightAt(start.x, start.y);
+  int climbsSinceChange = 0;
   while (true) {
     const SensorFrame s = robot.sense();
     const MotorFrame m = controller.step(s);
@@ -43,7 +49,7 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
     const control::ControllerOutputs& o = controller.outputs();
     const double t = offset + robot.time();
     const double rho = 0.5 * (o.rho1[0] + o.rho1[1]);
-    if (rho != rhoBefore) lastChange = t, rhoBefore = rho;
+    if (rho != rhoBefore) lastChange = t, rhoBefore = rho, climbsSinceChange = 0;
 
     const TrunkPose p = robot.trunkPose();
     const double progress = p.x - start.x;
@@ -54,13 +60,18 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
     else if (!spec.autonomous && std::abs(p.y - start.y) > spec.lane_half_width_m) event = "left-lane", ++r.lane_exits;
     else if (!spec.autonomous && progress >= spec.success_distance_m) event = "success", ++r.successes;
     else if (!spec.autonomous && t - episodeStart >= spec.episode_limit_s) event = "timeout", ++r.timeouts;
+    else if (spec.autonomous) {
+      const double ground = robot.terrain().heightAt(p.x, p.y);
+      if (ground > level + kClimbRise) event = "climbed", ++r.successes, ++climbsSinceChange;
+      if (std::abs(ground - level) > kClimbRise) level = ground;
+    }
     if (curve)
       curve->out() << t << ',' << r.trials << ',' << o.rho1[0] << ',' << o.rho1[1] << ',' << o.x1[0] << ',' << o.x1[1] << ','
                    << o.x0[0] << ',' << o.x0[1] << ',' << o.bj << ',' << s.us[0] << ',' << s.us[1] << ',' << progress << ','
-                   << event << '\n';
+                   << p.y - start.y << ',' << p.yaw << ',' << event << '\n';
 
     r.time_s = t;
-    if (t - lastChange >= cfg.convergence_time_s) {
+    if (t - lastChange >= cfg.convergence_time_s && (!spec.autonomous || climbsSinceChange > 0)) {
       r.converged = true;
       r.convergence_time_s = lastChange;
       r.reason = "rho1 unchanged for " + std::to_string(cfg.convergence_time_s) + " s";
@@ -75,6 +86,7 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
       offset += robot.time();
       robot.reset(false);  // the noise generator runs on, so approaches differ
       start = robot.trunkPose();
+      level = robot.terrain().heightAt(start.x, start.y);
       episodeStart = offset;
       ++r.trials;
     }

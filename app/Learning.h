@@ -5,8 +5,10 @@
 //    over and advanced `success_distance_m`), fall, lane exit or episode timeout, the
 //    robot is put back at the start. The controller keeps running, as the original
 //    simulation only moved the robot back: rho1, the CPG and the filters carry over.
-//  - autonomous mode: no resets; the reflex signal drives an avoidance turn, so in a pen
-//    the robot meets a wall again and again (paper Video S1).
+//  - autonomous mode: no resets (but after a fall); the reflex signal drives an avoidance
+//    turn, so in the arena (terraces, model/Obstacles.cpp) the robot meets a face again and
+//    again (paper Video S1). A climb onto a higher level counts as a success; convergence
+//    also needs a climb since the last change of rho1 (walking off must not count).
 #pragma once
 
 #include <string>
@@ -34,7 +36,7 @@ struct LearnResult {
   double convergence_time_s = 0;    // time of the last change of rho1 (when converged)
   double time_s = 0;                // simulated time used
   int trials = 0;                   // approaches (episodes) started
-  int reflexes = 0, successes = 0, falls = 0, lane_exits = 0, timeouts = 0;
+  int reflexes = 0, successes = 0 /* autonomous: climbs */, falls = 0, lane_exits = 0, timeouts = 0;
   std::string reason;
 };
 

@@ -88,7 +88,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
       ("convergence-time", po::value<double>(), "learning: rho1 unchanged this long counts as converged [s]")
       ("distance", po::value<double>(), "goal distance of a trial / success distance of an approach [m]")
       ("obstacle", po::value<std::string>(), "obstacle spec template ({h} = height, {d} = distance to the face)")
-      ("autonomous", "learning without resets (obstacle default then pen:h={h},d=0.75)")
+      ("autonomous", "learning without resets (obstacle default then arena:h={h},d=0.75)")
       ("noise", po::value<double>(), "uniform sensor noise amplitude")
       ("control-rate", po::value<double>(), "control rate [Hz]")
       ("rho1", po::value<double>(), "heatmap/energy/transfer: this fixed rho1 instead of the weights table")
@@ -151,7 +151,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   if (vm.count("autonomous")) {
     if (cfg.kind() != "learn") throw UsageError("run: --autonomous is for convergence, weights and complex");
     cfg.autonomous = true;
-    if (!vm.count("obstacle") && cfg.obstacle.rfind("step:", 0) == 0) cfg.obstacle = "pen:h={h},d=0.75";
+    if (!vm.count("obstacle") && cfg.obstacle.rfind("step:", 0) == 0) cfg.obstacle = "arena:h={h},d=0.75";
   }
   if (vm.count("obstacle")) cfg.obstacle = vm["obstacle"].as<std::string>();
   if (vm.count("noise")) cfg.noise = vm["noise"].as<double>();

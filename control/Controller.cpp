@@ -142,7 +142,7 @@ MotorFrame stepOriginal(const ControllerConfig& cfg, ControllerState& s,
 
   // 8) Obstacle avoidance and logging.
   ControllerOutputs& o = s.out;
-  o.avoidance_turn = s.avoid.step(cfg.avoidance, s.ico[0].x0, s.ico[1].x0);
+  o.avoidance_turn = s.avoid.step(cfg.avoidance, s.ico[0].x0, s.ico[1].x0, in.by_ori);
   for (int k = 0; k < 2; ++k) {
     o.x0[k] = s.ico[k].x0;
     o.x1[k] = s.ico[k].x1;

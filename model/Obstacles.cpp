@@ -156,6 +156,24 @@ Terrain makeTerrain(const std::string& text, double frontX) {
     aabb(t, -a, a, a, a + w, h, "pen left");
     aabb(t, -a, a, -a - w, -a, h, "pen right");
     t.faceX = a;
+  } else if (kind == "arena") {
+    // Autonomous learning without resets: terraces around the start, each a square ring
+    // one step h higher than the ring inside it, so every climb leads to a new face and
+    // an avoidance turn leads along a face into a corner where the next face stands.
+    s.declare({{"h", kH}, {"d", {false, 0.75, 0.05, 5}}, {"width", {false, 1.0, 0.3, 5}},
+               {"levels", {false, 12, 1, 40}}});
+    const double a = frontX + s.num("d"), w = s.num("width"), h = s.num("h");
+    const double levels = s.num("levels");
+    if (levels != std::floor(levels)) s.fail("levels must be a whole number");
+    for (int k = 1; k <= static_cast<int>(levels); ++k) {
+      const double in = a + (k - 1) * w, out = in + (k == levels ? 10.0 : w), top = k * h;  // the last: a plateau
+      const std::string name = "arena level " + std::to_string(k);
+      aabb(t, in, out, -out, out, top, name + " front");
+      aabb(t, -out, -in, -out, out, top, name + " back");
+      aabb(t, -in, in, in, out, top, name + " left");
+      aabb(t, -in, in, -out, -in, top, name + " right");
+    }
+    t.faceX = a;
   } else if (kind == "hetero") {
     s.declare({{"left", {true, 0, 0, 0.4}}, {"right", {true, 0, 0, 0.4}}, {"d", kD}});
     const double fx = frontX + s.num("d"), l = s.num("left"), r = s.num("right");
@@ -207,7 +225,7 @@ Terrain makeTerrain(const std::string& text, double frontX) {
     t.faceX = fx - len;
   } else {
     throw std::invalid_argument("unknown obstacle '" + kind +
-                                "' (known: none, step, pen, hetero, slanted, valley, stairs, ramp)");
+                                "' (known: none, step, pen, arena, hetero, slanted, valley, stairs, ramp)");
   }
   return t;
 }
@@ -217,6 +235,7 @@ std::string obstacleHelp() {
          "  none\n"
          "  step:h=H[,d=0.5,length=1.0]\n"
          "  pen:h=H[,d=0.75,thickness=0.6]            walls all around the start\n"
+         "  arena:h=H[,d=0.75,width=1.0,levels=12]    square terraces around the start, each h higher\n"
          "  hetero:left=H1,right=H2[,d=0.5]           two heights, left/right half\n"
          "  slanted:h=H[,angle=45,d=0.5]              face turned by angle about the vertical\n"
          "  valley:h=H,centre=HC[,centre_width=0.3,slope_width=0.3,d=0.5]\n"

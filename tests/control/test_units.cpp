@@ -240,9 +240,10 @@ TEST(Steering, HeadingHoldTurnsBackTowardsReference) {
   EXPECT_GT(ctl.state().steer[0], ctl.state().steer[1]);
 }
 
-TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacle) {
+TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacleInStages) {
   ControllerConfig cfg;
   cfg.avoidance.enabled = true;
+  ASSERT_NEAR(cfg.avoidance.turn_rad, M_PI, 1e-15);  // half a revolution by default
   Controller ctl(cfg);
   amos::SensorFrame f;
   f.fc.fill(1.0);
@@ -253,13 +254,33 @@ TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacle) {
     turns += ctl.outputs().avoidance_turn;
   }
   EXPECT_EQ(turns, 1);  // no re-trigger while the reflex persists
-  EXPECT_NEAR(ctl.state().avoid.heading_ref, cfg.avoidance.turn_rad, 1e-15);  // turn left
+  // First stage: a quarter turn to the left; the rest waits until the heading follows.
+  EXPECT_NEAR(ctl.state().avoid.heading_ref, M_PI / 2, 1e-15);
+  EXPECT_NEAR(ctl.state().avoid.pending_rad, M_PI / 2, 1e-15);
   // The steer inputs now turn the robot: left side reversed, right side forward.
   EXPECT_EQ(ctl.state().steer[0], 1.0);
   EXPECT_EQ(ctl.state().steer[1], -1.0);
-  // Reflex released and turned: a new contact triggers again.
+  // Reflex released, still 0.5 rad from the stage's heading: no next stage yet, and a
+  // new contact while the turn is unfinished does not trigger.
   f.us = {0.0, 0.0};
-  f.yaw = cfg.avoidance.turn_rad;
+  f.yaw = M_PI / 2 - 0.5;
+  for (int k = 0; k < 200; ++k) ctl.step(f);
+  f.us = {0.9, 1.0};
+  for (int k = 0; k < 50; ++k) {
+    ctl.step(f);
+    turns += ctl.outputs().avoidance_turn;
+  }
+  EXPECT_EQ(turns, 1);
+  EXPECT_NEAR(ctl.state().avoid.heading_ref, M_PI / 2, 1e-15);
+  // Within stage_done_rad of it: the second quarter.
+  f.us = {0.0, 0.0};
+  f.yaw = M_PI / 2 - 0.2;
+  ctl.step(f);
+  EXPECT_NEAR(ctl.state().avoid.heading_ref, M_PI, 1e-15);
+  EXPECT_EQ(ctl.state().avoid.pending_rad, 0.0);
+  // After the turn, a contact on the left turns right.
+  f.yaw = M_PI;
+  f.us = {0.0, 0.0};
   for (int k = 0; k < 200; ++k) ctl.step(f);
   f.us = {0.9, 1.0};
   for (int k = 0; k < 300; ++k) {
@@ -267,7 +288,7 @@ TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacle) {
     turns += ctl.outputs().avoidance_turn;
   }
   EXPECT_EQ(turns, 2);
-  EXPECT_NEAR(ctl.state().avoid.heading_ref, 0.0, 1e-15);  // left obstacle: turn right
+  EXPECT_NEAR(ctl.state().avoid.heading_ref, M_PI / 2, 1e-15);  // left obstacle: turn right
   // Disabled by default.
   Controller plain{ControllerConfig{}};
   for (int k = 0; k < 300; ++k) plain.step(f);

@@ -76,6 +76,7 @@ TEST(Contact, SledRestsOnTopOfEveryObstacleKind) {
       {"none", {0.3, 0, 0}, 0.0},
       {"step:h=0.08", {f + 0.8, 0.1, 0}, 0.08},
       {"pen:h=0.08,d=0.75", {f + 0.75 + 0.3, 0, 0}, 0.08},
+      {"arena:h=0.06,d=0.75", {0, f + 0.75 + 1.5, 0}, 0.12},
       {"hetero:left=0.05,right=0.08", {f + 0.8, 0.3, 0}, 0.05},
       {"hetero:left=0.05,right=0.08", {f + 0.8, -0.3, 0}, 0.08},
       {"slanted:h=0.08,angle=30", {f + 0.9, 0, 0}, 0.08},

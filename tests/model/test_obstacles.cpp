@@ -36,6 +36,23 @@ TEST(Obstacles, EveryKindBuildsWithTheHeightsOfItsSpec) {
   for (const auto& [x, y] : {std::pair{1.2, 0.0}, {-1.2, 0.0}, {0.0, 1.2}, {0.0, -1.2}})
     EXPECT_NEAR(pen.heightAt(x, y), 0.06, 1e-12) << x << "," << y;
 
+  // Arena: square terraces, level k (from the inside) k*h high, 'width' wide; the last a plateau.
+  const Terrain arena = makeTerrain("arena:h=0.05,d=0.75,width=1.0,levels=3", kFront);
+  EXPECT_EQ(arena.boxes().size(), 12u);
+  const double a = kFront + 0.75;
+  EXPECT_NEAR(arena.heightAt(0, 0), 0.0, 1e-12);
+  for (const auto& [x, y] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}})
+    EXPECT_NEAR(arena.heightAt(a * x - 0.01 * x, a * y - 0.01 * y), 0.0, 1e-12) << x << "," << y;
+  for (int k = 1; k <= 3; ++k)
+    for (const auto& [x, y] : {std::pair{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
+      const double r = a + (k - 1) * 1.0 + 0.5;
+      EXPECT_NEAR(arena.heightAt(r * x, r * y), 0.05 * k, 1e-12) << "level " << k << " at " << x << "," << y;
+    }
+  EXPECT_NEAR(arena.heightAt(a + 8.0, 0.0), 0.15, 1e-12);  // the outermost level runs on
+  EXPECT_NEAR(arena.faceX, a, 1e-12);
+  EXPECT_THROW(makeTerrain("arena:h=0.05,levels=2.5", kFront), std::invalid_argument);
+  EXPECT_THROW(makeTerrain("arena:h=0.05,width=0.1", kFront), std::invalid_argument);
+
   const Terrain het = makeTerrain("hetero:left=0.05,right=0.08", kFront);
   EXPECT_NEAR(het.heightAt(kFront + 0.7, 0.2), 0.05, 1e-12);
   EXPECT_NEAR(het.heightAt(kFront + 0.7, -0.2), 0.08, 1e-12);
