@@ -66,7 +66,8 @@ def main():
     # obstacle specs: one per kind plus edge cases
     for i, s in enumerate(["none", "step:h=0.08", "step:h=0.12,d=0.3,length=2", "pen:h=0.1,d=0.75,thickness=0.6",
                            "hetero:left=0.05,right=0.08", "slanted:h=0.08,angle=60", "valley:h=0.1,centre=0.05",
-                           "stairs:h=0.06,lengths=0.4/0.2/0.1", "ramp:h=0.11,length=0.3,d=0.5", "step:h=1e-3,d=10"]):
+                           "stairs:h=0.06,lengths=0.4/0.2/0.1", "ramp:h=0.11,length=0.3,d=0.5", "step:h=1e-3,d=10",
+                           "arena:h=0.08,d=0.75,width=1,levels=3"]):
         put("obstacle", "spec%02d" % i, s)
     put("rho1", "rho1.json", json.dumps({"rho1_right": 0.25, "rho1_left": 0.5}))
     put("rho1", "int.json", '{"rho1_right": 1, "rho1_left": -2e-3}')
