@@ -64,32 +64,24 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
   out.reflex_periods = controller.reflexPeriods();
   out.max_bj_rad = controller.maxBj();
   const TrialResult& r = out.trial;
-  nlohmann::json j = {{"outcome", r.outcome},
-                      {"reason", r.reason},
-                      {"time_s", r.time_s},
-                      {"distance_m", r.distance_m},
-                      {"lateral_m", r.lateral_m},
-                      {"speed_m_s", r.time_s > 0 ? r.distance_m / r.time_s : 0.0},
-                      {"max_pitch_deg", r.max_pitch_deg},
-                      {"max_roll_deg", r.max_roll_deg},
-                      {"control_steps", r.steps},
-                      {"controller", "neural"},
-                      {"c", su.controller.c},
-                      {"bjc", su.controller.bjc_enabled ? "ico" : "off"},
-                      {"rho1", su.controller.rho1_initial},
-                      {"omega", su.controller.ico.omega},
-                      {"control_rate_hz", 1.0 / su.controller.control_period_s},
-                      {"obstacle", so.obstacle},
-                      {"seed", so.seed},
-                      {"noise", so.noise < 0 ? desc.sensors.noise_amplitude : so.noise},
-                      {"reflex_ends_trial", su.reflex_ends_trial},
-                      {"reflex_periods", out.reflex_periods},
-                      {"max_bj_deg", out.max_bj_rad * 180 / M_PI},
-                      {"mass_kg", desc.totalMass()},
-                      {"mg_n", robot.weight()},
-                      {"step_s", robot.stepSize()},
-                      {"control_period_s", robot.controlPeriod()},
-                      {"description", descPath}};
+  nlohmann::json j = trialResultJson(r);
+  j.update({{"controller", "neural"},
+            {"c", su.controller.c},
+            {"bjc", su.controller.bjc_enabled ? "ico" : "off"},
+            {"rho1", su.controller.rho1_initial},
+            {"omega", su.controller.ico.omega},
+            {"control_rate_hz", 1.0 / su.controller.control_period_s},
+            {"obstacle", so.obstacle},
+            {"seed", so.seed},
+            {"noise", so.noise < 0 ? desc.sensors.noise_amplitude : so.noise},
+            {"reflex_ends_trial", su.reflex_ends_trial},
+            {"reflex_periods", out.reflex_periods},
+            {"max_bj_deg", out.max_bj_rad * 180 / M_PI},
+            {"mass_kg", desc.totalMass()},
+            {"mg_n", robot.weight()},
+            {"step_s", robot.stepSize()},
+            {"control_period_s", robot.controlPeriod()},
+            {"description", descPath}});
   energy.summarize(robot, r, j);
   out.cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   j["cpu_s"] = out.cpu_s;

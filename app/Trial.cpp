@@ -109,4 +109,16 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
   return r;
 }
 
+nlohmann::json trialResultJson(const TrialResult& r) {
+  return {{"outcome", r.outcome},
+          {"reason", r.reason},
+          {"time_s", r.time_s},
+          {"distance_m", r.distance_m},
+          {"lateral_m", r.lateral_m},
+          {"speed_m_s", r.time_s > 0 ? r.distance_m / r.time_s : 0.0},
+          {"max_pitch_deg", r.max_pitch_deg},
+          {"max_roll_deg", r.max_roll_deg},
+          {"control_steps", r.steps}};
+}
+
 }  // namespace amos::app

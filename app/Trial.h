@@ -58,4 +58,8 @@ struct TrialResult {
 
 TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const TrialSpec& spec);
 
+// The result's fields of a trial summary (outcome ... control_steps), shared by `amos trial`
+// and the energy runs so both summaries keep the same names; callers add the rest.
+nlohmann::json trialResultJson(const TrialResult& r);
+
 }  // namespace amos::app

@@ -134,28 +134,20 @@ int trialCommand(const std::vector<std::string>& args) {
   else controller = std::make_unique<OpenLoopController>(gp);
   const TrialResult r = runTrial(robot, *controller, spec);
 
-  nlohmann::json j = {{"outcome", r.outcome},
-                      {"reason", r.reason},
-                      {"time_s", r.time_s},
-                      {"distance_m", r.distance_m},
-                      {"lateral_m", r.lateral_m},
-                      {"speed_m_s", r.time_s > 0 ? r.distance_m / r.time_s : 0.0},
-                      {"max_pitch_deg", r.max_pitch_deg},
-                      {"max_roll_deg", r.max_roll_deg},
-                      {"control_steps", r.steps},
-                      {"controller", controllerName},
-                      {"c", neural ? nlohmann::json(ccfg.c) : nlohmann::json(nullptr)},
-                      {"bjc", neural ? nlohmann::json(ccfg.bjc_enabled ? "ico" : "off") : nlohmann::json(nullptr)},
-                      {"rho1", neural ? nlohmann::json(ccfg.rho1_initial) : nlohmann::json(nullptr)},
-                      {"rho1_source", neural ? nlohmann::json(rho1Source) : nlohmann::json(nullptr)},
-                      {"omega", neural ? nlohmann::json(ccfg.ico.omega) : nlohmann::json(nullptr)},
-                      {"obstacle", so.obstacle},
-                      {"seed", so.seed},
-                      {"mass_kg", desc.totalMass()},
-                      {"step_s", robot.stepSize()},
-                      {"control_period_s", robot.controlPeriod()},
-                      {"description", descPath},
-                      {"version", versionString()}};
+  nlohmann::json j = trialResultJson(r);
+  j.update({{"controller", controllerName},
+            {"c", neural ? nlohmann::json(ccfg.c) : nlohmann::json(nullptr)},
+            {"bjc", neural ? nlohmann::json(ccfg.bjc_enabled ? "ico" : "off") : nlohmann::json(nullptr)},
+            {"rho1", neural ? nlohmann::json(ccfg.rho1_initial) : nlohmann::json(nullptr)},
+            {"rho1_source", neural ? nlohmann::json(rho1Source) : nlohmann::json(nullptr)},
+            {"omega", neural ? nlohmann::json(ccfg.ico.omega) : nlohmann::json(nullptr)},
+            {"obstacle", so.obstacle},
+            {"seed", so.seed},
+            {"mass_kg", desc.totalMass()},
+            {"step_s", robot.stepSize()},
+            {"control_period_s", robot.controlPeriod()},
+            {"description", descPath},
+            {"version", versionString()}});
   energy.summarize(robot, r, j);
   if (!outDir.empty()) writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
   std::cout << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s

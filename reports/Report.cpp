@@ -180,34 +180,40 @@ std::vector<const Record*> recordsOf(const Inputs& in, const std::string& experi
   return out;
 }
 
+// The records a one-experiment section is made from; with none, the section is kept with a
+// notice saying so and the empty list tells the caller to stop.
+std::vector<const Record*> sectionRecords(Section& s, std::vector<Section>& out, const Inputs& in,
+                                          const std::string& experiment, const std::string& kind) {
+  std::vector<const Record*> recs = recordsOf(in, experiment, kind);
+  if (recs.empty()) {
+    s.notice = "no records of experiment \"" + experiment + "\" among the inputs";
+    out.push_back(s);
+  }
+  return recs;
+}
+
+// The value at a path of keys, or nullptr when a step is missing.
+const json* atPath(const json& j, const std::vector<std::string>& path) {
+  const json* p = &j;
+  for (const std::string& k : path) {
+    if (!p->is_object() || !p->contains(k)) return nullptr;
+    p = &(*p)[k];
+  }
+  return p;
+}
+
 double firstNumber(const json& j, const std::vector<std::vector<std::string>>& paths) {
   for (const auto& path : paths) {
-    const json* p = &j;
-    bool ok = true;
-    for (const std::string& k : path) {
-      if (!p->is_object() || !p->contains(k)) {
-        ok = false;
-        break;
-      }
-      p = &(*p)[k];
-    }
-    if (ok && p->is_number()) return p->get<double>();
+    const json* p = atPath(j, path);
+    if (p && p->is_number()) return p->get<double>();
   }
   return kNaN;
 }
 
 const json* firstObject(const json& j, const std::vector<std::vector<std::string>>& paths) {
   for (const auto& path : paths) {
-    const json* p = &j;
-    bool ok = true;
-    for (const std::string& k : path) {
-      if (!p->is_object() || !p->contains(k)) {
-        ok = false;
-        break;
-      }
-      p = &(*p)[k];
-    }
-    if (ok && p->is_object()) return p;
+    const json* p = atPath(j, path);
+    if (p && p->is_object()) return p;
   }
   return nullptr;
 }
@@ -273,6 +279,18 @@ std::string gaitTics(const std::vector<std::string>& gaits, const std::string& a
   std::string s = "set " + axis + " (";
   for (std::size_t i = 0; i < gaits.size(); ++i) s += (i ? ", " : "") + std::string("\"") + gpString(gaits[i]) + "\" " + std::to_string(i);
   return s + ")\n";
+}
+
+// gnuplot plot clauses, one curve per gait: the rows whose column `pick` is the gait's index,
+// x and y from columns `x` and `y`, error bars from column `sd` (0 where it is NaN: one run).
+std::string gaitClauses(const std::string& csv, int pick, int x, int y, int sd, const std::string& style,
+                        const std::vector<std::string>& gaits) {
+  std::ostringstream g;
+  for (std::size_t ig = 0; ig < gaits.size(); ++ig)
+    g << (ig ? ", \\\n     " : "") << "\"" << csv << "\" using ($" << pick << "==" << ig << " ? $" << x << " : NaN):" << y
+      << ":($" << sd << "==$" << sd << " ? $" << sd << " : 0) with " << style << " lt " << (ig % 6) + 1 << " title \""
+      << gpString(gaits[ig]) << "\"";
+  return g.str();
 }
 
 std::vector<std::string> orderedGaits(const std::set<std::string>& present) {
@@ -460,12 +478,8 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 // Fig. 12 A-C (experiment "heatmap").
 void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   Section s{"fig12", "Fig. 12 A–C: success rate over obstacle height × gait", "", "", {}, {}, {}, {}, {}};
-  const auto recs = recordsOf(in, "heatmap", "trial");
-  if (recs.empty()) {
-    s.notice = "no records of experiment \"heatmap\" among the inputs";
-    out.push_back(s);
-    return;
-  }
+  const auto recs = sectionRecords(s, out, in, "heatmap", "trial");
+  if (recs.empty()) return;
   struct Cell {
     int n = 0, ok = 0;
   };
@@ -642,9 +656,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   g << "set title \"Learned weight ρ_1^* (mean ± SD per pair)\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key outside right top\nset xrange [0:*]\n"
     << "plot ";
-  for (std::size_t ig = 0; ig < gaits.size(); ++ig)
-    g << (ig ? ", \\\n     " : "") << "\"fig9.csv\" using ($2==" << ig << " ? $3 : NaN):6:($7==$7 ? $7 : 0) with yerrorlines lt "
-      << (ig % 6) + 1 << " title \"" << gpString(gaits[ig]) << "\"";
+  g << gaitClauses("fig9.csv", 2, 3, 6, 7, "yerrorlines", gaits);
   g << ", \\\n     \"\" using ($8==1 ? $3 : NaN):6 with points pt 6 ps 3.2 lw 2 lc rgb \"#000000\" title \"not converged (< 50 % of runs)\"\n";
   f9.figures.push_back(b.figure("fig9", "Fig. 9: learned weight rho1* against height", "",
                                 {{"fig9.csv", csvText({"gait", "gait_index", "h_cm", "n", "converged_fraction", "rho1_mean",
@@ -692,9 +704,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << "set boxwidth " << num(w * 0.92) << "\nset xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) h << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   h << ")\nset xrange [-0.6:" << hs.size() - 0.4 << "]\nplot ";
-  for (std::size_t ig = 0; ig < gaits.size(); ++ig)
-    h << (ig ? ", \\\n     " : "") << "\"fig10.csv\" using ($4==" << ig << " ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt "
-      << (ig % 6) + 1 << " title \"" << gpString(gaits[ig]) << "\"";
+  h << gaitClauses("fig10.csv", 4, 5, 7, 8, "boxerrorbars", gaits);
   h << "\n";
   f10.figures.push_back(b.figure("fig10", "Fig. 10: convergence time", "",
                                  {{"fig10.csv", csvText({"h_cm", "h_index", "gait", "gait_index", "x", "n_converged",
@@ -709,12 +719,8 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 // Fig. 11 (experiment "complex").
 void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   Section s{"fig11", "Fig. 11: ρ1* per complex obstacle", "", "", {}, {}, {}, {}, {}};
-  const auto recs = recordsOf(in, "complex", "learn");
-  if (recs.empty()) {
-    s.notice = "no records of experiment \"complex\" among the inputs";
-    out.push_back(s);
-    return;
-  }
+  const auto recs = sectionRecords(s, out, in, "complex", "learn");
+  if (recs.empty()) return;
   std::vector<std::string> order;
   std::map<std::string, std::vector<double>> rho;
   std::map<std::string, int> n, conv;
