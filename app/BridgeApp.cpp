@@ -68,14 +68,21 @@ std::string faultHelp() {
 }
 
 namespace {
-double probability(const std::string& cmd, const std::string& key, double v) {
-  if (!(v >= 0 && v <= 1)) throw UsageError(cmd + ": fault " + key + " must be a probability in [0, 1]");
+// "--noise-bytes" or "--inject noise=...": where a fault's value came from, for messages.
+using Sources = std::map<std::string, std::string>;
+std::string named(const Sources& src, const std::string& key) {
+  const auto it = src.find(key);
+  return "fault " + key + " (" + (it == src.end() ? "--inject " + key : it->second) + ")";
+}
+double probability(const std::string& cmd, const Sources& src, const std::string& key, double v) {
+  if (!(v >= 0 && v <= 1)) throw UsageError(cmd + ": " + named(src, key) + " must be a probability in [0, 1]");
   return v;
 }
 }  // namespace
 
 bridge::FaultInjection faultsFromOptions(const po::variables_map& vm, std::uint32_t seed, const std::string& cmd) {
   std::map<std::string, double> kv;
+  Sources src;
   if (vm.count("inject")) {
     std::stringstream ss(vm["inject"].as<std::string>());
     std::string item;
@@ -94,12 +101,14 @@ bridge::FaultInjection faultsFromOptions(const po::variables_map& vm, std::uint3
       if (val.empty() || *end != '\0') throw UsageError(cmd + ": --inject: " + key + "=" + val + " is not a number");
       if (kv.count(key)) throw UsageError(cmd + ": --inject: " + key + " given twice");
       kv[key] = v;
+      src[key] = "--inject " + key + "=" + val;
     }
   }
   auto flag = [&](const char* opt, const char* key) {
     if (!vm.count(opt)) return;
     if (kv.count(key)) throw UsageError(cmd + ": fault " + key + " given twice (--" + opt + " and --inject)");
     kv[key] = vm[opt].as<double>();
+    src[key] = std::string("--") + opt;
   };
   flag("noise-bytes", "noise");
   flag("drop-bytes", "drop");
@@ -111,28 +120,28 @@ bridge::FaultInjection faultsFromOptions(const po::variables_map& vm, std::uint3
 
   bridge::FaultInjection f;
   f.seed = seed;
-  if (kv.count("noise")) f.noise_prob = probability(cmd, "noise", kv["noise"]);
+  if (kv.count("noise")) f.noise_prob = probability(cmd, src, "noise", kv["noise"]);
   if (kv.count("noise-max")) {
     const double n = kv["noise-max"];
-    if (!(n >= 1 && n <= 64) || n != static_cast<int>(n)) throw UsageError(cmd + ": fault noise-max must be an integer in 1..64");
+    if (!(n >= 1 && n <= 64) || n != static_cast<int>(n)) throw UsageError(cmd + ": " + named(src, "noise-max") + " must be an integer in 1..64");
     f.noise_max_bytes = static_cast<int>(n);
   }
-  if (kv.count("drop")) f.drop_prob = probability(cmd, "drop", kv["drop"]);
+  if (kv.count("drop")) f.drop_prob = probability(cmd, src, "drop", kv["drop"]);
   if (kv.count("delay")) {
     const double ms = kv["delay"];
-    if (!(ms >= 0 && ms <= 10000)) throw UsageError(cmd + ": fault delay must be in [0, 10000] ms");
+    if (!(ms >= 0 && ms <= 10000)) throw UsageError(cmd + ": " + named(src, "delay") + " must be in [0, 10000] ms");
     f.delay_s = ms / 1000.0;
     f.delay_prob = 1.0;
   }
   if (kv.count("delay-prob")) {
-    if (!kv.count("delay")) throw UsageError(cmd + ": fault delay-prob needs a delay");
-    f.delay_prob = probability(cmd, "delay-prob", kv["delay-prob"]);
+    if (!kv.count("delay")) throw UsageError(cmd + ": " + named(src, "delay-prob") + " needs a delay");
+    f.delay_prob = probability(cmd, src, "delay-prob", kv["delay-prob"]);
   }
-  if (kv.count("silence")) f.silence_prob = probability(cmd, "silence", kv["silence"]);
-  if (kv.count("rx-drop")) f.rx_drop_prob = probability(cmd, "rx-drop", kv["rx-drop"]);
+  if (kv.count("silence")) f.silence_prob = probability(cmd, src, "silence", kv["silence"]);
+  if (kv.count("rx-drop")) f.rx_drop_prob = probability(cmd, src, "rx-drop", kv["rx-drop"]);
   if (kv.count("disconnect-after")) {
     const double s = kv["disconnect-after"];
-    if (!(s >= 0 && s <= 1e6)) throw UsageError(cmd + ": fault disconnect-after must be in [0, 1e6] s");
+    if (!(s >= 0 && s <= 1e6)) throw UsageError(cmd + ": " + named(src, "disconnect-after") + " must be in [0, 1e6] s");
     f.disconnect_after_s = s;
   }
   return f;

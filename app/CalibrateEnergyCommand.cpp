@@ -120,6 +120,9 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
   if (!(rate >= 1 && rate <= 1000)) throw UsageError("calibrate-energy: --control-rate must be in [1, 1000] Hz");
   if (!(compare == 0 || (compare >= 1 && compare <= 1000)))
     throw UsageError("calibrate-energy: --compare-rate must be 0 or in [1, 1000] Hz");
+  if (!(maxPlausible > 0 && maxPlausible <= 10))
+    throw UsageError("calibrate-energy: --max-plausible must be in (0, 10] A per servo");
+  checkCanCreate(vm["out"].as<std::string>());  // before the two trials, not after
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);
 

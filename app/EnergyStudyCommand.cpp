@@ -90,13 +90,17 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   if (!(noise >= 0 && noise <= 0.5)) throw UsageError("energy-study: --noise must be in [0, 0.5]");
   if (!(rate >= 1 && rate <= 1000)) throw UsageError("energy-study: --control-rate must be in [1, 1000] Hz");
   if (!(limit > 0 && limit <= 1e5)) throw UsageError("energy-study: --time-limit must be in (0, 1e5] s");
+  // The ramp's geometry, named by option (makeTerrain below checks the combination).
+  if (!(h >= 0.001 && h <= 0.4)) throw UsageError("energy-study: --height must be in [0.001, 0.4] m");
+  if (!(len > 0 && len <= 10)) throw UsageError("energy-study: --ramp-length must be in (0, 10] m");
+  if (!(d >= 0 && d <= 10)) throw UsageError("energy-study: --obstacle-distance must be in [0, 10] m");
   std::ostringstream ramp;
   ramp << "ramp:h=" << h << ",length=" << len << ",d=" << d;
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
   try {
     model::makeTerrain(ramp.str(), desc.trunk.length / 2);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("energy-study: obstacle: ") + e.what());
+    throw UsageError(std::string("energy-study: --height, --ramp-length, --obstacle-distance: ") + e.what());
   }
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);

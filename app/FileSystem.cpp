@@ -1,6 +1,7 @@
 #include "app/FileSystem.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -23,6 +24,18 @@ void makeDirectories(const std::string& dir) {
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw std::runtime_error(dir + ": not a directory");
+}
+
+void checkCanCreate(const std::string& file) {
+  const auto slash = file.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : file.substr(0, slash);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0)
+    throw std::runtime_error(file + ": cannot create: " + dir + ": " + std::strerror(errno));
+  if (!S_ISDIR(st.st_mode)) throw std::runtime_error(file + ": cannot create: " + dir + " is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw std::runtime_error(file + ": cannot create: " + dir + ": " + std::strerror(errno));
+  if (::stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(file + ": is a directory");
 }
 
 }  // namespace amos::app

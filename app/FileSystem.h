@@ -7,4 +7,9 @@ namespace amos::app {
 // mkdir -p; throws std::runtime_error naming the directory.
 void makeDirectories(const std::string& dir);
 
+// Throws std::runtime_error naming the file unless its directory exists and is writable and
+// the file is not a directory (to refuse an output path before any work is done, e.g. before
+// a robot is driven).
+void checkCanCreate(const std::string& file);
+
 }  // namespace amos::app

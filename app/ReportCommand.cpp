@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/Cli.h"
+#include "model/Description.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 
@@ -47,7 +48,10 @@ int reportCommand(const std::vector<std::string>& args) {
   reports::ReportOptions ro;
   ro.inputs = inputs;
   ro.out = vm["out"].as<std::string>();
-  if (vm.count("description")) ro.description = vm["description"].as<std::string>();
+  if (vm.count("description")) {
+    ro.description = vm["description"].as<std::string>();
+    model::loadDescription(ro.description);  // a bad file is an error even when no figure needs it
+  }
   ro.gnuplot = vm["gnuplot"].as<std::string>();
   ro.generator = versionString();
   const reports::ReportResult r = reports::makeReport(ro, std::cerr);

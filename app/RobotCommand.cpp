@@ -15,6 +15,7 @@
 
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
 #include "app/NeuralController.h"
 #include "bridge/CurrentLogger.h"
@@ -167,6 +168,7 @@ int robotCommand(const std::vector<std::string>& args) {
   if (max_skips < 0) throw UsageError("robot: --max-skips must be >= 0");
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const std::string port = vm["port"].as<std::string>();
+  if (vm.count("log")) checkCanCreate(vm["log"].as<std::string>());  // before the robot moves
 
   StopSignals signals;
   bridge::SerialRobotOptions so;
@@ -222,6 +224,7 @@ int logCommand(const std::vector<std::string>& args) {
   if (max_skips < 0) throw UsageError("log: --max-skips must be >= 0");
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const std::string port = vm["port"].as<std::string>();
+  checkCanCreate(vm["log"].as<std::string>());
 
   StopSignals signals;
   bridge::SerialRobotOptions so;

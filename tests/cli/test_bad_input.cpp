@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -29,6 +30,9 @@ struct BadInput {
   // "cmd" or "cmd --option": skip the case while that subcommand or option does not exist
   // (subcommands and options still being added by others).
   const char* needs = nullptr;
+  // A directory of the suite's files (e.g. a results directory) copied to {case}/<name> first,
+  // for cases that would change it.
+  const char* copy = nullptr;
 };
 
 void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
@@ -197,6 +201,206 @@ const std::vector<BadInput>& cases() {
       {"BenchMissingValue", {"bench", "--seconds"}, 2, "--seconds"},
       {"BenchJsonWithValue", {"bench", "--json=yes"}, 2, "--json"},
       {"BenchAccuracyWithValue", {"bench", "--accuracy=2"}, 2, "--accuracy"},
+      // ---- amos run: experiment, configuration file, overrides
+      {"RunNoExperiment", {"run", "--out", "{case}/r"}, 2, "experiment NAME"},
+      {"RunUnknownExperiment", {"run", "gallop", "--out", "{case}/r"}, 2, "'gallop'"},
+      {"RunFileOfAnotherExperiment", {"run", "heatmap", "--experiment-file", "{data}/experiments/weights.json", "--out", "{case}/r"}, 2, "'weights'"},
+      {"RunExperimentFileMissing", {"run", "--experiment-file", "{tmp}/nope.json", "--out", "{case}/r"}, 2, "nope.json"},
+      {"RunExperimentFileIsDirectory", {"run", "--experiment-file", "{tmp}/adir", "--out", "{case}/r"}, 2, "adir"},
+      {"RunExperimentFileMalformed", {"run", "--experiment-file", "{tmp}/malformed.json", "--out", "{case}/r"}, 2, "malformed.json"},
+      {"RunExperimentFileUnknownField", {"run", "--experiment-file", "{tmp}/exp_unknown.json", "--out", "{case}/r"}, 2, "'bogus'"},
+      {"RunExperimentFileTrialsBeyondInt", {"run", "--experiment-file", "{tmp}/exp_trials.json", "--out", "{case}/r"}, 2, "trials"},
+      {"RunExperimentFileNegativeSeed", {"run", "--experiment-file", "{tmp}/exp_seed.json", "--out", "{case}/r"}, 2, "seed"},
+      {"RunExperimentFileNoQuickBlock", {"run", "--experiment-file", "{tmp}/exp_noquick.json", "--quick", "--out", "{case}/r"}, 2, "quick"},
+      {"RunQuickWithValue", {"run", "weights", "--quick=1", "--out", "{case}/r"}, 2, "--quick"},
+      {"RunListWithValue", {"run", "weights", "--list=1"}, 2, "--list"},
+      {"RunMissingOut", {"run", "weights", "--quick"}, 2, "--out"},
+      {"RunJobsZero", {"run", "weights", "--quick", "--jobs", "0", "--out", "{case}/r"}, 2, "--jobs"},
+      {"RunJobsText", {"run", "weights", "--quick", "--jobs", "many", "--out", "{case}/r"}, 2, "--jobs"},
+      {"RunShardKNotBelowN", {"run", "weights", "--quick", "--shard", "2/2", "--out", "{case}/r"}, 2, "--shard"},
+      {"RunShardGarbage", {"run", "weights", "--quick", "--shard", "1-of-2", "--out", "{case}/r"}, 2, "--shard"},
+      {"RunShardNegative", {"run", "weights", "--quick", "--shard", "-1/2", "--out", "{case}/r"}, 2, "--shard"},
+      {"RunSeedNegative", {"run", "weights", "--quick", "--seed", "-1", "--out", "{case}/r"}, 2, "--seed"},
+      {"RunTrialsZero", {"run", "weights", "--quick", "--trials", "0", "--out", "{case}/r"}, 2, "trials"},
+      {"RunTrialsHuge", {"run", "weights", "--quick", "--trials", "1e9", "--out", "{case}/r"}, 2, "--trials"},
+      {"RunHeightsAbsurd", {"run", "weights", "--quick", "--heights", "5", "--out", "{case}/r"}, 2, "heights"},
+      {"RunHeightsText", {"run", "weights", "--quick", "--heights", "0.05,high", "--out", "{case}/r"}, 2, "'high'"},
+      {"RunHeightsEmptyEntry", {"run", "weights", "--quick", "--heights", "0.05,,0.08", "--out", "{case}/r"}, 2, "--heights"},
+      {"RunHeightsTwice", {"run", "weights", "--quick", "--heights", "0.05,0.05", "--out", "{case}/r"}, 2, "twice"},
+      {"RunHeightsNaN", {"run", "weights", "--quick", "--heights", "nan", "--out", "{case}/r"}, 2, "--heights"},
+      {"RunGaitsUnknown", {"run", "weights", "--quick", "--gaits", "wave,gallop", "--out", "{case}/r"}, 2, "gallop"},
+      {"RunGaitsCAbove", {"run", "weights", "--quick", "--gaits", "0.3", "--out", "{case}/r"}, 2, "(0, 0.19]"},
+      {"RunConfigsUnknown", {"run", "heatmap", "--quick", "--configs", "learned,best", "--rho1", "0.5", "--out", "{case}/r"}, 2, "'best'"},
+      {"RunObstaclesUnknown", {"run", "complex", "--quick", "--obstacles", "wall", "--out", "{case}/r"}, 2, "'wall'"},
+      {"RunOmegasNegative", {"run", "energy", "--quick", "--omegas", "-1", "--rho1", "0.5", "--out", "{case}/r"}, 2, "omega"},
+      {"RunMuNegative", {"run", "weights", "--quick", "--mu", "-0.01", "--out", "{case}/r"}, 2, "mu"},
+      {"RunTimeLimitZero", {"run", "weights", "--quick", "--time-limit", "0", "--out", "{case}/r"}, 2, "time-limit"},
+      {"RunTimeLimitNaN", {"run", "weights", "--quick", "--time-limit", "nan", "--out", "{case}/r"}, 2, "time-limit"},
+      {"RunEpisodeLimitNegative", {"run", "weights", "--quick", "--episode-limit", "-1", "--out", "{case}/r"}, 2, "episode-limit"},
+      {"RunConvergenceTimeZero", {"run", "weights", "--quick", "--convergence-time", "0", "--out", "{case}/r"}, 2, "convergence-time"},
+      {"RunDistanceHuge", {"run", "weights", "--quick", "--distance", "1e6", "--out", "{case}/r"}, 2, "distance"},
+      {"RunObstacleUnknown", {"run", "weights", "--quick", "--obstacle", "wall:h={h}", "--out", "{case}/r"}, 2, "'wall'"},
+      {"RunObstacleNoHeight", {"run", "weights", "--quick", "--obstacle", "step:h=", "--out", "{case}/r"}, 2, "obstacle"},
+      {"RunAutonomousForTrials", {"run", "heatmap", "--quick", "--autonomous", "--rho1", "0.5", "--out", "{case}/r"}, 2, "--autonomous"},
+      {"RunAutonomousWithValue", {"run", "weights", "--quick", "--autonomous=1", "--out", "{case}/r"}, 2, "--autonomous"},
+      {"RunNoiseHuge", {"run", "weights", "--quick", "--noise", "2", "--out", "{case}/r"}, 2, "noise"},
+      {"RunControlRateZero", {"run", "weights", "--quick", "--control-rate", "0", "--out", "{case}/r"}, 2, "control-rate"},
+      {"RunRho1Negative", {"run", "heatmap", "--quick", "--rho1", "-2", "--out", "{case}/r"}, 2, "rho1"},
+      {"RunWeightsMissing", {"run", "heatmap", "--quick", "--weights", "{tmp}/nope.json", "--out", "{case}/r"}, 2, "nope.json"},
+      {"RunWeightsMalformed", {"run", "heatmap", "--quick", "--weights", "{tmp}/malformed.json", "--out", "{case}/r"}, 2, "malformed.json"},
+      {"RunWeightsNotATable", {"run", "heatmap", "--quick", "--weights", "{tmp}/rho1_ok.json", "--out", "{case}/r"}, 2, "rho1_ok.json"},
+      {"RunWeightsNotUsed", {"run", "weights", "--quick", "--weights", "{tmp}/rho1_ok.json", "--out", "{case}/r"}, 2, "--weights"},
+      {"RunSeriesUnknown", {"run", "weights", "--quick", "--series", "some", "--out", "{case}/r"}, 2, "series"},
+      {"RunDurationZero", {"run", "transfer", "--quick", "--duration", "0", "--rho1", "0.5", "--out", "{case}/r"}, 2, "duration"},
+      {"RunEnergyResolutionUnknown", {"run", "energy", "--quick", "--energy-resolution", "fine", "--rho1", "0.5", "--out", "{case}/r"}, 2, "energy-resolution"},
+      {"RunPositionalArgument", {"run", "weights", "extra", "--out", "{case}/r"}, 2, "positional"},
+      {"RunUnknownOption", {"run", "weights", "--bogus", "--out", "{case}/r"}, 2, "--bogus"},
+      // ---- amos run: results directories
+      {"RunOutUnderRegularFile", {"run", "weights", "--quick", "--time-limit", "1", "--out", "{tmp}/afile/x"}, 1, "afile"},
+      {"RunOutIsRegularFile", {"run", "weights", "--quick", "--time-limit", "1", "--out", "{tmp}/afile"}, 1, "afile"},
+      {"RunResumeOtherConfiguration", {"run", "weights", "--quick", "--heights", "0.08", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_w"}, 2, "different configuration", true, nullptr, "res_w"},
+      {"RunResumeOtherExperiment", {"run", "convergence", "--quick", "--out", "{case}/res_w"}, 2, "'weights'", true, nullptr, "res_w"},
+      {"RunResumeOtherShard", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--shard", "0/2", "--out", "{case}/res_w"}, 2, "shard", true, nullptr, "res_w"},
+      {"RunResumeGarbageRecords", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_garbage"}, 1, "records.jsonl:2", true, nullptr, "res_garbage"},
+      {"RunResumeForeignRecord", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_foreign"}, 1, "not a run of this configuration", true, nullptr, "res_foreign"},
+      {"RunResumeManifestMalformed", {"run", "weights", "--quick", "--out", "{case}/res_badjson"}, 1, "manifest.json", true, nullptr, "res_badjson"},
+      {"RunResumeManifestNotAManifest", {"run", "weights", "--quick", "--out", "{case}/res_notmanifest"}, 1, "config_hash", true, nullptr, "res_notmanifest"},
+      // ---- amos merge
+      {"MergeNothing", {"merge"}, 2, "OUT"},
+      {"MergeNoShard", {"merge", "{case}/m"}, 2, "SHARD_DIR"},
+      {"MergeMissingDirectory", {"merge", "{case}/m", "{tmp}/nope"}, 2, "nope"},
+      {"MergeNotAResultsDirectory", {"merge", "{case}/m", "{tmp}/adir"}, 2, "adir"},
+      {"MergeIntoExistingResults", {"merge", "{tmp}/res_w", "{tmp}/res_half"}, 2, "already holds"},
+      {"MergeOtherConfigurations", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_w2"}, 2, "different configuration"},
+      {"MergeOtherExperiments", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_c"}, 2, "experiment"},
+      {"MergeSameShardTwice", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_w"}, 2, "recorded in both"},
+      {"MergeIncomplete", {"merge", "{case}/m", "{tmp}/res_half"}, 2, "missing"},
+      {"MergeGarbageRecords", {"merge", "{case}/m", "{tmp}/res_garbage"}, 1, "records.jsonl:2"},
+      {"MergeForeignRecord", {"merge", "{case}/m", "{tmp}/res_foreign"}, 2, "not a run of its configuration"},
+      {"MergeManifestMalformed", {"merge", "{case}/m", "{tmp}/res_badjson"}, 1, "manifest.json"},
+      {"MergeManifestNotAManifest", {"merge", "{case}/m", "{tmp}/res_notmanifest"}, 1, "config_hash"},
+      {"MergeManifestBadConfig", {"merge", "{case}/m", "{tmp}/res_badconfig"}, 1, "manifest.json: config"},
+      {"MergeOutUnderRegularFile", {"merge", "--out", "{tmp}/afile/x", "{tmp}/res_w"}, 1, "afile"},
+      {"MergeOutMissingValue", {"merge", "{tmp}/res_w", "--out"}, 2, "--out"},
+      {"MergeAllowIncompleteWithValue", {"merge", "{case}/m", "{tmp}/res_half", "--allow-incomplete=1"}, 2, "--allow-incomplete"},
+      {"MergeUnknownOption", {"merge", "{case}/m", "{tmp}/res_w", "--bogus"}, 2, "--bogus"},
+      // ---- amos report
+      {"ReportNoResults", {"report", "--out", "{case}/b"}, 2, "RESULTS"},
+      {"ReportNoOut", {"report", "{tmp}/res_w"}, 2, "--out"},
+      {"ReportMissingDirectory", {"report", "{tmp}/nope", "--out", "{case}/b"}, 1, "nope"},
+      {"ReportNotAResultsDirectory", {"report", "{tmp}/adir", "--out", "{case}/b"}, 1, "adir"},
+      {"ReportGarbageRecords", {"report", "{tmp}/res_garbage", "--out", "{case}/b"}, 1, "records.jsonl:2"},
+      {"ReportManifestMalformed", {"report", "{tmp}/res_badjson", "--out", "{case}/b"}, 1, "manifest.json"},
+      {"ReportOutUnderRegularFile", {"report", "{tmp}/res_w", "--out", "{tmp}/afile/x"}, 1, "afile"},
+      {"ReportDescriptionMissing", {"report", "{tmp}/res_w", "--out", "{case}/b", "--description", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"ReportDescriptionMalformed", {"report", "{tmp}/res_w", "--out", "{case}/b", "--description", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"ReportGnuplotMissing", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", "{tmp}/no-gnuplot"}, 1, "no-gnuplot"},
+      {"ReportGnuplotEmpty", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", ""}, 2, "--gnuplot"},
+      {"ReportUnknownOption", {"report", "{tmp}/res_w", "--out", "{case}/b", "--bogus"}, 2, "--bogus"},
+      // ---- amos robot (serial port; a bad option is refused before the port is opened)
+      {"RobotNoPort", {"robot", "--duration", "1"}, 2, "--port"},
+      {"RobotPortMissing", {"robot", "--port", "{tmp}/nope-tty", "--duration", "1"}, 1, "nope-tty"},
+      {"RobotPortIsDirectory", {"robot", "--port", "{tmp}/adir", "--duration", "1"}, 1, "adir"},
+      {"RobotPortIsRegularFile", {"robot", "--port", "{tmp}/afile", "--duration", "1"}, 1, "afile"},
+      {"RobotUnknownGait", {"robot", "--port", "{tmp}/nope-tty", "--gait", "gallop"}, 2, "gallop"},
+      {"RobotCAbove", {"robot", "--port", "{tmp}/nope-tty", "--c", "0.5"}, 2, "(0, 0.19]"},
+      {"RobotGaitAndC", {"robot", "--port", "{tmp}/nope-tty", "--gait", "wave", "--c", "0.05"}, 2, "--gait or --c"},
+      {"RobotUnknownBjc", {"robot", "--port", "{tmp}/nope-tty", "--bjc", "on"}, 2, "--bjc"},
+      {"RobotRho1Negative", {"robot", "--port", "{tmp}/nope-tty", "--rho1", "-1"}, 2, "--rho1"},
+      {"RobotRho1FileMissing", {"robot", "--port", "{tmp}/nope-tty", "--rho1-file", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"RobotRho1FileMalformed", {"robot", "--port", "{tmp}/nope-tty", "--rho1-file", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"RobotRho1AndFile", {"robot", "--port", "{tmp}/nope-tty", "--rho1", "1", "--rho1-file", "{tmp}/rho1_ok.json"}, 2, "--rho1-file"},
+      {"RobotOmegaNegative", {"robot", "--port", "{tmp}/nope-tty", "--omega", "-1"}, 2, "--omega"},
+      {"RobotLearningWithValue", {"robot", "--port", "{tmp}/nope-tty", "--learning=1"}, 2, "--learning"},
+      {"RobotMuNegative", {"robot", "--port", "{tmp}/nope-tty", "--learning", "--mu", "-1"}, 2, "--mu"},
+      {"RobotControlRateZero", {"robot", "--port", "{tmp}/nope-tty", "--control-rate", "0"}, 2, "--control-rate"},
+      {"RobotControlRateHuge", {"robot", "--port", "{tmp}/nope-tty", "--control-rate", "1e6"}, 2, "--control-rate"},
+      {"RobotDurationZero", {"robot", "--port", "{tmp}/nope-tty", "--duration", "0"}, 2, "--duration"},
+      {"RobotDurationNaN", {"robot", "--port", "{tmp}/nope-tty", "--duration", "nan"}, 2, "--duration"},
+      {"RobotMaxSkipsNegative", {"robot", "--port", "{tmp}/nope-tty", "--max-skips", "-1"}, 2, "--max-skips"},
+      {"RobotLogUnderRegularFile", {"robot", "--port", "{tmp}/nope-tty", "--log", "{tmp}/afile/x.csv"}, 1, "afile"},
+      {"RobotJsonWithValue", {"robot", "--port", "{tmp}/nope-tty", "--json=1"}, 2, "--json"},
+      {"RobotSerialConfigMissing", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"RobotSerialConfigMalformed", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"RobotPositionalArgument", {"robot", "--port", "{tmp}/nope-tty", "fast"}, 2, "positional"},
+      // ---- amos log
+      {"LogNoPort", {"log", "--log", "{case}/l.csv"}, 2, "--port"},
+      {"LogNoLog", {"log", "--port", "{tmp}/nope-tty"}, 2, "--log"},
+      {"LogPortMissing", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--duration", "1"}, 1, "nope-tty"},
+      {"LogDurationNegative", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--duration", "-1"}, 2, "--duration"},
+      {"LogRateZero", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--rate", "0"}, 2, "--rate"},
+      {"LogRateText", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--rate", "fast"}, 2, "--rate"},
+      {"LogMaxSkipsNegative", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--max-skips", "-5"}, 2, "--max-skips"},
+      {"LogLogUnderRegularFile", {"log", "--port", "{tmp}/nope-tty", "--log", "{tmp}/afile/x.csv"}, 1, "afile"},
+      {"LogJsonWithValue", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--json=1"}, 2, "--json"},
+      {"LogSerialConfigMalformed", {"log", "--port", "{tmp}/nope-tty", "--log", "{case}/l.csv", "--serial-config", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      // ---- amos emulate (a bad option is refused before the pty is made)
+      {"EmulateUnknownPacing", {"emulate", "--pacing", "fast"}, 2, "--pacing"},
+      {"EmulateControlRateZero", {"emulate", "--control-rate", "0"}, 2, "--control-rate"},
+      {"EmulateObstacleUnknown", {"emulate", "--obstacle", "wall:h=0.1"}, 2, "'wall'"},
+      {"EmulateSeedNegative", {"emulate", "--seed", "-1"}, 2, "--seed"},
+      {"EmulateNoiseNegative", {"emulate", "--noise", "-0.1"}, 2, "--noise"},
+      {"EmulateLinkIsRegularFile", {"emulate", "--link", "{tmp}/afile"}, 1, "afile"},
+      {"EmulateLinkUnderRegularFile", {"emulate", "--link", "{tmp}/afile/tty"}, 1, "afile"},
+      {"EmulateLogUnderRegularFile", {"emulate", "--log", "{tmp}/afile/x.csv"}, 1, "afile"},
+      {"EmulateDescriptionMissing", {"emulate", "--description", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"EmulateElectricalMalformed", {"emulate", "--electrical", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"EmulateSerialConfigMissing", {"emulate", "--serial-config", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"EmulateInjectUnknownKey", {"emulate", "--inject", "lightning=1"}, 2, "lightning"},
+      {"EmulateInjectNoValue", {"emulate", "--inject", "noise"}, 2, "noise"},
+      {"EmulateNoiseBytesAboveOne", {"emulate", "--noise-bytes", "1.5"}, 2, "--noise-bytes"},
+      {"EmulateDropBytesNegative", {"emulate", "--drop-bytes", "-0.1"}, 2, "--drop-bytes"},
+      {"EmulateDelayMsNegative", {"emulate", "--delay-ms", "-5"}, 2, "--delay-ms"},
+      {"EmulateDelayProbNaN", {"emulate", "--delay-prob", "nan"}, 2, "--delay-prob"},
+      {"EmulateSilenceAboveOne", {"emulate", "--silence", "2"}, 2, "--silence"},
+      {"EmulateRxDropText", {"emulate", "--rx-drop", "some"}, 2, "--rx-drop"},
+      {"EmulateDisconnectAfterNegative", {"emulate", "--disconnect-after", "-1"}, 2, "--disconnect-after"},
+      {"EmulatePositionalArgument", {"emulate", "now"}, 2, "positional"},
+      // ---- amos validate
+      {"ValidateNoLog", {"validate"}, 2, "LOG"},
+      {"ValidateLogMissing", {"validate", "{tmp}/nope.csv"}, 1, "nope.csv"},
+      {"ValidateLogIsDirectory", {"validate", "{tmp}/adir"}, 1, "adir"},
+      {"ValidateLogEmpty", {"validate", "{tmp}/empty.json"}, 1, "empty.json"},
+      {"ValidateLogGarbage", {"validate", "{tmp}/log_garbage.csv"}, 1, "log_garbage.csv:1"},
+      {"ValidateLogTruncatedRecord", {"validate", "{tmp}/log_truncated.csv"}, 1, "log_truncated.csv:5"},
+      {"ValidateLogTextInColumn", {"validate", "{tmp}/log_text.csv"}, 1, "current_raw"},
+      {"ValidateLogTimeGoesBack", {"validate", "{tmp}/log_back.csv"}, 1, "does not increase"},
+      {"ValidateLogPeriodOfDays", {"validate", "{tmp}/log_days.csv"}, 1, "t_s"},
+      {"ValidateLogWithoutCommands", {"validate", "{tmp}/log_nocmd.csv"}, 1, "no commands"},
+      {"ValidateLagAboveRange", {"validate", "{tmp}/log_ok.csv", "--lag", "11"}, 2, "--lag"},
+      {"ValidateLagNegative", {"validate", "{tmp}/log_ok.csv", "--lag", "-1"}, 2, "--lag"},
+      {"ValidateObstacleUnknown", {"validate", "{tmp}/log_ok.csv", "--obstacle", "wall:h=0.1"}, 2, "'wall'"},
+      {"ValidateControlRateZero", {"validate", "{tmp}/log_ok.csv", "--control-rate", "0"}, 2, "--control-rate"},
+      {"ValidateDescriptionMalformed", {"validate", "{tmp}/log_ok.csv", "--description", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"ValidateElectricalMissing", {"validate", "{tmp}/log_ok.csv", "--electrical", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"ValidateSerialConfigMalformed", {"validate", "{tmp}/log_ok.csv", "--serial-config", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"ValidateOutUnderRegularFile", {"validate", "{tmp}/log_ok.csv", "--out", "{tmp}/afile/x"}, 1, "afile"},
+      {"ValidateJsonWithValue", {"validate", "{tmp}/log_ok.csv", "--json=1"}, 2, "--json"},
+      {"ValidateTwoLogs", {"validate", "{tmp}/log_ok.csv", "--log", "{tmp}/log_ok.csv"}, 2, "--log"},
+      {"ValidateSecondPositional", {"validate", "{tmp}/log_ok.csv", "{tmp}/log_ok.csv"}, 2, "positional"},
+      // ---- amos energy-study (an --out under the case's directory is added)
+      {"EnergyStudyRho1Negative", {"energy-study", "--rho1", "-1"}, 2, "--rho1"},
+      {"EnergyStudyHeightZero", {"energy-study", "--height", "0"}, 2, "--height"},
+      {"EnergyStudyHeightAbsurd", {"energy-study", "--height", "5"}, 2, "--height"},
+      {"EnergyStudyRampLengthNegative", {"energy-study", "--ramp-length", "-0.3"}, 2, "--ramp-length"},
+      {"EnergyStudyObstacleDistanceNaN", {"energy-study", "--obstacle-distance", "nan"}, 2, "--obstacle-distance"},
+      {"EnergyStudyRepsZero", {"energy-study", "--reps", "0"}, 2, "--reps"},
+      {"EnergyStudyNoiseHuge", {"energy-study", "--noise", "3"}, 2, "--noise"},
+      {"EnergyStudyControlRateZero", {"energy-study", "--control-rate", "0"}, 2, "--control-rate"},
+      {"EnergyStudyTimeLimitZero", {"energy-study", "--time-limit", "0"}, 2, "--time-limit"},
+      {"EnergyStudyElectricalMissing", {"energy-study", "--electrical", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"EnergyStudyOutUnderRegularFile", {"energy-study", "--time-limit", "1", "--reps", "1", "--out", "{tmp}/afile/x"}, 1, "afile"},
+      {"EnergyStudyJsonWithValue", {"energy-study", "--json=1"}, 2, "--json"},
+      // ---- amos calibrate-energy (an --out under the case's directory is added)
+      {"CalibrateTargetZero", {"calibrate-energy", "--target", "0"}, 2, "--target"},
+      {"CalibrateTargetNaN", {"calibrate-energy", "--target", "nan"}, 2, "--target"},
+      {"CalibrateControlRateZero", {"calibrate-energy", "--control-rate", "0"}, 2, "--control-rate"},
+      {"CalibrateCompareRateHuge", {"calibrate-energy", "--compare-rate", "1e6"}, 2, "--compare-rate"},
+      {"CalibrateMaxPlausibleNegative", {"calibrate-energy", "--max-plausible", "-1"}, 2, "--max-plausible"},
+      {"CalibrateElectricalMalformed", {"calibrate-energy", "--electrical", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"CalibrateOutUnderRegularFile", {"calibrate-energy", "--out", "{tmp}/afile/fit.json"}, 1, "afile"},
+      {"CalibrateOutIsDirectory", {"calibrate-energy", "--out", "{tmp}/adir"}, 1, "adir"},
+      {"CalibrateJsonWithValue", {"calibrate-energy", "--json=1"}, 2, "--json"},
   };
   return kCases;
 }
@@ -254,6 +458,100 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     writeFile(d + "/rho1_missing.json", R"({"rho1_right": 0.5})");
     writeFile(d + "/rho1_type.json", R"({"rho1_right": "high", "rho1_left": 0.5})");
     writeFile(d + "/rho1_range.json", R"({"rho1_right": 1e300, "rho1_left": -1e300})");
+    makeRobotLogs(d);
+    writeFile(d + "/exp_unknown.json", R"({"experiment": "weights", "bogus": 1})");
+    writeFile(d + "/exp_trials.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "trials": 1e300})");
+    writeFile(d + "/exp_seed.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "seed": -1})");
+    writeFile(d + "/exp_noquick.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}"})");
+  }
+
+  // The results directories take a few amos runs: made only in the processes that need them
+  // (ctest runs every case in a process of its own).
+  static void needResults() {
+    static bool made = false;
+    if (!made) makeResultsDirectories(files_->path());
+    made = true;
+  }
+
+  // Small results directories of amos run (a few seconds of simulated learning each), and
+  // damaged copies of them.
+  static void makeResultsDirectories(const std::string& d) {
+    const std::vector<std::string> small = {"--quick", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--jobs", "1"};
+    auto run = [&](std::vector<std::string> args, const std::string& out) {
+      args.insert(args.end(), small.begin(), small.end());
+      args.insert(args.end(), {"--out", d + "/" + out});
+      const RunResult r = runAmos(args, 120.0);
+      ASSERT_EQ(r.exit_code, 0) << out << ": " << r.err;
+    };
+    run({"run", "weights", "--heights", "0.05"}, "res_w");
+    run({"run", "weights", "--heights", "0.08"}, "res_w2");
+    run({"run", "weights", "--heights", "0.05,0.08", "--shard", "0/2"}, "res_half");
+    run({"run", "convergence", "--series", "none"}, "res_c");
+    const std::string manifest = readFile(d + "/res_w/manifest.json");
+    const std::string records = readFile(d + "/res_w/records.jsonl");
+    auto dir = [&](const std::string& name, const std::string& m, const std::string& r) {
+      ASSERT_EQ(::mkdir((d + "/" + name).c_str(), 0755), 0);
+      writeFile(d + "/" + name + "/manifest.json", m);
+      writeFile(d + "/" + name + "/records.jsonl", r);
+    };
+    dir("res_garbage", manifest, records + "not json\n");
+    nlohmann::json foreign = nlohmann::json::parse(records.substr(0, records.find('\n')));
+    foreign["key"] = "h=0.999/c=0.03/rep=0";
+    dir("res_foreign", manifest, records + foreign.dump() + "\n");
+    dir("res_badjson", manifest.substr(0, manifest.size() / 2), records);
+    dir("res_notmanifest", R"({"experiment": "weights"})", records);
+    nlohmann::json bad = nlohmann::json::parse(manifest);
+    bad["config"]["trials"] = 0;
+    dir("res_badconfig", bad.dump(1), records);
+  }
+
+  // Robot logs for amos validate: a real one (8 records of amos robot against amos emulate,
+  // the fuzz seed) and damaged versions of it.
+  static void makeRobotLogs(const std::string& d) {
+    const std::string ok = readFile(std::string(AMOS_DATA_DIR) + "/../tests/fuzz/corpus/robot_log/robot_wave.csv");
+    ASSERT_FALSE(ok.empty());
+    writeFile(d + "/log_ok.csv", ok);
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(ok);
+    for (std::string line; std::getline(in, line);) {
+      rows.emplace_back();
+      std::stringstream ss(line);
+      for (std::string f; std::getline(ss, f, ',');) rows.back().push_back(f);
+    }
+    const std::vector<std::string>& header = rows[0];
+    auto col = [&](const std::string& n) { return std::find(header.begin(), header.end(), n) - header.begin(); };
+    auto text = [](const std::vector<std::vector<std::string>>& rs) {
+      std::string t;
+      for (const auto& r : rs) {
+        for (size_t i = 0; i < r.size(); ++i) t += (i ? "," : "") + r[i];
+        t += "\n";
+      }
+      return t;
+    };
+    auto variant = [&](const char* name, auto&& edit) {
+      auto rs = rows;
+      edit(rs);
+      writeFile(d + "/" + name, text(rs));
+    };
+    writeFile(d + "/log_garbage.csv", "hello,world\n1,2\n");
+    variant("log_truncated.csv", [&](auto& rs) { rs[4].resize(10); });
+    variant("log_text.csv", [&](auto& rs) { rs[2][col("current_raw")] = "abc"; });
+    variant("log_back.csv", [&](auto& rs) { rs[3][col("t_s")] = rs[2][col("t_s")]; });
+    variant("log_days.csv", [&](auto& rs) {
+      for (size_t k = 1; k < rs.size(); ++k) rs[k][col("t_s")] = std::to_string(86400 * k);
+    });
+    variant("log_nocmd.csv", [&](auto& rs) {
+      for (size_t k = 1; k < rs.size(); ++k)
+        for (size_t i = 0; i < header.size(); ++i)
+          if (header[i].rfind("cmd_", 0) == 0) rs[k][i] = "nan";
+    });
+  }
+
+  // Every file below dir with its content (to see that no case changed the suite's files).
+  static std::string contentOf(const std::string& dir) {
+    std::string all;
+    for (const std::string& f : listFiles(dir)) all += f + "\n" + readFile(dir + "/" + f) + "\n";
+    return all;
   }
   static void TearDownTestSuite() {
     delete files_;
@@ -266,7 +564,8 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
 TempDir* BadInputTest::files_ = nullptr;
 
 std::string substitute(std::string s, const std::string& tmp, const std::string& dir) {
-  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}})
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}, {"{data}", AMOS_DATA_DIR}})
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
 }
@@ -282,6 +581,15 @@ TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
   bool hasOut = false;
   for (const std::string& a : args) hasOut = hasOut || a.rfind("--out", 0) == 0;
   if (!args.empty() && (args[0] == "trial" || args[0] == "learn") && !hasOut) args.insert(args.begin() + 1, {"--out", work.path() + "/out"});
+  // The studies write into the source tree by default: never let a case get there.
+  if (!args.empty() && args[0] == "energy-study" && !hasOut) args.insert(args.begin() + 1, {"--out", work.path() + "/study"});
+  if (!args.empty() && args[0] == "calibrate-energy" && !hasOut)
+    args.insert(args.begin() + 1, {"--out", work.path() + "/fit.json"});
+  bool results = c.copy != nullptr;
+  for (const std::string& a : c.args) results = results || a.find("{tmp}/res_") != std::string::npos;
+  if (results) needResults();
+  const std::string snapshot = contentOf(files_->path());
+  if (c.copy) std::filesystem::copy(files_->path() + "/" + c.copy, work.path() + "/" + c.copy, std::filesystem::copy_options::recursive);
 
   const RunResult r = runAmos(args, 60.0, work.path());
   std::string cmdline = "amos";
@@ -303,6 +611,17 @@ TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
                           "Assertion", "what():", "#0 ", "Segmentation"})
     EXPECT_EQ(r.err.find(bad), std::string::npos) << "stderr has '" << bad << "'";
 
+  // The suite's files are as they were (no case resumed into or rewrote one of them).
+  EXPECT_EQ(contentOf(files_->path()), snapshot) << "a case changed the suite's files";
+  // The subcommands other than trial, learn and bench leave no file at all (besides a copied
+  // directory they were given, and .part files); in particular no result, log or bundle.
+  if (!args.empty() && args[0] != "trial" && args[0] != "learn" && args[0] != "bench") {
+    for (const std::string& f : listFiles(work.path()))
+      EXPECT_TRUE((c.copy && f.rfind(std::string(c.copy) + "/", 0) == 0) ||
+                  (f.size() > 5 && f.compare(f.size() - 5, 5, ".part") == 0))
+          << "left " << work.path() << "/" << f;
+  }
+  EXPECT_LT(r.wall_s, 20.0) << "slow: bad input should be refused before any real work";
   // Nothing that looks like a finished result is left anywhere (a .part file is allowed).
   for (const std::string& dir : {work.path(), files_->path()})
     for (const std::string& f : listFiles(dir))
@@ -317,20 +636,20 @@ std::string caseName(const ::testing::TestParamInfo<BadInput>& info) { return in
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, ::testing::ValuesIn(cases()), caseName);
 
-TEST(BadInputTable, CoversEveryOptionOfTheCoveredSubcommands) {
-  // Every option that trial, bench and learn list in --help appears in at least one case.
-  // Other subcommands are listed in the output (their cases are still to be written).
+TEST(BadInputTable, CoversEveryOptionOfEverySubcommand) {
+  // Every subcommand that `amos --help` lists has cases, and every option in its --help
+  // appears in at least one of them.
   const RunResult top = runAmos({"--help"}, 30.0);
   ASSERT_EQ(top.exit_code, 0);
+  std::vector<std::string> commands;
   std::istringstream lines(top.out);
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("  ", 0) != 0 || line.size() < 3 || line[2] == '-') continue;
-    const std::string cmd = line.substr(2, line.find(' ', 2) - 2);
-    if (cmd != "trial" && cmd != "bench" && cmd != "learn") std::cout << "note: amos " << cmd << " has no bad-input cases yet\n";
+    commands.push_back(line.substr(2, line.find(' ', 2) - 2));
   }
-  for (const char* cmd : {"trial", "bench", "learn"}) {
+  EXPECT_GE(commands.size(), 12u);
+  for (const std::string& cmd : commands) {
     const std::string& help = helpOf(cmd);
-    if (help.empty() && std::string(cmd) == "learn") continue;
     ASSERT_FALSE(help.empty()) << cmd;
     size_t pos = 0;
     while ((pos = help.find("  --", pos)) != std::string::npos) {
