@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -66,8 +67,10 @@ TEST(Keys, UniqueDeterministicAndReadable) {
   EXPECT_GT(seeds.size(), a.size() - 3);  // 31-bit seeds: collisions are possible, but rare
   EXPECT_TRUE(keys.count("h=0.080/c=0.03/config=learned/rep=3"));
   EXPECT_TRUE(keys.count("h=0.150/c=0.18/config=off/rep=19"));
-  // the step face in the middle of the 1 m traverse: d = 0.5 - front offset
-  EXPECT_EQ(a.front().params["obstacle"], "step:h=0.01,d=0.285");
+  // the heatmap's step 0.75 m ahead of the front, as in the learning runs
+  EXPECT_EQ(a.front().params["obstacle"], "step:h=0.01,d=0.75");
+  // a template with {d}: the face obstacle_face_m ahead of the trunk centre, d = that - front offset
+  EXPECT_EQ(makeRuns(fileConfig("transfer"), 0.215).front().params["obstacle"], "step:h=0.08,d=0.285");
   EXPECT_EQ(a.front().params["seed"], a.front().seed);
 }
 
@@ -255,5 +258,67 @@ TEST(Records, PartialLastLineIsSkippedAndCutOff) {
   EXPECT_EQ(r.duplicates[0], "a");
   { std::ofstream(p, std::ios::app) << "not json\n"; }
   EXPECT_THROW(readRecords(p, false), std::runtime_error);
+  std::remove(p.c_str());
+}
+
+// Damaged files found while fuzzing the readers (tests/fuzz/regressions has the inputs).
+namespace {
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string p = tempPath(name);
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST(Records, DamagedRecordsAreNamedOrLeftOutOfTheTables) {
+  const std::string p = writeTemp("damaged.jsonl", "{\"key\": \"a\", \"params\": 5}\n");
+  EXPECT_NE(errorOf([&] { readRecords(p, false); }).find(p + ":1: \"params\" must be an object"), std::string::npos);
+  writeTemp("damaged.jsonl", "{\"key\": \"a\", \"outcome\": 1}\n");
+  EXPECT_NE(errorOf([&] { readRecords(p, false); }).find(p + ":1: \"outcome\""), std::string::npos);
+  // Fields of other types, or absent params: empty table cells, no exception.
+  writeTemp("damaged.jsonl",
+            "{\"key\": \"h=0.050/c=0.03/rep=0\", \"params\": {\"h_m\": \"high\", \"gait\": [1]}, \"trials\": 1e300, "
+            "\"converged\": \"yes\", \"rho1\": \"x\"}\n{\"key\": \"h=0.050/c=0.03/rep=1\", \"outcome\": \"converged\"}\n");
+  const RecordsFile rf = readRecords(p, false);
+  ExperimentConfig cfg = loadExperiment(experimentFilePath("weights"), true);
+  EXPECT_NO_THROW(tableFiles(cfg, rf.records));
+  // A rho1 no learned-weights table may hold is refused, naming the cell.
+  writeTemp("damaged.jsonl", "{\"key\": \"h=0.050/c=0.03/rep=0\", \"params\": {\"h_m\": 0.05, \"c\": 0.03}, "
+                             "\"outcome\": \"converged\", \"rho1\": 1e308}\n");
+  EXPECT_NE(errorOf([&] { tableFiles(cfg, readRecords(p, false).records); }).find("records of h=0.050/c=0.03"),
+            std::string::npos);
+  std::remove(p.c_str());
+}
+
+TEST(Manifest, FieldsAreCheckedAndNamed) {
+  const std::string p = writeTemp("manifest.json", R"({"experiment": "weights", "config": {}})");
+  EXPECT_NE(errorOf([&] { readManifest(p); }).find(p + ": config_hash"), std::string::npos);
+  writeTemp("manifest.json", R"({"experiment": "weights", "config_hash": "x", "config": {}, "started": null})");
+  EXPECT_NE(errorOf([&] { readManifest(p); }).find(p + ": started"), std::string::npos);
+  writeTemp("manifest.json", R"({"experiment": "weights", "config_hash": "x", "config": {}, "shard": null})");
+  EXPECT_NO_THROW(readManifest(p));
+  std::remove(p.c_str());
+}
+
+TEST(Experiments, NumbersBeyondTheirTypeAreNamed) {
+  const std::string p = writeTemp("exp.json", R"({"experiment": "weights", "trials": 1e300})");
+  EXPECT_NE(errorOf([&] { loadExperiment(p, false); }).find(p + ".trials: "), std::string::npos);
+  writeTemp("exp.json", R"({"experiment": "weights", "seed": -1})");
+  EXPECT_NE(errorOf([&] { loadExperiment(p, false); }).find(p + ".seed: "), std::string::npos);
+  std::remove(p.c_str());
+}
+
+TEST(Weights, CountsMustBeWholeNumbers) {
+  const std::string p =
+      writeTemp("w.json", R"({"format": "amos-weights-1", "mu": 0.01, "cells": [{"h_m": 0.05, "c": 0.03, "mean": 0.1, "n": 1e300}]})");
+  EXPECT_NE(errorOf([&] { loadWeights(p); }).find("cells[0].n: "), std::string::npos);
   std::remove(p.c_str());
 }
