@@ -22,3 +22,15 @@ TEST(Climbing, LeaningWithAFixedRho1GetsOverAnEightCentimetreStep) {
   const auto none = test::runNeural(test::neuralConfig(0.03, 0.0), "step:h=0.08", 180, 1.0);
   EXPECT_EQ(none.outcome, "reflex") << none.reason;
 }
+
+// The study's headline in the heatmap trial (step 0.75 m ahead, goal 1.2 m): the wave gait
+// with a rho1 as learned at 15 cm (0.46-0.51 with mu = 0.1) gets over 15 cm, 85 % of the
+// leg length; the fast tripod does not.
+TEST(Climbing, WaveGetsOverFifteenCentimetresTheFastTripodDoesNot) {
+  const auto wave = test::runNeural(test::neuralConfig(0.03, 0.5), "step:h=0.15,d=0.75", 180, 1.2);
+  EXPECT_EQ(wave.outcome, "success") << wave.reason;
+  EXPECT_GT(wave.max_pitch_deg, 25);
+  const auto tripod = test::runNeural(test::neuralConfig(0.18, 0.5), "step:h=0.15,d=0.75", 180, 1.2);
+  EXPECT_NE(tripod.outcome, "success");
+  EXPECT_LT(tripod.distance_m, 1.0);
+}
