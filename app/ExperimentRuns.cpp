@@ -80,6 +80,8 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   rec["trials"] = r.trials;
   rec["reflexes"] = r.reflexes;
   rec["successes"] = r.successes;
+  rec["climbs"] = r.climbs;
+  rec["turns"] = r.turns;
   rec["falls"] = r.falls;
   rec["lane_exits"] = r.lane_exits;
   rec["timeouts"] = r.timeouts;

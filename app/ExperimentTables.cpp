@@ -113,7 +113,7 @@ LearnStats learnStats(const std::vector<const json*>& rs) {
 }
 
 using Files = std::vector<std::pair<std::string, std::string>>;
-void write(const std::string&, const std::string& rel, const std::string& text, Files& out) { out.push_back({rel, text}); }
+void write(const std::string& rel, const std::string& text, Files& out) { out.push_back({rel, text}); }
 
 std::string gaitOf(const json& p) { return getS(p, "gait"); }
 
@@ -177,7 +177,6 @@ std::vector<std::string> writeTables(const std::string& dir, const ExperimentCon
 }
 
 std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConfig& cfg, const std::vector<json>& records) {
-  const std::string dir;
   Files out;
   const Groups g = group(cfg, records);
   const std::string e = cfg.experiment;
@@ -205,19 +204,19 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
          << num(s.sd, 4) << " | "
          << (std::isfinite(s.ct_mean) ? num(s.ct_mean, 4) + " ± " + num(s.ct_sd, 3) : std::string("—")) << " |\n";
     }
-    write(dir, "tables/" + e + ".csv", csv.str(), out);
-    write(dir, "tables/" + e + ".md", md.str(), out);
+    write("tables/" + e + ".csv", csv.str(), out);
+    write("tables/" + e + ".md", md.str(), out);
     // Every run (one row per record), e.g. the single convergence run of Fig. 8.
     std::ostringstream runs;
-    runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,time_s,trials,reflexes,successes,wall_s\n";
+    runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,time_s,trials,reflexes,successes,climbs,wall_s\n";
     for (const std::string& id : g.order)
       for (const json* r : g.by.at(id))
         runs << (*r)["key"].get<std::string>() << ',' << getS(*r, "outcome") << ',' << num(getD(*r, "rho1"), 9)
              << ',' << num(getD(*r, "rho1_right"), 9) << ',' << num(getD(*r, "rho1_left"), 9) << ','
              << (getB(*r, "converged") ? "true" : "false") << ',' << num(getD(*r, "convergence_time_s")) << ','
              << num(getD(*r, "time_s")) << ',' << getI(*r, "trials") << ',' << getI(*r, "reflexes") << ','
-             << getI(*r, "successes") << ',' << num(getD(*r, "wall_s"), 4) << '\n';
-    write(dir, "tables/runs.csv", runs.str(), out);
+             << getI(*r, "successes") << ',' << getI(*r, "climbs") << ',' << num(getD(*r, "wall_s"), 4) << '\n';
+    write("tables/runs.csv", runs.str(), out);
     if (e == "weights") out.push_back({"weights.json", weightsFromRecords(cfg, records).toJson().dump(2) + "\n"});
     return out;
   }
@@ -245,7 +244,7 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
           << n["fell"] << ',' << n["left-lane"] << ',' << n["diverged"] << ',' << num(getD(p, "rho1")) << ','
           << num(getD(p, "omega")) << ',' << num(meanSd(ts).first) << '\n';
     }
-    write(dir, "tables/heatmap.csv", csv.str(), out);
+    write("tables/heatmap.csv", csv.str(), out);
     std::ostringstream md;
     for (const std::string& conf : cfg.configs) {
       if (!rate.count(conf)) continue;
@@ -272,9 +271,9 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
         md << '\n';
       }
       md << '\n';
-      write(dir, "tables/heatmap_" + conf + ".csv", m.str(), out);
+      write("tables/heatmap_" + conf + ".csv", m.str(), out);
     }
-    write(dir, "tables/heatmap.md", md.str(), out);
+    write("tables/heatmap.md", md.str(), out);
     return out;
   }
 
@@ -306,8 +305,8 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
          << " | " << rs.size() << " | " << succ << " | " << num(em, 5) << " ± " << num(es, 3) << " | " << num(xm, 4)
          << " ± " << num(xs, 3) << " | " << num(tm, 4) << " |\n";
     }
-    write(dir, "tables/energy.csv", csv.str(), out);
-    write(dir, "tables/energy.md", md.str(), out);
+    write("tables/energy.csv", csv.str(), out);
+    write("tables/energy.md", md.str(), out);
     return out;
   }
 
@@ -325,7 +324,7 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
           << getI(link, "valid") << ',' << getI(link, "skipped") << ',' << num(getD(*r, "energy_ws")) << ','
           << num(getD(*r, "mean_current_a")) << '\n';
     }
-  write(dir, "tables/transfer.csv", csv.str(), out);
+  write("tables/transfer.csv", csv.str(), out);
   return out;
 }
 

@@ -79,6 +79,9 @@ int learnCommand(const std::vector<std::string>& args) {
                       {"trials", r.trials},
                       {"reflexes", r.reflexes},
                       {"successes", r.successes},
+                      {"climbs", r.climbs},
+                      {"turns", r.turns},
+                      {"highest_level_m", r.highest_level_m},
                       {"falls", r.falls},
                       {"lane_exits", r.lane_exits},
                       {"timeouts", r.timeouts},
@@ -95,8 +98,12 @@ int learnCommand(const std::vector<std::string>& args) {
     control::saveRho1(outDir + "/rho1.json", {r.rho1_right, r.rho1_left});
   }
   std::cout << std::fixed << std::setprecision(4) << (r.converged ? "converged" : "not converged") << ": rho1 = " << r.rho1
-            << " after " << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in "
-            << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
+            << " after ";
+  if (spec.autonomous)
+    std::cout << r.reflexes << " reflexes, " << r.turns << " avoidance turns and " << r.climbs << " climbs in ";
+  else
+    std::cout << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in ";
+  std::cout << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "app/Learning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <optional>
@@ -30,11 +31,17 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
   r.trials = 1;
   TrunkPose start = robot.trunkPose();
   double episodeStart = 0;
-  // Autonomous mode counts a climb whenever the ground under the trunk centre rises to a
-  // higher level (arena terraces; walking back down and up again counts again), and
-  // converges only when the robot climbed at least once while rho1 stayed unchanged.
-  constexpr double kClimbRise = 0.005;  // [m]
-  double level = robot.terrain().heightAt(start.x, start.y);
+  // Autonomous mode counts a climb whenever the ground under the whole trunk (its centre
+  // and its rear end) rises to a higher level: arena terraces; walking back down and up
+  // again counts again, a front that gets up and slides back does not. It converges only
+  // when the robot climbed at least once while rho1 stayed unchanged.
+  constexpr double kClimbRise = 0.005;  // [m], below the arena's smallest step (1 cm)
+  const double rearHalf = desc.trunk.length / 2;
+  auto groundUnderTrunk = [&](const TrunkPose& q) {
+    return std::min(robot.terrain().heightAt(q.x, q.y),
+                    robot.terrain().heightAt(q.x - rearHalf * std::cos(q.yaw), q.y - rearHalf * std::sin(q.yaw)));
+  };
+  double level = groundUnderTrunk(start);
   int climbsSinceChange = 0;
   while (true) {
     const SensorFrame s = robot.sense();
@@ -61,9 +68,10 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
     else if (!spec.autonomous && progress >= spec.success_distance_m) event = "success", ++r.successes;
     else if (!spec.autonomous && t - episodeStart >= spec.episode_limit_s) event = "timeout", ++r.timeouts;
     else if (spec.autonomous) {
-      const double ground = robot.terrain().heightAt(p.x, p.y);
-      if (ground > level + kClimbRise) event = "climbed", ++r.successes, ++climbsSinceChange;
+      const double ground = groundUnderTrunk(p);
+      if (ground > level + kClimbRise) event = "climbed", ++r.climbs, ++climbsSinceChange;
       if (std::abs(ground - level) > kClimbRise) level = ground;
+      r.highest_level_m = std::max(r.highest_level_m, level);
     }
     if (curve)
       curve->out() << t << ',' << r.trials << ',' << o.rho1[0] << ',' << o.rho1[1] << ',' << o.x1[0] << ',' << o.x1[1] << ','
@@ -86,11 +94,12 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
       offset += robot.time();
       robot.reset(false);  // the noise generator runs on, so approaches differ
       start = robot.trunkPose();
-      level = robot.terrain().heightAt(start.x, start.y);
+      level = groundUnderTrunk(start);
       episodeStart = offset;
       ++r.trials;
     }
   }
+  r.turns = controller.state().avoid.turns;
   r.rho1_right = controller.outputs().rho1[0];
   r.rho1_left = controller.outputs().rho1[1];
   r.rho1 = 0.5 * (r.rho1_right + r.rho1_left);

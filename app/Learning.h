@@ -7,8 +7,8 @@
 //    simulation only moved the robot back: rho1, the CPG and the filters carry over.
 //  - autonomous mode: no resets (but after a fall); the reflex signal drives an avoidance
 //    turn, so in the arena (terraces, model/Obstacles.cpp) the robot meets a face again and
-//    again (paper Video S1). A climb onto a higher level counts as a success; convergence
-//    also needs a climb since the last change of rho1 (walking off must not count).
+//    again (paper Video S1). Climbs onto a higher level are counted (successes stay 0);
+//    convergence also needs a climb since the last change of rho1 (walking off must not count).
 #pragma once
 
 #include <string>
@@ -36,7 +36,9 @@ struct LearnResult {
   double convergence_time_s = 0;    // time of the last change of rho1 (when converged)
   double time_s = 0;                // simulated time used
   int trials = 0;                   // approaches (episodes) started
-  int reflexes = 0, successes = 0 /* autonomous: climbs */, falls = 0, lane_exits = 0, timeouts = 0;
+  int reflexes = 0, successes = 0, falls = 0, lane_exits = 0, timeouts = 0;
+  int climbs = 0, turns = 0;        // autonomous mode: climbs onto a higher level, avoidance turns
+  double highest_level_m = 0;       // autonomous mode: highest ground the whole trunk stood on
   std::string reason;
 };
 

@@ -20,8 +20,9 @@ namespace amos::app {
 RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   RecordsFile out;
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0 && errno == ENOENT) return out;
-  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (!exists && errno == ENOENT) return out;
+  if (exists && S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   std::string text;

@@ -46,7 +46,7 @@ void saveWeights(const std::string& path, const WeightsTable& t);  // atomically
 // data/learned_weights.json (in model::dataDir(), so AMOS_DATA_DIR moves it too).
 std::string defaultWeightsPath();
 
-// The obstacle height an obstacle spec presents to the robot [m]: step, pen, slanted,
+// The obstacle height an obstacle spec presents to the robot [m]: step, pen, arena (one level), slanted,
 // valley (outer), stairs (one step), ramp: h; hetero: the higher half; none: 0.
 // Throws std::invalid_argument for a spec without a height.
 double obstacleHeight(const std::string& spec);

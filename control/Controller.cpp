@@ -26,6 +26,7 @@ void checkConfig(const ControllerConfig& cfg) {
                                 " must be > 0");
   if (cfg.tau_steps < 1 || cfg.tau_l_steps < 1 || cfg.us_delay_steps < 0)
     throw std::invalid_argument("delays (tau_steps, tau_l_steps, us_delay_steps) must be >= 1");
+  checkAvoidance(cfg.avoidance);
 }
 
 void checkMatches(const ControllerConfig& cfg, const ControllerState& s) {

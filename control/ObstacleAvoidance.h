@@ -8,8 +8,11 @@
 // obliquely and the reflex never fired again). The heading hold senses -sin(error),
 // which vanishes at a half turn, so the turn is made in stages of at most max_stage_rad,
 // the next once the heading is within stage_done_rad of the current reference.
-// Re-triggering waits until both reflexes are back at 0, the turn is complete and at
-// least refractory_steps have passed.
+// The stages are at most a quarter turn, so the heading error stays within about ±π/2,
+// where -sin(error) is a faithful measure of it. A stage the heading does not follow
+// within stage_timeout_steps (the robot is blocked) ends the turn where it is, so
+// avoidance never stays locked. Re-triggering waits until both reflexes are back at 0,
+// the turn is complete and at least refractory_steps have passed.
 #pragma once
 
 namespace amos::control {
@@ -20,12 +23,17 @@ struct AvoidanceParams {
   double turn_rad = 3.141592653589793;         // heading change per avoidance turn
   double max_stage_rad = 1.5707963267948966;   // largest change of the reference at once
   double stage_done_rad = 0.35;                // heading error at which the next stage starts
+  int stage_timeout_steps = 300;               // a stage not reached by then ends the turn
   int refractory_steps = 100;
 };
+
+// Throws std::invalid_argument naming the field for values outside their ranges.
+void checkAvoidance(const AvoidanceParams& p);
 
 struct ObstacleAvoidance {
   double heading_ref = 0.0;  // [rad], used by fromSensorFrame()
   double pending_rad = 0.0;  // rest of the current turn, not yet in heading_ref (signed)
+  int since_stage = 0;       // steps since the current stage began
   int since_trigger = 1 << 30;
   bool armed = true;
   int turns = 0;

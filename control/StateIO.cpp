@@ -161,7 +161,8 @@ template <class A> void stateIO(A& a, ControllerState& s) {
   group(a, "bjc", [&](auto& g) { netIO(g, s.bjc.net); });
   a.vec("bjc_net_in", s.bjc_net_in);
   group(a, "avoidance", [&](auto& g) {
-    g.num("heading_ref", s.avoid.heading_ref); g.num("pending_rad", s.avoid.pending_rad); g.integer("since_trigger", s.avoid.since_trigger);
+    g.num("heading_ref", s.avoid.heading_ref); g.num("pending_rad", s.avoid.pending_rad);
+    g.integer("since_stage", s.avoid.since_stage); g.integer("since_trigger", s.avoid.since_trigger);
     g.flag("armed", s.avoid.armed); g.integer("turns", s.avoid.turns);
   });
   a.vec("cmd", s.cmd.cmd);
@@ -186,7 +187,7 @@ void saveState(const std::string& path, const ControllerState& s) {
   Writer w;
   ControllerState copy = s;
   stateIO(w, copy);
-  w.j["format"] = "amos-controller-state-1";
+  w.j["format"] = "amos-controller-state-2";
   writeFile(path, w.j);
 }
 

@@ -158,9 +158,10 @@ Terrain makeTerrain(const std::string& text, double frontX) {
     t.faceX = a;
   } else if (kind == "arena") {
     // Autonomous learning without resets: terraces around the start, each a square ring
-    // one step h higher than the ring inside it, so every climb leads to a new face and
-    // an avoidance turn leads along a face into a corner where the next face stands.
-    s.declare({{"h", kH}, {"d", {false, 0.75, 0.05, 5}}, {"width", {false, 1.0, 0.3, 5}},
+    // one step h higher than the ring inside it, so every climb leads to a new face, and
+    // after an avoidance half turn the robot walks back across and meets the opposite one.
+    // h from 1 cm: a climb is counted from a 5 mm rise (app/Learning.cpp).
+    s.declare({{"h", {true, 0, 0.01, 0.40}}, {"d", {false, 0.75, 0.05, 5}}, {"width", {false, 1.0, 0.3, 5}},
                {"levels", {false, 12, 1, 40}}});
     const double a = frontX + s.num("d"), w = s.num("width"), h = s.num("h");
     const double levels = s.num("levels");

@@ -87,7 +87,8 @@ double Terrain::rayCast(const Vec3& origin, const Vec3& dir, double maxLength, b
 }
 
 double Terrain::heightAt(double x, double y) const {
-  const double top = 10.0;
+  double top = 1.0;  // cast from above every box
+  for (const Box& b : boxes_) top = std::max(top, b.hi[2] + 1.0);
   return top - rayCast(Vec3(x, y, top), Vec3(0, 0, -1), top);
 }
 

@@ -543,7 +543,7 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"gait\"\n" << gaitTics(gaits, "ytics") << "set xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) g << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   g << ")\nset xrange [-0.5:" << hs.size() - 0.5 << "]\nset yrange [-0.5:" << gaits.size() - 0.5 << "]\n"
-    << "set multiplot layout " << np << ",1 title \"Success rate (reach 1 m without the reflex within the time limit)\" font \",16\"\n";
+    << "set multiplot layout " << np << ",1 title \"Success rate (the goal reached without the reflex within the time limit)\" font \",16\"\n";
   for (int p = 0; p < np; ++p) {
     const char letter = static_cast<char>('A' + p);
     g << "set title \"" << letter << ": " << gpString(configTitle(configs[p])) << "\"\n"

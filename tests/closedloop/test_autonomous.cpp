@@ -1,6 +1,6 @@
 // Autonomous learning (no resets, paper Video S1): in the arena the reflex turns the robot
-// away from the face it ran into, it walks along that face into the corner, meets the next
-// face, and once rho1 has grown it climbs terrace after terrace without a reflex.
+// half a revolution away from the face it ran into; it walks back across, meets the
+// opposite face, and once rho1 has grown it climbs terrace after terrace without a reflex.
 #include <gtest/gtest.h>
 
 #include "Harness.h"
@@ -20,10 +20,14 @@ TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
   spec.max_time_s = 900;
   const app::LearnResult r = app::runLearning(test::description(), spec);
   EXPECT_TRUE(r.converged) << r.reason;
-  EXPECT_EQ(r.trials, 1);   // never put back
+  EXPECT_EQ(r.trials, 1);  // never put back
   EXPECT_EQ(r.falls, 0);
-  EXPECT_GE(r.reflexes, 1); // it ran into the first face and learned from it ...
+  EXPECT_GE(r.reflexes, 1);  // it ran into the first face, learned from it ...
+  EXPECT_EQ(r.turns, r.reflexes);  // ... and turned away each time
   EXPECT_GT(r.rho1, 0.0);
-  EXPECT_GE(r.successes, 2);  // ... then climbed terraces without a reflex
+  // ... then climbed at least two levels with the whole trunk, after the last reflex.
+  EXPECT_GE(r.climbs, 2);
+  EXPECT_GE(r.highest_level_m, 2 * 0.08 - 1e-9);
+  EXPECT_EQ(r.successes, 0);  // no "success" events without a goal line
   EXPECT_GT(r.convergence_time_s, 0.0);
 }

@@ -25,7 +25,9 @@ TEST(Climbing, LeaningWithAFixedRho1GetsOverAnEightCentimetreStep) {
 
 // The study's headline in the heatmap trial (step 0.75 m ahead, goal 1.2 m): the wave gait
 // with a rho1 as learned at 15 cm (0.46-0.51 with mu = 0.1) gets over 15 cm, 85 % of the
-// leg length; the fast tripod does not.
+// leg length; the fast tripod does not. One fixed noise seed (deterministic): over five
+// seeds the wave gait got over in 4 of 5 (docs/closedloop.md), so a model change may flip
+// this case; check the rate then (amos run heatmap --rho1 0.5 --trials 5).
 TEST(Climbing, WaveGetsOverFifteenCentimetresTheFastTripodDoesNot) {
   const auto wave = test::runNeural(test::neuralConfig(0.03, 0.5), "step:h=0.15,d=0.75", 180, 1.2);
   EXPECT_EQ(wave.outcome, "success") << wave.reason;

@@ -240,6 +240,33 @@ TEST(Steering, HeadingHoldTurnsBackTowardsReference) {
   EXPECT_GT(ctl.state().steer[0], ctl.state().steer[1]);
 }
 
+TEST(ObstacleAvoidance, ABlockedTurnEndsAfterTheStageTimeoutAndRearms) {
+  ControllerConfig cfg;
+  cfg.avoidance.enabled = true;
+  Controller ctl(cfg);
+  amos::SensorFrame f;
+  f.fc.fill(1.0);
+  f.us = {1.0, 1.0};
+  for (int k = 0; k < 50; ++k) ctl.step(f);
+  ASSERT_EQ(ctl.state().avoid.turns, 1);
+  f.us = {0.0, 0.0};  // reflex gone, but the heading never follows (yaw stays 0)
+  for (int k = 0; k < cfg.avoidance.stage_timeout_steps + 10; ++k) ctl.step(f);
+  EXPECT_EQ(ctl.state().avoid.pending_rad, 0.0);                  // the rest of the turn dropped
+  EXPECT_NEAR(ctl.state().avoid.heading_ref, M_PI / 2, 1e-15);   // the first stage stays
+  f.us = {1.0, 1.0};
+  for (int k = 0; k < 50; ++k) ctl.step(f);
+  EXPECT_EQ(ctl.state().avoid.turns, 2);  // re-armed: a new contact turns again
+}
+
+TEST(ObstacleAvoidance, ParametersOutOfRangeAreRefused) {
+  for (auto bad : {+[](AvoidanceParams& p) { p.max_stage_rad = 0; }, +[](AvoidanceParams& p) { p.stage_done_rad = 2; },
+                   +[](AvoidanceParams& p) { p.stage_timeout_steps = 0; }, +[](AvoidanceParams& p) { p.trigger = 0; }}) {
+    ControllerConfig cfg;
+    bad(cfg.avoidance);
+    EXPECT_THROW(Controller{cfg}, std::invalid_argument);
+  }
+}
+
 TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacleInStages) {
   ControllerConfig cfg;
   cfg.avoidance.enabled = true;
@@ -249,7 +276,7 @@ TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacleInStages) {
   f.fc.fill(1.0);
   f.us = {1.0, 0.95};  // obstacle ahead, a bit more on the right
   int turns = 0;
-  for (int k = 0; k < 300; ++k) {
+  for (int k = 0; k < 100; ++k) {  // (the whole unfinished turn stays below stage_timeout_steps)
     ctl.step(f);
     turns += ctl.outputs().avoidance_turn;
   }
@@ -264,7 +291,7 @@ TEST(ObstacleAvoidance, ReflexTurnsHeadingAwayFromObstacleInStages) {
   // new contact while the turn is unfinished does not trigger.
   f.us = {0.0, 0.0};
   f.yaw = M_PI / 2 - 0.5;
-  for (int k = 0; k < 200; ++k) ctl.step(f);
+  for (int k = 0; k < 100; ++k) ctl.step(f);
   f.us = {0.9, 1.0};
   for (int k = 0; k < 50; ++k) {
     ctl.step(f);

@@ -52,6 +52,7 @@ TEST(Obstacles, EveryKindBuildsWithTheHeightsOfItsSpec) {
   EXPECT_NEAR(arena.faceX, a, 1e-12);
   EXPECT_THROW(makeTerrain("arena:h=0.05,levels=2.5", kFront), std::invalid_argument);
   EXPECT_THROW(makeTerrain("arena:h=0.05,width=0.1", kFront), std::invalid_argument);
+  EXPECT_THROW(makeTerrain("arena:h=0.005", kFront), std::invalid_argument);  // a climb counts from 5 mm
 
   const Terrain het = makeTerrain("hetero:left=0.05,right=0.08", kFront);
   EXPECT_NEAR(het.heightAt(kFront + 0.7, 0.2), 0.05, 1e-12);

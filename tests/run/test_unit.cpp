@@ -70,7 +70,10 @@ TEST(Keys, UniqueDeterministicAndReadable) {
   // the heatmap's step 0.75 m ahead of the front, as in the learning runs
   EXPECT_EQ(a.front().params["obstacle"], "step:h=0.01,d=0.75");
   // a template with {d}: the face obstacle_face_m ahead of the trunk centre, d = that - front offset
-  EXPECT_EQ(makeRuns(fileConfig("transfer"), 0.215).front().params["obstacle"], "step:h=0.08,d=0.285");
+  ExperimentConfig faced = c;
+  faced.obstacle = "step:h={h},d={d}";
+  faced.obstacle_face_m = 0.5;
+  EXPECT_EQ(makeRuns(faced, 0.215).front().params["obstacle"], "step:h=0.01,d=0.285");
   EXPECT_EQ(a.front().params["seed"], a.front().seed);
 }
 
