@@ -23,7 +23,7 @@ struct AvoidanceParams {
   double turn_rad = 3.141592653589793;         // heading change per avoidance turn
   double max_stage_rad = 1.5707963267948966;   // largest change of the reference at once
   double stage_done_rad = 0.35;                // heading error at which the next stage starts
-  int stage_timeout_steps = 300;               // a stage not reached by then ends the turn
+  int stage_timeout_steps = 1500;  // a stage not reached by then ends the turn (wave: ~330 per quarter)
   int refractory_steps = 100;
 };
 

@@ -6,6 +6,8 @@
 #include "Harness.h"
 #include "app/Learning.h"
 
+#include <cmath>
+
 using namespace amos;
 
 TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
@@ -30,4 +32,24 @@ TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
   EXPECT_GE(r.highest_level_m, 2 * 0.08 - 1e-9);
   EXPECT_EQ(r.successes, 0);  // no "success" events without a goal line
   EXPECT_GT(r.convergence_time_s, 0.0);
+}
+
+// The half turn completes with the slowest gait: the wave gait needs about 330 control
+// steps per quarter turn, so a stage timeout shorter than that would cut it to a quarter.
+TEST(AutonomousLearning, TheWaveGaitCompletesTheHalfTurnAwayFromAStep) {
+  control::ControllerConfig cfg = test::neuralConfig(0.03);
+  cfg.avoidance.enabled = true;
+  control::Controller controller(cfg);
+  model::SimOptions so;
+  so.obstacle = "step:h=0.12,d=0.3";  // too high without leaning: the reflex fires
+  so.control_period_s = cfg.control_period_s;
+  model::SimRobot robot(test::description(), so);
+  while (robot.time() < 200) {
+    robot.command(controller.step(robot.sense()));
+    robot.advance();
+  }
+  EXPECT_EQ(controller.state().avoid.turns, 1);
+  EXPECT_EQ(controller.state().avoid.pending_rad, 0.0);
+  EXPECT_NEAR(std::abs(controller.state().avoid.heading_ref), M_PI, 1e-12);
+  EXPECT_LT(std::abs(std::remainder(robot.trunkPose().yaw - controller.state().avoid.heading_ref, 2 * M_PI)), 0.5);
 }
