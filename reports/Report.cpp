@@ -868,9 +868,15 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                                                      ? pick->summary["obstacle"].dump() : pick->label)
     << "\" noenhanced font \",16\"\nset format x \"\"\nunset xlabel\n";
   int lab = 100;
-  for (const Phase& p : phases)
-    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(0.5 * (p.a + p.b), "%.6g")
-      << ", graph 0.85 center font \",12\"\n";
+  for (const Phase& p : phases) {
+    // A narrow phase (e.g. a short phase I) gets its label beside it, inside the plot,
+    // instead of centred over it, where it would run into the axis.
+    const double span = tEnd - t0, pad = 0.01 * span;
+    const bool narrow = p.b - p.a < 0.15 * span, early = p.a - t0 < 0.5 * span;
+    const double x = !narrow ? 0.5 * (p.a + p.b) : early ? p.a + pad : p.b - pad;
+    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(x, "%.6g") << ", graph 0.85 "
+      << (!narrow ? "center" : early ? "left" : "right") << " font \",12\"\n";
+  }
   // y tics: about four per panel (gnuplot's automatic ones crowd the short panels).
   auto tics = [&](std::initializer_list<int> cs) {
     double lo = INFINITY, hi = -INFINITY;
