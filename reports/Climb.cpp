@@ -121,6 +121,15 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
     P.polygons.push_back(box(a, a + w, h));
     P.polygons.push_back(box(-a - w, -a, h));
     P.face_x = a, P.height = h;
+  } else if (P.kind == "arena") {
+    const double a = front_x + keyNum(kv, "d", 0.75, spec), w = keyNum(kv, "width", 1.0, spec), h = keyNum(kv, "h", none, spec);
+    const int levels = static_cast<int>(keyNum(kv, "levels", 12, spec));
+    for (int k = 1; k <= levels; ++k) {  // terraces ahead and behind; the last one a plateau
+      const double in = a + (k - 1) * w, out = in + (k == levels ? 10.0 : w);
+      P.polygons.push_back(box(in, out, k * h));
+      P.polygons.push_back(box(-out, -in, k * h));
+    }
+    P.face_x = a, P.height = h;
   } else if (P.kind == "hetero") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), l = keyNum(kv, "left", none, spec), r = keyNum(kv, "right", none, spec);
     // Seen from the left: the left half in front (full colour), the right half behind it.

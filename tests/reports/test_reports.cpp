@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,6 +27,7 @@
 #include <set>
 #include <sstream>
 
+#include "reports/Climb.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 
@@ -460,4 +462,17 @@ TEST(ReportCommand, RealRunsThroughTheBinary) {
   EXPECT_EQ(run(exe + " report --out " + out + " > /dev/null 2>&1"), 2);                  // no results
   EXPECT_EQ(run(exe + " report " + (t.path / "nope").string() + " --out " + out + " > /dev/null 2>&1"), 1);
   EXPECT_TRUE(fs::exists(t.path / "bundle" / "index.html"));  // the old bundle survives a failed run
+}
+
+TEST(ClimbProfile, ArenaTerracesAheadAndBehindAsTheModelBuildsThem) {
+  const amos::reports::ObstacleProfile p = amos::reports::obstacleProfile("arena:h=0.05,d=0.75,levels=3", 0.215);
+  ASSERT_TRUE(p.known);
+  ASSERT_EQ(p.polygons.size(), 6u);
+  EXPECT_NEAR(p.face_x, 0.965, 1e-12);
+  EXPECT_NEAR(p.height, 0.05, 1e-12);
+  double top = 0, far = 0;
+  for (const auto& poly : p.polygons)
+    for (const auto& [x, z] : poly.pts) top = std::max(top, z), far = std::max(far, x);
+  EXPECT_NEAR(top, 0.15, 1e-12);             // three levels of 5 cm
+  EXPECT_NEAR(far, 0.965 + 2.0 + 10.0, 1e-9);  // the last level is the 10 m plateau
 }
