@@ -255,7 +255,8 @@ void validate(const ExperimentConfig& c) {
   if (!(c.distance_m > 0 && c.distance_m <= 100)) fail("distance", "must be in (0, 100] m");
   if (!(c.obstacle_face_m >= 0 && c.obstacle_face_m <= 10)) fail("obstacle_face_m", "must be in [0, 10] m");
   if (c.autonomous && c.experiment != "convergence" && c.experiment != "weights")
-    fail("autonomous", "is for convergence and weights (learning in the arena)");
+    fail("autonomous", "learning without resets (--autonomous) is for convergence and weights, in the arena "
+                       "(complex's obstacles are single: nothing is left to meet after a turn)");
   if (!(c.noise >= 0 && c.noise <= 0.5)) fail("noise", "must be in [0, 0.5]");
   if (!(c.control_rate_hz >= 1 && c.control_rate_hz <= 1000)) fail("control-rate", "must be in [1, 1000] Hz");
   if (!(c.rho1 == -1 || (c.rho1 >= 0 && c.rho1 <= 100))) fail("rho1", "must be in [0, 100]");

@@ -148,10 +148,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   if (vm.count("episode-limit")) cfg.episode_limit_s = vm["episode-limit"].as<double>();
   if (vm.count("convergence-time")) cfg.convergence_time_s = vm["convergence-time"].as<double>();
   if (vm.count("distance")) cfg.distance_m = vm["distance"].as<double>();
-  if (vm.count("autonomous")) {
-    if (cfg.kind() != "learn" || cfg.experiment == "complex")
-      throw UsageError("run: --autonomous is for convergence and weights (learning in the arena; complex's obstacles "
-                       "are single, nothing is left to meet after a turn)");
+  if (vm.count("autonomous")) {  // which experiments allow it: validate() below
     cfg.autonomous = true;
     if (!vm.count("obstacle") && cfg.obstacle.rfind("step:", 0) == 0) cfg.obstacle = "arena:h={h},d=0.75";
   }

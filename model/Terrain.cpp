@@ -16,6 +16,7 @@ void Terrain::addBox(const Vec3& centre, const Vec3& half, const SimTK::Rotation
     b.lo[i] = centre[i] - e;
     b.hi[i] = centre[i] + e;
   }
+  top_ = std::max(top_, b.hi[2]);
   boxes_.push_back(std::move(b));
 }
 
@@ -87,8 +88,7 @@ double Terrain::rayCast(const Vec3& origin, const Vec3& dir, double maxLength, b
 }
 
 double Terrain::heightAt(double x, double y) const {
-  double top = 1.0;  // cast from above every box
-  for (const Box& b : boxes_) top = std::max(top, b.hi[2] + 1.0);
+  const double top = top_ + 1.0;  // cast from above every box
   return top - rayCast(Vec3(x, y, top), Vec3(0, 0, -1), top);
 }
 

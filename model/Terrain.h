@@ -44,6 +44,7 @@ class Terrain {
 
  private:
   std::vector<Box> boxes_;
+  double top_ = 0;  // highest box top [m], where heightAt's ray starts from (+ 1 m)
 };
 
 bool spherePenetratesBox(const Box& b, const SimTK::Vec3& centre, double radius, Penetration& out);
