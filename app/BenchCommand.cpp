@@ -1,99 +1,127 @@
-// amos bench: real-time factor and memory of walking on the model, plus the accuracy
-// check that justifies the integration step (the same walk at half the step).
+// amos bench: the real-time factor of the trial users run (closed loop, energy on), where
+// its time goes per physics step, the open-loop mechanics and a learning run as
+// secondary figures, and with --accuracy the gates that justify the integration step.
 #include <sys/resource.h>
 
-#include <chrono>
-#include <ctime>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/AccuracyGates.h"
+#include "app/Bench.h"
 #include "app/Cli.h"
-#include "app/OpenLoopGait.h"
 #include "model/Obstacles.h"
-#include "model/SimRobot.h"
 
 namespace amos::app {
 namespace {
 
-struct Run {
-  double wall_s, cpu_s, sim_s, distance_m;
-};
+double peakRssMb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;
+}
 
-Run walk(const model::Description& desc, const model::SimOptions& so, double seconds) {
-  model::SimRobot robot(desc, so);
-  OpenLoopGaitParams gp;
-  gp.neutral = desc.simulation.neutral_command;
-  const OpenLoopGait gait(gp);
-  const double x0 = robot.trunkPose().x;
-  const auto w0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  while (robot.time() < seconds - 1e-9) {
-    const SensorFrame s = robot.sense();  // every sensor, as a trial reads them
-    robot.command(gait.step(s.time_s));
-    robot.advance();
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  return {wall, double(std::clock() - c0) / CLOCKS_PER_SEC, robot.time(), robot.trunkPose().x - x0};
+void printFigures(const char* what, const BenchFigures& f) {
+  std::cout << std::fixed << std::setprecision(1) << what << ": " << f.simulated_s << " s simulated in "
+            << f.cpu_s << " s CPU, " << f.wall_s << " s wall: " << f.simulated_s / f.cpu_s
+            << "x real time per core (CPU), " << f.simulated_s / f.wall_s << "x (wall)\n";
 }
 
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args);
-const CommandRegistration kRegistration{"bench", "measure the simulation's real-time factor and memory", benchCommand};
+const CommandRegistration kRegistration{"bench", "measure the simulation's real-time factor, its breakdown and accuracy",
+                                        benchCommand};
 
 int benchCommand(const std::vector<std::string>& args) {
   po::options_description o("bench options");
   o.add_options()
-      ("seconds", po::value<double>()->default_value(60.0), "simulated seconds of walking")
-      ("obstacle", po::value<std::string>()->default_value("none"), "obstacle SPEC")
-      ("accuracy", "also walk with half the step and report the change of walked distance")
+      ("seconds", po::value<double>()->default_value(60.0), "simulated seconds of the closed-loop trial and the open-loop walk")
+      ("obstacle", po::value<std::string>()->default_value("step:h=0.08,d=0.75"), "obstacle SPEC of the closed-loop trial")
+      ("rho1", po::value<double>()->default_value(0.5), "BJC weight rho1 of the closed-loop trial")
+      ("max-step", po::value<double>(), "largest physics step [s] (default: the description's)")
+      ("learning-seconds", po::value<double>()->default_value(600.0), "simulated seconds of the learning run (0: none)")
+      ("accuracy", "run the accuracy gates (trials at h and h/2; exit 1 if one fails)")
+      ("seeds", po::value<int>()->default_value(5), "--accuracy: trials per case and step")
+      ("jobs", po::value<int>()->default_value(1), "--accuracy: threads")
       ("json", "print the figures as one JSON object on the last stdout line");
   po::variables_map vm;
   if (!parseOptions("bench", "[options]", o, args, vm)) return 0;
   const double seconds = vm["seconds"].as<double>();
   if (!(seconds > 0 && seconds <= 3600)) throw UsageError("bench: --seconds must be in (0, 3600]");
+  const double learnSeconds = vm["learning-seconds"].as<double>();
+  if (!(learnSeconds >= 0 && learnSeconds <= 36000)) throw UsageError("bench: --learning-seconds must be in [0, 36000]");
+  const double rho1 = vm["rho1"].as<double>();
+  if (!(rho1 >= 0 && rho1 <= 10)) throw UsageError("bench: --rho1 must be in [0, 10]");
+  const int seeds = vm["seeds"].as<int>(), jobs = vm["jobs"].as<int>();
+  if (seeds < 1 || seeds > 100) throw UsageError("bench: --seeds must be in [1, 100]");
+  if (jobs < 1 || jobs > 256) throw UsageError("bench: --jobs must be in [1, 256]");
+  double maxStep = 0;
+  if (vm.count("max-step")) {
+    maxStep = vm["max-step"].as<double>();
+    if (!(maxStep >= 1e-5 && maxStep <= 0.01)) throw UsageError("bench: --max-step must be in [1e-5, 0.01] s");
+  }
 
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
-  model::SimOptions so;
-  so.obstacle = vm["obstacle"].as<std::string>();
+  BenchTrialSpec spec;
+  spec.seconds = seconds;
+  spec.obstacle = vm["obstacle"].as<std::string>();
+  spec.rho1 = rho1;
+  spec.max_step_s = maxStep;
   try {  // a bad spec is a usage error, as in amos trial
-    model::makeTerrain(so.obstacle, desc.trunk.length / 2);
+    model::makeTerrain(spec.obstacle, desc.trunk.length / 2);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("bench: --obstacle: ") + e.what());
   }
-  const Run r = walk(desc, so, seconds);
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  const double rss = ru.ru_maxrss / 1024.0;
-  model::SimRobot probe(desc, so);
 
-  nlohmann::json j = {{"simulated_s", r.sim_s},
-                      {"wall_s", r.wall_s},
-                      {"cpu_s", r.cpu_s},
-                      {"real_time_factor", r.sim_s / r.wall_s},
-                      {"cpu_real_time_factor", r.sim_s / r.cpu_s},
-                      {"peak_rss_mb", rss},
-                      {"integrator", "semi-implicit Euler, fixed step"},
-                      {"step_s", probe.stepSize()},
-                      {"substeps_per_control_period", probe.substeps()},
-                      {"distance_m", r.distance_m},
-                      {"threads", 1}};
-  std::cout << std::fixed << std::setprecision(3) << "walked " << r.sim_s << " s simulated in " << r.wall_s
-            << " s wall: real-time factor " << r.sim_s / r.wall_s << " (one core), peak RSS " << rss << " MB\n"
-            << "integrator: semi-implicit Euler, h = " << probe.stepSize() * 1e3 << " ms (" << probe.substeps()
-            << " per control period); walked " << r.distance_m << " m\n";
+  const BenchFigures trial = benchTrial(desc, spec);
+  const double rss = peakRssMb();  // of the closed-loop trial: one job's memory
+  nlohmann::json j = trial.toJson();
+  j["peak_rss_mb"] = rss;
+  j["trial"] = {{"controller", "neural"}, {"gait", "wave"}, {"bjc", "ico"}, {"rho1", rho1},
+                {"obstacle", spec.obstacle}, {"noise", spec.noise}, {"energy", "exact, every physics step"},
+                {"control_rate_hz", spec.control_rate_hz}};
+  j["integrator"] = "semi-implicit Euler, fixed step";
+  j["threads"] = 1;
+  printFigures("closed-loop trial (wave gait, BJC, 8 cm step, noise, energy)", trial);
+  std::cout << std::setprecision(2) << "  peak RSS " << rss << " MB; h = " << trial.step_s * 1e3
+            << " ms; us per physics step:";
+  for (const auto& [k, v] : j["breakdown_us_per_step"].items())
+    if (k.find('_') == std::string::npos) std::cout << ' ' << k << ' ' << v.get<double>();
+  std::cout << '\n';
+
+  const BenchFigures open = benchOpenLoop(desc, seconds);
+  j["open_loop"] = open.toJson();
+  printFigures("open-loop walk (mechanics and sensors only)", open);
+  if (learnSeconds > 0) {
+    const BenchFigures learn = benchLearning(desc, learnSeconds);
+    j["learning"] = {{"simulated_s", learn.simulated_s}, {"cpu_s", learn.cpu_s}, {"wall_s", learn.wall_s},
+                     {"cpu_real_time_factor", learn.simulated_s / learn.cpu_s},
+                     {"real_time_factor", learn.simulated_s / learn.wall_s}};
+    printFigures("learning run (wave, 8 cm, mu 0.01, reset mode)", learn);
+  }
+
+  int rc = 0;
   if (vm.count("accuracy")) {
-    model::SimOptions half = so;
-    half.max_step_s = probe.stepSize() / 2;
-    const Run h = walk(desc, half, seconds);
-    const double change = 100.0 * std::abs(h.distance_m - r.distance_m) / std::max(1e-9, std::abs(h.distance_m));
-    j["distance_half_step_m"] = h.distance_m;
-    j["distance_change_pct"] = change;
-    std::cout << "accuracy: half step walks " << h.distance_m << " m, a change of " << change << " %\n";
+    AccuracyOptions ao;
+    ao.seeds = seeds;
+    ao.jobs = jobs;
+    ao.max_step_s = maxStep;
+    const std::vector<GateResult> gates = runAccuracyGates(desc, ao);
+    j["accuracy"] = nlohmann::json::array();
+    std::cout << "accuracy gates (h vs h/2, " << seeds << " seeds each):\n";
+    for (const GateResult& g : gates) {
+      j["accuracy"].push_back(g.toJson());
+      std::cout << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.metric
+                << " " << g.at_h << " vs " << g.at_half << std::setprecision(2) << " (" << g.change_pct
+                << " %, 2 SE " << 2 * g.se_pct << " %, tolerance " << g.tolerance_pct << " %)";
+      if (g.successes_h >= 0) std::cout << ", successes " << g.successes_h << " vs " << g.successes_half;
+      std::cout << '\n';
+      if (!g.pass) rc = 1;
+    }
   }
   if (vm.count("json")) std::cout << j.dump() << "\n";
-  return 0;
+  return rc;
 }
 
 }  // namespace amos::app

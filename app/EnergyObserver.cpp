@@ -118,7 +118,7 @@ void EnergyObserver::summarize(const model::SimRobot& robot, const TrialResult& 
   j["specific_resistance"] = num(s.specific_resistance);
   nlohmann::json e = energetics::toJson(s);
   e["resolution"] = energyResolutionName(resolution_);
-  e["integrator"] = "cvode";
+  e["integrator"] = energetics::busIntegratorName(opts_.integrator);
   e["physics_steps"] = physics_steps_;
   e["control_periods"] = periods_;
   e["max_line_residual_nm"] = max_line_residual_nm_;

@@ -61,6 +61,7 @@ int trialCommand(const std::vector<std::string>& args) {
       ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json)")
       ("electrical", po::value<std::string>(), "servo electrical parameters JSON (default: data/servo_electrical.json)")
       ("energy-resolution", po::value<std::string>()->default_value("step"), "step: servo bus integrated at every physics step; period: on the control period's mean duty and speed (underestimates chattering servos)")
+      ("energy-integrator", po::value<std::string>()->default_value("exact"), "exact: closed-form RL circuit (default); cvode: SUNDIALS CVODE, the reference")
       ("out", po::value<std::string>(), "directory for summary.json and timeseries.csv")
       ("json", "print the summary as one JSON object on the last stdout line");
   po::variables_map vm;
@@ -120,11 +121,17 @@ int trialCommand(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("trial: --energy-resolution: ") + e.what());
   }
+  energetics::IntegratorOptions io;
+  try {
+    io.integrator = energetics::busIntegratorFromName(vm["energy-integrator"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("trial: --energy-integrator: ") + e.what());
+  }
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(
       vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile());
 
   model::SimRobot robot(desc, so);
-  EnergyObserver energy(ep, {}, resolution);  // after the robot: detaches before it goes
+  EnergyObserver energy(ep, io, resolution);  // after the robot: detaches before it goes
   energy.attach(robot);
   spec.observers.push_back(&energy);
   OpenLoopGaitParams gp;

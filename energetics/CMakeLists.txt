@@ -10,6 +10,7 @@ add_library(amos_energetics SHARED
   ServoElectrical.cpp
   CurrentSensor.cpp
   ServoBus.cpp
+  ExactWinding.cpp
   EnergyAccumulator.cpp
   Replay.cpp)
 target_include_directories(amos_energetics PUBLIC ${CMAKE_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "energetics/ServoBus.h"
 
+#include "energetics/ExactWinding.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,6 +39,14 @@ PeriodInput periodInputFromTorque(const ElectricalParams& p,
   return in;
 }
 
+const char* busIntegratorName(BusIntegrator b) { return b == BusIntegrator::Exact ? "exact" : "cvode"; }
+
+BusIntegrator busIntegratorFromName(const std::string& name) {
+  if (name == "exact") return BusIntegrator::Exact;
+  if (name == "cvode") return BusIntegrator::Cvode;
+  throw std::invalid_argument("bus integrator must be exact or cvode, got '" + name + "'");
+}
+
 namespace {
 
 constexpr int kPerMotor = 4;  // i, integral i, integral max(0, d i), integral R i^2
@@ -55,6 +65,10 @@ struct ServoBus::Impl {
   // Per-period inputs, read by the right-hand side.
   std::array<double, kMotors> duty{}, omega{};
   double bus_quiescent = 0;
+  // The winding time constant L/R shared by all 19 servos (one datasheet), or NaN when
+  // they differ: then the clamped bus integral of SharedBus has no closed form here.
+  double common_tau = 0;
+  WindingDecay decay;  // of the last step length (physics steps repeat it)
 
   double t = 0;
   std::array<double, kMotors> current{};
@@ -71,6 +85,9 @@ struct ServoBus::Impl {
     for (int m = 0; m < kMotors; ++m)
       servos[m] = ServoElectricalModel(p.servoFor(m), p.quiescent_current_a);
     bus_quiescent = kMotors * p.quiescent_current_a;
+    common_tau = tauOf(0);
+    for (int m = 1; m < kMotors; ++m)
+      if (std::abs(tauOf(m) - common_tau) > 1e-12 * common_tau) common_tau = std::nan("");
     setup();
   }
 
@@ -81,6 +98,49 @@ struct ServoBus::Impl {
     if (abstol) N_VDestroy(abstol);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
+  }
+
+  double tauOf(int m) const {
+    const ServoConstants& c = servos[m].constants();
+    return c.inductance_h / c.resistance_ohm;
+  }
+
+  // Closed form over [0, dt] (ExactWinding.h), into y in the CVODE layout.
+  void integrateExact(double dt) {
+    sunrealtype* x = N_VGetArrayPointer(y);
+    double bus_a = bus_quiescent, bus_b = 0;  // bus total = bus_a + bus_b e^{-t/tau}
+    if (!(decay.dt == dt && decay.tau == tauOf(0))) decay = WindingDecay::of(tauOf(0), dt);
+    for (int k = 0; k < kMotors; ++k) {
+      const ServoElectricalModel& s = servos[k];
+      const double i_ss = s.steadyCurrent(duty[k], omega[k]);
+      const WindingStep w = std::isfinite(common_tau) ? integrateWinding(current[k], i_ss, duty[k], decay)
+                                                      : integrateWinding(current[k], i_ss, tauOf(k), duty[k], dt);
+      x[kPerMotor * k + 0] = w.i_end;
+      x[kPerMotor * k + 1] = w.charge;
+      x[kPerMotor * k + 2] = w.bridge_positive;
+      x[kPerMotor * k + 3] = s.constants().resistance_ohm * w.i_squared;
+      bus_a += duty[k] * i_ss;
+      bus_b += duty[k] * (current[k] - i_ss);
+    }
+    x[kBusIndex] = std::isfinite(common_tau) ? positivePartIntegral(bus_a, bus_b, decay) : 0.0;
+  }
+
+  long integrateCvode(double dt) {
+    // Inputs jump at the boundary: restart the BDF history; integrals from zero.
+    sunrealtype* x = N_VGetArrayPointer(y);
+    for (int k = 0; k < kMotors; ++k) {
+      x[kPerMotor * k + 0] = current[k];
+      x[kPerMotor * k + 1] = x[kPerMotor * k + 2] = x[kPerMotor * k + 3] = 0.0;
+    }
+    x[kBusIndex] = 0.0;
+    last_error.clear();
+    check(CVodeReInit(cvode, 0.0, y), "ReInit");
+    check(CVodeSetStopTime(cvode, dt), "SetStopTime");
+    sunrealtype tret = 0;
+    check(CVode(cvode, dt, y, &tret, CV_NORMAL), "integration");
+    long nst = 0;
+    CVodeGetNumSteps(cvode, &nst);
+    return nst;
   }
 
   void check(int flag, const char* what) const {
@@ -184,23 +244,13 @@ struct ServoBus::Impl {
       }
     }
 
-    // Inputs jump at the boundary: restart the BDF history; integrals from zero.
-    sunrealtype* x = N_VGetArrayPointer(y);
-    for (int k = 0; k < kMotors; ++k) {
-      x[kPerMotor * k + 0] = current[k];
-      x[kPerMotor * k + 1] = x[kPerMotor * k + 2] = x[kPerMotor * k + 3] = 0.0;
-    }
-    x[kBusIndex] = 0.0;
-    last_error.clear();
-    check(CVodeReInit(cvode, 0.0, y), "ReInit");
-    check(CVodeSetStopTime(cvode, dt), "SetStopTime");
-    sunrealtype tret = 0;
-    check(CVode(cvode, dt, y, &tret, CV_NORMAL), "integration");
-    long nst = 0;
-    CVodeGetNumSteps(cvode, &nst);
-    r.solver_steps = nst;
+    const bool exact = opts.integrator == BusIntegrator::Exact &&
+                       (params.regen != RegenPolicy::SharedBus || std::isfinite(common_tau));
+    if (exact) integrateExact(dt);
+    else r.solver_steps = integrateCvode(dt);
 
-    x = N_VGetArrayPointer(y);
+    sunrealtype* x = N_VGetArrayPointer(y);
+
     const RegenPolicy policy = params.regen;
     const double u = params.supply_voltage_v;
     double sum_attributed = 0, bus_end = bus_quiescent;

@@ -1,5 +1,10 @@
-// The 19 servos on the robot's 5 V bus, integrated with SUNDIALS CVODE over each control
-// period.
+// The 19 servos on the robot's 5 V bus, integrated over each step (a physics step or a
+// control period) with the step's inputs held.
+//
+// Two integrators give the same integrals: BusIntegrator::Exact (default) evaluates the
+// closed-form solution of the RL circuit (energetics/ExactWinding.h), one exp per step;
+// BusIntegrator::Cvode integrates the ODEs below with SUNDIALS CVODE and is the reference
+// the tests compare the exact one against.
 //
 // State per motor k: winding current i_k, and running integrals of i_k, of the positive
 // part of the bridge current max(0, d_k*i_k) and of the copper loss R*i_k^2; plus one
@@ -14,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "energetics/CurrentSensor.h"
 #include "energetics/ServoElectrical.h"
@@ -52,12 +58,17 @@ struct StepRecord {
   int sensor_count = 0;          // ZAP 25 ADC count, as in a real log
   double sensor_current_a = 0;   // decode(sensor_count)
   double max_line_residual_nm = 0;  // max |torque - tau_stall*(d - omega/omega0)|, if torque given
-  long solver_steps = 0;         // CVODE steps taken in this period
+  long solver_steps = 0;         // CVODE steps taken in this period (0 for Exact)
 };
 
+enum class BusIntegrator { Exact, Cvode };
+const char* busIntegratorName(BusIntegrator b);               // "exact" | "cvode"
+BusIntegrator busIntegratorFromName(const std::string& name);  // throws std::invalid_argument
+
 struct IntegratorOptions {
-  // Defaults: energy per period to ~1e-7 relative (the ADC's LSB is 0.53 A), about
-  // 0.5-1 ms of CPU per 19-servo control period.
+  BusIntegrator integrator = BusIntegrator::Exact;
+  // CVODE only. Defaults: energy per period to ~1e-7 relative (the ADC's LSB is 0.53 A),
+  // about 0.5-1 ms of CPU per 19-servo control period.
   double rel_tol = 1e-6;
   double abs_tol_current_a = 1e-6;
   double abs_tol_charge_as = 1e-8;

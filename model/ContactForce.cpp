@@ -14,8 +14,11 @@ ContactForce::ContactForce(const SimbodyMatterSubsystem& matter, const GeneralFo
 void ContactForce::realizeTopology(State& s) const {
   ContactState initial;
   initial.normal_force.assign(spheres_.size(), 0.0);
+  // The update depends on Velocity only (positions and speeds), so a stepper that adds
+  // this force by hand at Velocity stage (SimRobot) can commit it too.
   stateIndex_ = s.allocateAutoUpdateDiscreteVariable(forces_.getMySubsystemIndex(), Stage::Dynamics,
-                                                      new Value<ContactState>(initial), Stage::Dynamics);
+                                                      new Value<ContactState>(initial), Stage::Velocity);
+  bodies_.clear();
 }
 
 const ContactState& ContactForce::committed(const State& s) const {
@@ -29,12 +32,16 @@ void ContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Ve
   next.pairs.clear();
   next.normal_force.assign(spheres_.size(), 0.0);
 
+  if (bodies_.empty())  // the handles are fixed by the topology: look them up once
+    for (const ContactSphere& sp : spheres_) bodies_.push_back(&matter_.getMobilizedBody(sp.body));
   const int surfaces = terrain_.surfaceCount();
   size_t cursor = 0;  // prev.pairs is sorted by (sphere, surface)
+  const MobilizedBody* lastBody = nullptr;
+  Transform X_GB;  // of lastBody: spheres of one body are consecutive
   for (int i = 0; i < static_cast<int>(spheres_.size()); ++i) {
     const ContactSphere& sp = spheres_[i];
-    const MobilizedBody& body = matter_.getMobilizedBody(sp.body);
-    const Transform& X_GB = body.getBodyTransform(s);
+    const MobilizedBody& body = *bodies_[i];
+    if (&body != lastBody) X_GB = body.getBodyTransform(s), lastBody = &body;
     const Vec3 centre = X_GB * sp.station;
     for (int k = 0; k < surfaces; ++k) {
       Penetration pen;

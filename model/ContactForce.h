@@ -67,6 +67,7 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   ContactParams p_;
   double h_;  // the fixed integration step, for the bristle update
   mutable SimTK::DiscreteVariableIndex stateIndex_;
+  mutable std::vector<const SimTK::MobilizedBody*> bodies_;  // of each sphere
 };
 
 }  // namespace amos::model

@@ -1,6 +1,7 @@
 #include "model/Servo.h"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace SimTK;
 
@@ -13,6 +14,19 @@ ServoForce::ServoForce(const SimbodyMatterSubsystem& matter, const GeneralForceS
 void ServoForce::realizeTopology(State& s) const {
   targetIndex_ = s.allocateDiscreteVariable(forces_.getMySubsystemIndex(), Stage::Dynamics,
                                             new Value<Vec<kMotors>>(Vec<kMotors>(0)));
+  indices_ = Indices{};
+}
+
+const ServoForce::Indices& ServoForce::indices(const State& s) const {
+  if (!indices_.resolved) {
+    for (int i = 0; i < kMotors; ++i) {
+      const MobilizedBody& b = matter_.getMobilizedBody(joints_[i].body);
+      indices_.q[i] = b.getFirstQIndex(s);
+      indices_.u[i] = b.getFirstUIndex(s);
+    }
+    indices_.resolved = true;
+  }
+  return indices_;
 }
 
 void ServoForce::setTargets(State& s, const std::array<double, kMotors>& targets) const {
@@ -29,11 +43,13 @@ std::array<double, kMotors> ServoForce::targets(const State& s) const {
 
 ServoOutput ServoForce::evaluate(const State& s) const {
   const Vec<kMotors>& t = Value<Vec<kMotors>>::downcast(s.getDiscreteVariable(forces_.getMySubsystemIndex(), targetIndex_));
+  const Indices& ix = indices(s);
+  const Vector& qs = s.getQ();
+  const Vector& us = s.getU();
   ServoOutput out;
   for (int i = 0; i < kMotors; ++i) {
     const ServoJoint& j = joints_[i];
-    const MobilizedBody& b = matter_.getMobilizedBody(j.body);
-    const double q = b.getOneQ(s, 0), w = b.getOneU(s, 0);
+    const double q = qs[ix.q[i]], w = us[ix.u[i]];
     const double d = std::clamp(j.gain * (t[i] - q), -1.0, 1.0);
     out.angle[i] = q;
     out.omega[i] = w;
@@ -43,10 +59,20 @@ ServoOutput ServoForce::evaluate(const State& s) const {
   return out;
 }
 
+void ServoForce::addForces(const State& s, const ServoOutput& o, Vector& mobilityForces) const {
+  const Indices& ix = indices(s);
+  for (int i = 0; i < kMotors; ++i) {
+    const ServoJoint& j = joints_[i];
+    double f = o.torque[i];
+    const double q = o.angle[i], w = o.omega[i];  // a pin: qdot = u
+    if (q > j.hi) f += std::min(0.0, -j.stop_stiffness * (q - j.hi) * (1 + j.stop_dissipation * w));
+    else if (q < j.lo) f += std::max(0.0, -j.stop_stiffness * (q - j.lo) * (1 - j.stop_dissipation * w));
+    mobilityForces[ix.u[i]] += f;
+  }
+}
+
 void ServoForce::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const {
-  const ServoOutput out = evaluate(s);
-  for (int i = 0; i < kMotors; ++i)
-    matter_.getMobilizedBody(joints_[i].body).applyOneMobilityForce(s, 0, out.torque[i], mobilityForces);
+  addForces(s, evaluate(s), mobilityForces);
 }
 
 }  // namespace amos::model

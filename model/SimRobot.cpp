@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <sstream>
 
 #include "model/Obstacles.h"
@@ -10,6 +11,14 @@ using namespace SimTK;
 
 namespace amos::model {
 namespace {
+
+// Adds the time since `t` to `into` and restarts `t` (only while profiling).
+void lap(bool on, std::chrono::steady_clock::time_point& t, double& into) {
+  if (!on) return;
+  const auto now = std::chrono::steady_clock::now();
+  into += std::chrono::duration<double>(now - t).count();
+  t = now;
+}
 
 // Mass elements of one body, summed into Simbody mass properties about the body origin.
 struct MassSum {
@@ -46,7 +55,7 @@ void SimRobot::build() {
   const auto& L = desc_.legs;
   const double bjX = T.length / 2 - T.front_length;
   const double rearLen = T.length - T.front_length;
-  Force::Gravity(forces_, matter_, -ZAxis, desc_.simulation.gravity);
+  gravity_ = Force::Gravity(forces_, matter_, -ZAxis, desc_.simulation.gravity);
 
   // Trunk: the rear segment carries the free joint; the front one hangs on the BJ.
   MassSum rear, front;
@@ -129,8 +138,8 @@ void SimRobot::build() {
     const bool bj = motorKind(m) == JointKind::BJ;
     const auto rg = desc_.range(m);
     sj[m] = {joint_[m].getMobilizedBodyIndex(), S.stall_torque_nm * (bj ? S.bj_gear_ratio : 1.0),
-             S.no_load_speed_rad_s / (bj ? S.bj_gear_ratio : 1.0), S.position_gain_per_rad, rg[0], rg[1]};
-    Force::MobilityLinearStop(forces_, joint_[m], MobilizerQIndex(0), S.stop_stiffness, S.stop_dissipation, rg[0], rg[1]);
+             S.no_load_speed_rad_s / (bj ? S.bj_gear_ratio : 1.0), S.position_gain_per_rad, rg[0], rg[1],
+             S.stop_stiffness, S.stop_dissipation};
   }
   for (int m = 0; m < kMotors; ++m)
     armature_[m] = S.reflectedInertia(motorKind(m) == JointKind::BJ) + h_ * sj[m].stall_torque / sj[m].no_load_speed;
@@ -139,6 +148,14 @@ void SimRobot::build() {
   Force::Custom(forces_, servo);
 
   state_ = system_.realizeTopology();
+  system_.realizeModel(state_);  // fixes the q and u layout the stepper indexes
+  for (int m = 0; m < kMotors; ++m) qIndex_[m] = servo_->qIndex(state_, m);
+  quatIndex_ = rear_.getFirstQIndex(state_);
+  for (const auto& [name, idx] : named_) {
+    const MobilizedBody& b = matter_.getMobilizedBody(idx);
+    const MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
+    weights_.push_back({&b, mp.getMassCenter(), mp.getMass() * desc_.simulation.gravity});
+  }
 }
 
 void SimRobot::placeAtStart() {
@@ -186,40 +203,88 @@ void SimRobot::refactorMassMatrix() {
   lu_.factor(M);
 }
 
-void SimRobot::step() {
+void SimRobot::calcGeneralizedForce(const ServoOutput& o, Vector& f) const {
+  auto t = std::chrono::steady_clock::now();
+  system_.realize(state_, Stage::Velocity);
+  lap(profiling_, t, profile_.kinematics_s);
+  // The system's force elements (gravity, contact, servos with their stops), summed by
+  // hand at Velocity stage: the same forces Simbody's Dynamics stage would sum, without
+  // its per-element bookkeeping.
+  bodyForces_.resize(matter_.getNumBodies());
+  bodyForces_ = SpatialVec(Vec3(0), Vec3(0));
+  mobilityForces_.resize(state_.getNU());
+  mobilityForces_ = 0;
+  for (const BodyWeight& w : weights_) {  // what gravity_ applies: m g at the mass centre
+    const Vec3 f(0, 0, -w.weight_n);
+    const Vec3 r = w.body->getBodyRotation(state_) * w.com;
+    bodyForces_[w.body->getMobilizedBodyIndex()] += SpatialVec(r % f, f);
+  }
+  servo_->addForces(state_, o, mobilityForces_);
+  lap(profiling_, t, profile_.actuation_s);
+  contact_->calcForce(state_, bodyForces_, particleForces_, mobilityForces_);
+  lap(profiling_, t, profile_.contact_s);
+  // Inverse dynamics with udot = 0 gives C(q,u) - f_applied; so f = M udot = -residual.
+  matter_.calcResidualForceIgnoringConstraints(state_, mobilityForces_, bodyForces_, Vector(), f);
+  f *= -1;
+  lap(profiling_, t, profile_.dynamics_s);
+}
+
+Vector SimRobot::referenceGeneralizedForce() const {
   system_.realize(state_, Stage::Acceleration);
-  Vector f, du;
-  matter_.multiplyByM(state_, state_.getUDot(), f);  // generalized forces = M udot
-  lu_.solve(f, du);
+  Vector f;
+  matter_.multiplyByM(state_, state_.getUDot(), f);
+  return f;
+}
+
+void SimRobot::step(const ServoOutput& o) {
+  calcGeneralizedForce(o, force_);
+  auto t = std::chrono::steady_clock::now();
+  lu_.solve(force_, du_);
   state_.autoUpdateDiscreteVariables();  // commit this step's contact bristles
-  state_.updU() += h_ * du;
-  Vector qdot;
-  matter_.multiplyByN(state_, false, state_.getU(), qdot);
-  state_.updQ() += h_ * qdot;
+  {
+    Vector& uv = state_.updU();  // contiguous: update in place, no temporaries
+    double* u = &uv[0];
+    const double* du = &du_[0];
+    for (int i = 0, n = uv.size(); i < n; ++i) u[i] += h_ * du[i];
+  }
+  matter_.multiplyByN(state_, false, state_.getU(), qdot_);
   state_.updTime() += h_;
-  Vector& q = state_.updQ();
-  const int i0 = rear_.getFirstQIndex(state_);
+  Vector& qv = state_.updQ();
+  double* q = &qv[0];
+  const double* qdot = &qdot_[0];
+  for (int i = 0, n = qv.size(); i < n; ++i) q[i] += h_ * qdot[i];
+  const int i0 = quatIndex_;
   const double norm = std::sqrt(q[i0] * q[i0] + q[i0 + 1] * q[i0 + 1] + q[i0 + 2] * q[i0 + 2] + q[i0 + 3] * q[i0 + 3]);
   for (int k = 0; k < 4; ++k) q[i0 + k] /= norm;
+  lap(profiling_, t, profile_.dynamics_s);
 }
 
 void SimRobot::advance() {
   ServoSample acc{};
   try {
+    auto t = std::chrono::steady_clock::now();
     refactorMassMatrix();
+    lap(profiling_, t, profile_.dynamics_s);
     for (int i = 0; i < substeps_; ++i) {
+      t = std::chrono::steady_clock::now();
       const ServoOutput o = servo_->evaluate(state_);
+      lap(profiling_, t, profile_.actuation_s);
       if (stepListener_) stepListener_(h_, o);
+      lap(profiling_, t, profile_.listener_s);
       for (int m = 0; m < kMotors; ++m) {
         acc.torque_nm[m] += o.torque[m] / substeps_;
         acc.omega_rad_s[m] += o.omega[m] / substeps_;
         acc.duty[m] += o.duty[m] / substeps_;
       }
-      step();
+      step(o);
       // Every substep: a blown-up state must not reach the step listener (the energetics
       // integrates the servo outputs) nor the next substep.
+      t = std::chrono::steady_clock::now();
       checkFinite();
+      lap(profiling_, t, profile_.checks_s);
+      if (profiling_) ++profile_.steps;
     }
+    if (profiling_) ++profile_.periods;
   } catch (const SimTK::Exception::Base& e) {
     // A state that blows up within a substep can make Simbody throw (e.g. "Inertia matrix
     // contains a NaN") before checkFinite() sees it: that is a divergence too.
@@ -234,15 +299,17 @@ void SimRobot::advance() {
 }
 
 void SimRobot::checkFinite() const {
-  const Vector& q = state_.getQ();
-  const Vector& u = state_.getU();
-  for (int i = 0; i < q.size(); ++i)
+  const Vector& qv = state_.getQ();
+  const Vector& uv = state_.getU();
+  const double* q = &qv[0];
+  const double* u = &uv[0];
+  for (int i = 0, n = qv.size(); i < n; ++i)
     if (!std::isfinite(q[i])) {
       std::ostringstream os;  // only when failing: this runs every substep
       os << "coordinate " << i << " is not finite at t=" << state_.getTime() << " s";
       throw Diverged(os.str());
     }
-  for (int i = 0; i < u.size(); ++i)
+  for (int i = 0, n = uv.size(); i < n; ++i)
     if (!std::isfinite(u[i]) || std::abs(u[i]) > 200.0) {
       std::ostringstream os;
       os << "speed " << i << " = " << u[i] << " beyond 200 (rad or m)/s at t=" << state_.getTime() << " s";
@@ -259,7 +326,7 @@ void SimRobot::checkFinite() const {
 double SimRobot::worstJointOvershoot() const {
   double worst = 0;
   for (int m = 0; m < kMotors; ++m) {
-    const double q = joint_[m].getOneQ(state_, 0);
+    const double q = state_.getQ()[qIndex_[m]];
     const auto rg = desc_.range(m);
     worst = std::max({worst, rg[0] - q, q - rg[1]});
   }
@@ -268,7 +335,8 @@ double SimRobot::worstJointOvershoot() const {
 
 std::array<double, kMotors> SimRobot::jointAngles() const {
   std::array<double, kMotors> a;
-  for (int m = 0; m < kMotors; ++m) a[m] = joint_[m].getOneQ(state_, 0);
+  const Vector& q = state_.getQ();
+  for (int m = 0; m < kMotors; ++m) a[m] = q[qIndex_[m]];
   return a;
 }
 
@@ -314,6 +382,13 @@ TrunkPose SimRobot::trunkPose() const {
 }
 
 SensorFrame SimRobot::sense() {
+  auto t = std::chrono::steady_clock::now();
+  SensorFrame f = senseNow();
+  lap(profiling_, t, profile_.sensors_s);
+  return f;
+}
+
+SensorFrame SimRobot::senseNow() {
   system_.realize(state_, Stage::Position);
   SensorFrame f;
   f.time_s = state_.getTime();

@@ -7,7 +7,10 @@
 //
 // Integration: fixed-step semi-implicit (symplectic) Euler, h = control period / n with
 // n the smallest count that keeps h <= simulation.max_step_s, one force evaluation per
-// step. Two servo terms are added to the mass matrix, which Simbody's multibody model has
+// step. A step realizes the State only to Velocity: the force elements are summed by
+// hand and M udot comes from one inverse-dynamics pass, instead of Simbody's Dynamics
+// and Acceleration stages (articulated-body inertias and forward dynamics, whose udot the
+// step below would only multiply by M again). Two servo terms are added to the mass matrix, which Simbody's multibody model has
 // no place for: each motor's rotor inertia seen through its gear (N^2 J, larger than a
 // tibia's own inertia) and, implicitly, the back-EMF damping (h * tau_stall/omega_0):
 //     (M + A + h B) du = h M udot_simbody
@@ -52,6 +55,19 @@ struct SimOptions {
   double max_step_s = 0;    // 0: the description's value
   double noise = -1;        // < 0: the description's value
   double control_period_s = 0;  // 0: the description's value
+};
+
+// Where a trial's CPU time goes, summed over the physics steps (and, for the sensors,
+// over the control periods) since enableProfile(true); for amos bench.
+struct StepProfile {
+  long steps = 0, periods = 0;
+  double kinematics_s = 0;  // Simbody: realize Position and Velocity
+  double contact_s = 0;     // contact forces (ContactForce)
+  double actuation_s = 0;   // servo outputs, torques and stops, gravity
+  double dynamics_s = 0;    // inverse dynamics, mass-matrix factor and solve, state update
+  double checks_s = 0;      // divergence checks
+  double listener_s = 0;    // the step listener (energetics at the physics step)
+  double sensors_s = 0;     // sense(): US beams, IR, foot contact, inclinometer
 };
 
 class SimRobot : public RobotIO {
@@ -101,11 +117,19 @@ class SimRobot : public RobotIO {
   // Current joint angles [rad] and the angle a command maps to.
   std::array<double, kMotors> jointAngles() const;
   const SimTK::State& state() const { return state_; }
+  // M udot of the current state with servo output o, as the stepper computes it, and
+  // as Simbody's own Dynamics and Acceleration stages give it (for tests).
+  void calcGeneralizedForce(const ServoOutput& o, SimTK::Vector& f) const;
+  SimTK::Vector referenceGeneralizedForce() const;
+  const ServoForce& servo() const { return *servo_; }
+  void enableProfile(bool on) { profiling_ = on, profile_ = StepProfile{}; }
+  const StepProfile& profile() const { return profile_; }
 
  private:
   void build();
   void placeAtStart();
-  void step();
+  void step(const ServoOutput& o);
+  SensorFrame senseNow();
   void refactorMassMatrix();
   void checkFinite() const;
 
@@ -117,6 +141,7 @@ class SimRobot : public RobotIO {
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
+  SimTK::Force::Gravity gravity_;
   SimTK::MobilizedBody rear_, front_;
   std::array<SimTK::MobilizedBody, kMotors> joint_;  // outboard body of each joint
   std::array<SimTK::MobilizedBody, kLegs> tibia_;
@@ -130,6 +155,21 @@ class SimRobot : public RobotIO {
   std::array<double, kMotors> armature_{};  // N^2 J + h tau_stall/omega_0 per joint
   SimTK::FactorLU lu_;  // of M + A + h B, once per control period
   StepListener stepListener_;
+  std::array<int, kMotors> qIndex_{};  // of each joint in State::getQ()
+  int quatIndex_ = 0;                  // of the free joint's quaternion in getQ()
+  struct BodyWeight {
+    const SimTK::MobilizedBody* body;
+    SimTK::Vec3 com;  // mass centre in the body frame
+    double weight_n;  // m g
+  };
+  std::vector<BodyWeight> weights_;  // every body: gravity as the stepper applies it
+  // Work vectors of the stepper, kept to avoid allocations per step.
+  mutable SimTK::Vector_<SimTK::SpatialVec> bodyForces_;
+  mutable SimTK::Vector_<SimTK::Vec3> particleForces_;
+  mutable SimTK::Vector mobilityForces_;
+  SimTK::Vector force_, du_, qdot_;
+  bool profiling_ = false;
+  mutable StepProfile profile_;
 };
 
 }  // namespace amos::model

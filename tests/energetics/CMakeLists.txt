@@ -3,6 +3,7 @@ add_executable(energetics_tests
   test_params.cpp
   test_current_sensor.cpp
   test_servo_bus.cpp
+  test_exact_winding.cpp
   test_energy.cpp
   test_replay.cpp)
 target_link_libraries(energetics_tests PRIVATE amos_energetics GTest::gtest GTest::gtest_main)

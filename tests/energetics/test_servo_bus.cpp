@@ -192,7 +192,9 @@ TEST(ServoBus, ControlRateTrialNeedsBoundedSolverWork) {
   // CVODE's step count per period stays bounded (speed itself is measured by amos bench,
   // not asserted in a test).
   const ElectricalParams p = params();
-  ServoBus bus(p);
+  IntegratorOptions o;
+  o.integrator = BusIntegrator::Cvode;
+  ServoBus bus(p, o);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> du(-1.0, 1.0), wu(-3.0, 3.0);
   long max_steps = 0;

@@ -136,3 +136,31 @@ TEST(SimRobot, RejectsNonFiniteCommands) {
   m.cmd[3] = std::nan("");
   EXPECT_THROW(r.command(m), std::invalid_argument);
 }
+
+// The stepper sums the force elements by hand at Velocity stage and gets M udot from
+// inverse dynamics; Simbody's own Dynamics and Acceleration stages (forward dynamics,
+// then M times udot) must give the same generalized force: dropping, walking with feet in
+// stance and swing, and with every target at the end of its range.
+TEST(SimRobot, StepperForceEqualsSimbodysForwardDynamics) {
+  SimOptions o;
+  o.obstacle = "step:h=0.08,d=0.3";
+  SimRobot r(desc(), o);
+  auto check = [&](const char* when) {
+    SimTK::Vector fast;
+    r.calcGeneralizedForce(r.servo().evaluate(r.state()), fast);
+    const SimTK::Vector ref = r.referenceGeneralizedForce();
+    ASSERT_EQ(fast.size(), ref.size());
+    double scale = 1;
+    for (int i = 0; i < ref.size(); ++i) scale = std::max(scale, std::abs(ref[i]));
+    for (int i = 0; i < ref.size(); ++i) EXPECT_NEAR(fast[i], ref[i], 1e-9 * scale) << when << " u " << i;
+  };
+  check("dropping");
+  runFor(r, 3.0, tripod);
+  check("walking");
+  MotorFrame m = neutral();
+  for (double& c : m.cmd) c = 1.0;  // every target at the top of its range
+  r.command(m);
+  for (int k = 0; k < 5; ++k) r.advance();
+  check("targets at the range ends");
+  EXPECT_FALSE(r.touches().empty());
+}
