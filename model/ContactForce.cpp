@@ -63,7 +63,7 @@ void ContactForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Ve
       stretch -= dot(stretch, n) * n;
 
       Vec3 ft = -p_.tangential_stiffness * stretch - p_.tangential_damping * vt;
-      const double limit = p_.friction * fn;
+      const double limit = terrain_.friction(k, p_.friction) * fn;
       const double ftMag = ft.norm();
       Vec3 nextStretch = stretch + h_ * vt;
       if (ftMag > limit) {  // sliding: force at the friction limit, bristle relaxed to it

@@ -112,14 +112,16 @@ const Key kH{true, 0, 0.001, 0.40};
 const Key kD{false, 0.5, 0.0, 10.0};
 
 // Axis-aligned box from corner bounds.
-void aabb(Terrain& t, double x0, double x1, double y0, double y1, double height, const std::string& label) {
+void aabb(Terrain& t, double x0, double x1, double y0, double y1, double height, const std::string& label,
+          double friction = -1) {
   t.addBox(Vec3((x0 + x1) / 2, (y0 + y1) / 2, height / 2), Vec3((x1 - x0) / 2, (y1 - y0) / 2, height / 2),
-           Rotation(), label);
+           Rotation(), label, friction);
 }
 
 // A slab whose top face is the plane through the segment from `a` to `b` (both at the
 // top surface), spanning `width` across; its body lies under that surface.
-void slope(Terrain& t, const Vec3& a, const Vec3& b, const Vec3& across, double width, const std::string& label) {
+void slope(Terrain& t, const Vec3& a, const Vec3& b, const Vec3& across, double width, const std::string& label,
+           double friction = -1) {
   const double thickness = 0.2;
   const Vec3 along = (b - a) / (b - a).norm();
   Vec3 side = across / across.norm();
@@ -129,7 +131,7 @@ void slope(Terrain& t, const Vec3& a, const Vec3& b, const Vec3& across, double 
                                 along[1], side[1], normal[1],
                                 along[2], side[2], normal[2]), true);
   const Vec3 centre = (a + b) / 2 - normal * (thickness / 2);
-  t.addBox(centre, Vec3((b - a).norm() / 2, width / 2, thickness / 2), R, label);
+  t.addBox(centre, Vec3((b - a).norm() / 2, width / 2, thickness / 2), R, label, friction);
 }
 
 }  // namespace
@@ -224,9 +226,19 @@ Terrain makeTerrain(const std::string& text, double frontX) {
     aabb(t, fx, fx + 1.0, -kW, kW, h, "ramp box");
     slope(t, Vec3(fx - len, 0, 0), Vec3(fx, 0, h), Vec3(0, 1, 0), 2 * kW, "ramp slope");
     t.faceX = fx - len;
+  } else if (kind == "carpet") {
+    // Experiment 6: a box whose front is covered by a draped carpet. The drape is a slope
+    // from the floor `run` ahead of the face up to the top edge; box top and drape have the
+    // carpet's friction. run = 0 is a carpet-covered step. Why run = 6 cm: docs/model.md.
+    s.declare({{"h", kH}, {"run", {false, 0.06, 0.0, 1.0}}, {"d", kD}, {"friction", {false, 1.0, 0.05, 3.0}}});
+    const double fx = frontX + s.num("d"), h = s.num("h"), run = s.num("run"), mu = s.num("friction");
+    if (s.num("d") < run) s.fail("d must be at least run (the drape starts d - run ahead)");
+    aabb(t, fx, fx + 1.0, -kW, kW, h, "carpet box", mu);
+    if (run > 0) slope(t, Vec3(fx - run, 0, 0), Vec3(fx, 0, h), Vec3(0, 1, 0), 2 * kW, "carpet drape", mu);
+    t.faceX = fx - run;
   } else {
     throw std::invalid_argument("unknown obstacle '" + kind +
-                                "' (known: none, step, pen, arena, hetero, slanted, valley, stairs, ramp)");
+                                "' (known: none, step, pen, arena, hetero, slanted, valley, stairs, ramp, carpet)");
   }
   return t;
 }
@@ -241,7 +253,9 @@ std::string obstacleHelp() {
          "  slanted:h=H[,angle=45,d=0.5]              face turned by angle about the vertical\n"
          "  valley:h=H,centre=HC[,centre_width=0.3,slope_width=0.3,d=0.5]\n"
          "  stairs:h=H,lengths=L1/L2/...[,d=0.5]\n"
-         "  ramp:h=H[,length=0.3,d=0.5]               box covered by a slope of that length\n";
+         "  ramp:h=H[,length=0.3,d=0.5]               box covered by a slope of that length\n"
+         "  carpet:h=H[,run=0.06,d=0.5,friction=1.0]  box under a draped carpet: slope of horizontal run\n"
+         "                                            from the floor to the top edge, the carpet's friction\n";
 }
 
 }  // namespace amos::model

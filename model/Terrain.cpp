@@ -7,8 +7,9 @@ using SimTK::Vec3;
 
 namespace amos::model {
 
-void Terrain::addBox(const Vec3& centre, const Vec3& half, const SimTK::Rotation& R, std::string label) {
-  Box b{SimTK::Transform(R, centre), half, std::move(label), Vec3(0), Vec3(0)};
+void Terrain::addBox(const Vec3& centre, const Vec3& half, const SimTK::Rotation& R, std::string label,
+                     double friction) {
+  Box b{SimTK::Transform(R, centre), half, std::move(label), Vec3(0), Vec3(0), friction};
   // World AABB: |R| * half around the centre.
   for (int i = 0; i < 3; ++i) {
     double e = 0;

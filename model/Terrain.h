@@ -16,6 +16,7 @@ struct Box {
   std::string label;
   // Axis-aligned bounds in ground, for a cheap rejection test.
   SimTK::Vec3 lo, hi;
+  double friction = -1;    // its surface's friction coefficient (< 0: the contact model's)
 };
 
 struct Penetration {
@@ -27,10 +28,16 @@ class Terrain {
  public:
   // Adds a box of half extents `half` centred at `centre`, rotated by `R` (ground frame).
   void addBox(const SimTK::Vec3& centre, const SimTK::Vec3& half, const SimTK::Rotation& R,
-              std::string label);
+              std::string label, double friction = -1);
   const std::vector<Box>& boxes() const { return boxes_; }
   // Surfaces are numbered 0 = ground, 1.. = boxes (friction state is kept per pair).
   int surfaceCount() const { return 1 + static_cast<int>(boxes_.size()); }
+  // Friction coefficient of a surface, or `fallback` (the contact model's) where the
+  // surface has none of its own (the ground, bare boxes).
+  double friction(int surface, double fallback) const {
+    const double f = surface > 0 ? boxes_[surface - 1].friction : -1;
+    return f < 0 ? fallback : f;
+  }
 
   // Overlap of a sphere with surface `surface`; false when they do not touch.
   bool penetration(int surface, const SimTK::Vec3& centre, double radius, Penetration& out) const;

@@ -169,6 +169,10 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec), len = keyNum(kv, "length", 0.3, spec);
     P.polygons.push_back({{{fx - len, 0}, {fx, h}, {fx + 1.0, h}, {fx + 1.0, 0}}, false, ""});
     P.face_x = fx - len, P.height = h;
+  } else if (P.kind == "carpet") {
+    const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec), run = keyNum(kv, "run", 0.06, spec);
+    P.polygons.push_back({{{fx - run, 0}, {fx, h}, {fx + 1.0, h}, {fx + 1.0, 0}}, false, ""});
+    P.face_x = fx - run, P.height = h;
   } else {
     P.known = false;
     P.face_x = kNaN;

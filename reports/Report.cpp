@@ -1,8 +1,10 @@
 #include "reports/Report.h"
+#include "reports/Welch.h"
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -229,22 +231,39 @@ const json* legsOf(const json& j) {
   return firstObject(j, {{"energy_by_leg"}, {"energy_by_leg_ws"}, {"energetics", "energy_by_leg_ws"}});
 }
 
-// Energy conditions: "none" (no obstacle) or ω, in the order 0.1, 1, 10, ..., none.
+// Energy conditions: "none" (no obstacle) or (obstacle, ω), in the order of the obstacle
+// name, then ω 0.1, 1, 10, ..., none last. The obstacle's name is shown only when the
+// records hold more than one obstacle (a sweep, e.g. of the carpet's run).
 struct Condition {
-  double omega = kNaN;  // NaN: no obstacle
-  std::string label() const { return std::isnan(omega) ? "no obstacle" : "ω = " + num(omega); }
-  std::string tex() const { return std::isnan(omega) ? "no obstacle" : "$\\omega = " + num(omega) + "$"; }
+  double omega = kNaN;   // NaN: no obstacle
+  std::string obstacle;  // the experiment's obstacle name ("" for none)
+  static inline bool named = false;  // set per report: several obstacles among the records
+  std::string prefix() const { return named && !obstacle.empty() ? obstacle + ", " : ""; }
+  std::string label() const { return std::isnan(omega) ? "no obstacle" : prefix() + "ω = " + num(omega); }
+  std::string tex() const { return std::isnan(omega) ? "no obstacle" : prefix() + "$\\omega = " + num(omega) + "$"; }
   bool operator<(const Condition& o) const {
     if (std::isnan(omega) != std::isnan(o.omega)) return !std::isnan(omega);
-    return !std::isnan(omega) && omega < o.omega;
+    if (std::isnan(omega)) return false;
+    if (obstacle != o.obstacle) return obstacle < o.obstacle;
+    return omega < o.omega;
   }
 };
 Condition conditionOf(const Record& R) {
   const std::string obstacle = R.paramText("obstacle"), config = R.paramText("config");
   const double h = R.param("h_m");
-  if (obstacle == "none" || config == "none" || config == "no-obstacle" || config == "flat" || h == 0) return {kNaN};
+  if (obstacle == "none" || config == "none" || config == "no-obstacle" || config == "flat" || h == 0) return {kNaN, ""};
   const double w = R.param("omega");
-  return {std::isnan(w) ? 1.0 : w};
+  const std::string name = R.paramText("obstacle_name");
+  return {std::isnan(w) ? 1.0 : w, name.empty() ? obstacle : name};
+}
+// Sets Condition::named for these records.
+void nameConditionsIfSeveral(const std::vector<const Record*>& recs) {
+  std::set<std::string> names;
+  for (const Record* R : recs) {
+    const Condition c = conditionOf(*R);
+    if (!std::isnan(c.omega)) names.insert(c.obstacle);
+  }
+  Condition::named = names.size() > 1;
 }
 
 std::string heightCm(double h_m) { return num(h_m * 100, "%.3g"); }
@@ -308,6 +327,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   Section t1{"table1", "Table 1: energy of a 1 m trial", "", "", {}, {}, {}, {}, {}};
   Section f14{"fig14", "Fig. 14: specific resistance per ω", "", "", {}, {}, {}, {}, {}};
   const auto recs = recordsOf(in, "energy", "trial");
+  nameConditionsIfSeveral(recs);
   std::map<Condition, std::vector<const Record*>> by;
   int noEnergy = 0;
   for (const Record* R : recs) {
@@ -332,6 +352,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   double ref = kNaN, refSd = kNaN;
   int fx = 0;
   std::string tics;
+  std::vector<std::pair<Condition, std::array<std::vector<double>, 2>>> samples;  // P_t, epsilon per omega
   for (const auto& [cond, rs] : by) {
     std::vector<double> e, eps;
     int ok = 0;
@@ -353,8 +374,9 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     if (std::isnan(cond.omega)) {
       ref = sx.mean, refSd = sx.sd;
     } else {
+      samples.push_back({cond, {e, eps}});
       fcsv.push_back({num(cond.omega), std::to_string(fx), std::to_string(sx.n), num(sx.mean), num(sx.sd)});
-      tics += (tics.empty() ? "" : ", ") + std::string("\"ω = ") + num(cond.omega) + "\" " + std::to_string(fx);
+      tics += (tics.empty() ? "" : ", ") + std::string("\"") + cond.label() + "\" " + std::to_string(fx);
       ++fx;
     }
   }
@@ -370,6 +392,43 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                 "the paper's real-robot reference is ε = 23.6 with no obstacle (wave gait).";
   t1.tables.push_back(md);
   t1.files = {{"CSV", "tables/table1.csv"}, {"Markdown", "tables/table1.md"}, {"LaTeX", "tables/table1.tex"}};
+  if (samples.size() >= 2) {  // Welch's t-test between every pair of omegas
+    Table mt{{"ω pair", "n", "ΔP_t [W·s]", "p (P_t)", "Δε", "p (ε)"}, {}};
+    std::vector<std::vector<std::string>> tcsv;
+    std::string ttex =
+        "% Table 1, tests (amos report): Welch's t-test between omegas, two-sided p; Delta = first minus second.\n"
+        "\\begin{tabular}{lrrrrr}\n\\hline\n$\\omega$ pair & $n$ & $\\Delta P_t$ [W\\,s] & $p$ & "
+        "$\\Delta\\varepsilon$ & $p$ \\\\\n\\hline\n";
+    auto pText = [](double p) { return std::isfinite(p) ? num(p, p < 0.001 ? "%.1e" : "%.3f") : std::string("n/a"); };
+    for (size_t i = 0; i < samples.size(); ++i)
+      for (size_t k = i + 1; k < samples.size(); ++k) {
+        if (samples[i].first.obstacle != samples[k].first.obstacle) continue;  // omegas of one obstacle
+        const WelchTest we = welchTest(samples[i].second[0], samples[k].second[0]);
+        const WelchTest wx = welchTest(samples[i].second[1], samples[k].second[1]);
+        const std::string a = num(samples[i].first.omega), c = num(samples[k].first.omega);
+        const std::string n = std::to_string(we.n1) + " / " + std::to_string(we.n2);
+        mt.rows.push_back({samples[i].first.prefix() + a + " vs " + c, n, num(we.mean_difference, "%.1f"), pText(we.p),
+                           num(wx.mean_difference, "%.2f"), pText(wx.p)});
+        tcsv.push_back({samples[i].first.obstacle, a, c, std::to_string(we.n1), std::to_string(we.n2), num(we.mean_difference), num(we.t),
+                        num(we.df), num(we.p), num(wx.mean_difference), num(wx.t), num(wx.df), num(wx.p)});
+        ttex += samples[i].first.prefix() + "$" + a + "$ vs $" + c + "$ & " + std::to_string(we.n1) + "/" + std::to_string(we.n2) + " & " +
+                num(we.mean_difference, "%.1f") + " & " + pText(we.p) + " & " + num(wx.mean_difference, "%.2f") + " & " +
+                pText(wx.p) + " \\\\\n";
+      }
+    ttex += "\\hline\n\\end{tabular}\n";
+    b.write("tables/table1_tests.csv",
+            csvText({"obstacle", "omega_a", "omega_b", "n_a", "n_b", "energy_diff_ws", "energy_t", "energy_df", "energy_p",
+                     "epsilon_diff", "epsilon_t", "epsilon_df", "epsilon_p"},
+                    tcsv));
+    b.write("tables/table1_tests.md", mt.md());
+    b.write("tables/table1_tests.tex", ttex);
+    t1.tables.push_back(mt);
+    t1.files.push_back({"tests CSV", "tables/table1_tests.csv"});
+    t1.files.push_back({"tests Markdown", "tables/table1_tests.md"});
+    t1.files.push_back({"tests LaTeX", "tables/table1_tests.tex"});
+    t1.remarks.push_back("Second table: Welch's t-test (unequal variances) between each pair of ω, two-sided p-values; "
+                         "Δ is the first ω's mean minus the second's; n/a where a side has fewer than two trials.");
+  }
   if (noEnergy) t1.remarks.push_back(std::to_string(noEnergy) + " energy record(s) without energy_ws were left out.");
   out.push_back(t1);
 
@@ -382,18 +441,21 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   s << "set title \"Specific resistance per ω (energy experiment)\"\n"
     << "set ylabel \"specific resistance ε (P_t / m g d)\"\nset xlabel \"ω (factor on the learned ρ_1)\"\n"
     << "set xtics (" << tics << ")\nset xrange [-0.6:" << fx - 0.4 << "]\nset yrange [0:*]\nset boxwidth 0.55\n"
-    << "set key top left\n";
+    << "set key outside below horizontal\n"
+    << "PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)\n";
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
-  s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\"";
+  s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n"
+    << "     PAPER with lines lt 8 dt 3 lw 2 title \"real robot, no obstacle: 23.6\"";
   if (std::isfinite(ref))
-    s << ", \\\n     REF with lines lt 7 dt 2 lw 2 title sprintf(\"no obstacle: %.3g"
+    s << ", \\\n     REF with lines lt 7 dt 2 lw 2 title sprintf(\"model, no obstacle: %.3g"
       << (std::isfinite(refSd) ? " ± " + num(refSd, "%.2g") : std::string("")) << "\", REF)";
   s << "\n";
   f14.figures.push_back(b.figure("fig14", "Fig. 14: specific resistance per omega", "",
                                  {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd"}, fcsv)}}, 900, 600,
                                  s.str()));
-  f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions; the dashed line is walking 1 m with "
-                 "no obstacle" + std::string(std::isfinite(ref) ? "." : " (absent from these results).");
+  f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions; the dashed line is the model walking "
+                 "1 m with no obstacle" + std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
+                 ", the dotted line the real robot's 23.6 (the paper).";
   out.push_back(f14);
 }
 
@@ -408,6 +470,7 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::string source;
   {
     std::map<Condition, std::vector<const json*>> by;
+    nameConditionsIfSeveral(recordsOf(in, "energy", "trial"));
     for (const Record* R : recordsOf(in, "energy", "trial"))
       if (groupsOf(R->j) && legsOf(R->j)) by[conditionOf(*R)].push_back(&R->j);
     for (const auto& [c, js] : by) conds.push_back({c.label(), js});

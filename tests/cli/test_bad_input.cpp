@@ -120,6 +120,11 @@ const std::vector<BadInput>& cases() {
       {"StairsEmptyLength", {"trial", "--obstacle", "stairs:h=0.06,lengths=0.4//0.1"}, 2, "lengths"},
       {"StairsTooMany", {"trial", "--obstacle", "stairs:h=0.01,lengths=" + repeat("0.1", 13, "/")}, 2, "12"},
       {"RampLongerThanDistance", {"trial", "--obstacle", "ramp:h=0.1,length=1,d=0.5"}, 2, "ramp length"},
+      {"CarpetRunBeyondDistance", {"trial", "--obstacle", "carpet:h=0.11,run=0.8,d=0.5"}, 2, "at least run"},
+      {"CarpetRunNegative", {"trial", "--obstacle", "carpet:h=0.11,run=-0.06"}, 2, "run=-0.06"},
+      {"CarpetFrictionZero", {"trial", "--obstacle", "carpet:h=0.11,friction=0"}, 2, "friction=0"},
+      {"CarpetFrictionText", {"trial", "--obstacle", "carpet:h=0.11,friction=rough"}, 2, "rough"},
+      {"CarpetNoHeight", {"trial", "--obstacle", "carpet:run=0.06"}, 2, "missing key 'h'"},
       // ---- amos trial: command-line syntax
       {"TrialUnknownOption", {"trial", "--bogus"}, 2, "--bogus"},
       {"TrialUnknownShortOption", {"trial", "-x"}, 2, "-x"},

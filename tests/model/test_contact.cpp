@@ -86,6 +86,7 @@ TEST(Contact, SledRestsOnTopOfEveryObstacleKind) {
       {"stairs:h=0.06,lengths=0.4/0.2/0.1", {f + 1.0, 0, 0}, 0.12},
       {"stairs:h=0.06,lengths=0.4/0.2/0.1", {f + 1.3, 0, 0}, 0.18},
       {"ramp:h=0.11,length=0.3", {f + 0.8, 0, 0}, 0.11},
+      {"carpet:h=0.11,run=0.06", {f + 0.8, 0, 0}, 0.11},
   };
   for (const Case& c : cases) {
     const Terrain t = makeTerrain(c.spec, f);

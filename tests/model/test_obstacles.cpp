@@ -82,6 +82,31 @@ TEST(Obstacles, EveryKindBuildsWithTheHeightsOfItsSpec) {
   EXPECT_NEAR(ramp.heightAt(kFront + 0.19, 0), 0.0, 1e-12);
   EXPECT_NEAR(ramp.heightAt(kFront + 0.6, 0), 0.11, 1e-12);
   EXPECT_NEAR(ramp.faceX, kFront + 0.2, 1e-12);
+
+  // The carpet: the drape rises from the floor `run` ahead of the box face to its top
+  // edge; box and drape carry the carpet's friction, the ground keeps the model's.
+  const Terrain carpet = makeTerrain("carpet:h=0.11,run=0.06,d=0.5,friction=1.2", kFront);
+  EXPECT_NEAR(carpet.heightAt(kFront + 0.47, 0), 0.11 / 2, 1e-9);
+  EXPECT_NEAR(carpet.heightAt(kFront + 0.43, 0), 0.0, 1e-12);
+  EXPECT_NEAR(carpet.heightAt(kFront + 0.6, 0), 0.11, 1e-12);
+  EXPECT_NEAR(carpet.faceX, kFront + 0.44, 1e-12);
+  ASSERT_EQ(carpet.surfaceCount(), 3);
+  EXPECT_EQ(carpet.friction(0, 0.9), 0.9);
+  EXPECT_EQ(carpet.friction(1, 0.9), 1.2);
+  EXPECT_EQ(carpet.friction(2, 0.9), 1.2);
+  const Terrain bare = makeTerrain("carpet:h=0.11,run=0", kFront);  // a carpet-covered step
+  EXPECT_EQ(bare.surfaceCount(), 2);
+  EXPECT_NEAR(bare.faceX, kFront + 0.5, 1e-12);
+  EXPECT_EQ(bare.friction(1, 0.9), 1.0);  // the default carpet friction
+  EXPECT_EQ(makeTerrain("step:h=0.08", kFront).friction(1, 0.9), 0.9);
+}
+
+TEST(Obstacles, BadCarpetSpecsAreRefused) {
+  EXPECT_NE(errorOf("carpet:h=0.11,run=0.6,d=0.5").find("d must be at least run"), std::string::npos);
+  EXPECT_NE(errorOf("carpet:h=0.11,run=-0.01").find("run=-0.01 out of range"), std::string::npos);
+  EXPECT_NE(errorOf("carpet:h=0.11,friction=0").find("friction=0 out of range"), std::string::npos);
+  EXPECT_NE(errorOf("carpet:run=0.06").find("missing key 'h'"), std::string::npos);
+  EXPECT_NE(errorOf("carpet:h=0.11,slope=3").find("unknown key 'slope'"), std::string::npos);
 }
 
 TEST(Obstacles, BadSpecsAreRefusedWithTheirReason) {
