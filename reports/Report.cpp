@@ -253,8 +253,12 @@ Condition conditionOf(const Record& R) {
   const double h = R.param("h_m");
   if (obstacle == "none" || config == "none" || config == "no-obstacle" || config == "flat" || h == 0) return {kNaN, ""};
   const double w = R.param("omega");
-  const std::string name = R.paramText("obstacle_name");
-  return {std::isnan(w) ? 1.0 : w, name.empty() ? obstacle : name};
+  std::string name = R.paramText("obstacle_name");
+  if (name.empty()) {  // records without a name: the spec, with no commas (it goes into CSV cells)
+    name = obstacle;
+    std::replace(name.begin(), name.end(), ',', ';');
+  }
+  return {std::isnan(w) ? 1.0 : w, name};
 }
 // Sets Condition::named for these records.
 void nameConditionsIfSeveral(const std::vector<const Record*>& recs) {
@@ -457,6 +461,69 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                  "1 m with no obstacle" + std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
                  ", the dotted line the real robot's 23.6 (the paper).";
   out.push_back(f14);
+}
+
+// Sensitivity of experiment 6 to the carpet's drape: P_t, epsilon and time per omega
+// against the run L of the carpet obstacles (data/experiments/energy_carpet_sweep.json).
+void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
+  Section s{"energy-sweep", "Experiment 6 over the carpet's drape", "", "", {}, {}, {}, {}, {}};
+  // (omega, run) -> P_t, epsilon, time of each trial
+  std::map<std::pair<double, double>, std::array<std::vector<double>, 3>> by;
+  std::set<double> runs;
+  for (const Record* R : recordsOf(in, "energy", "trial")) {
+    const std::string spec = R->paramText("obstacle");
+    if (spec.rfind("carpet:", 0) != 0) continue;
+    double run = 0.06;  // the kind's default
+    const auto at = spec.find("run=");
+    if (at != std::string::npos) run = std::atof(spec.c_str() + at + 4);
+    const double w = std::isnan(R->param("omega")) ? 1.0 : R->param("omega");
+    auto& v = by[{w, run}];
+    const double vals[3] = {energyOf(R->j), epsilonOf(R->j),
+                            R->j.contains("time_s") && R->j["time_s"].is_number() ? R->j["time_s"].get<double>() : kNaN};
+    for (int k = 0; k < 3; ++k)
+      if (std::isfinite(vals[k])) v[k].push_back(vals[k]);
+    runs.insert(run);
+  }
+  if (runs.size() < 2) return;  // not a sweep: no section (the plain experiment has Table 1 and Fig. 14)
+  std::vector<std::vector<std::string>> csv;
+  std::set<double> omegas;
+  Table t{{"ω", "run L [cm]", "n", "P_t [W·s]", "ε", "time [s]"}, {}};
+  for (const auto& [key, v] : by) {
+    const Stat e = stat(v[0]), x = stat(v[1]), tm = stat(v[2]);
+    omegas.insert(key.first);
+    csv.push_back({num(key.first), num(key.second * 100), std::to_string(e.n), num(e.mean), num(e.sd), num(x.mean),
+                   num(x.sd), num(tm.mean), num(tm.sd)});
+    t.rows.push_back({num(key.first), num(key.second * 100, "%.3g"), std::to_string(e.n), pm(e, "%.1f"), pm(x, "%.2f"),
+                      pm(tm, "%.1f")});
+  }
+  const std::string data = csvText({"omega", "run_cm", "n", "energy_mean_ws", "energy_sd_ws", "epsilon_mean",
+                                    "epsilon_sd", "time_mean_s", "time_sd_s"},
+                                   csv);
+  std::ostringstream g;
+  g << "set multiplot layout 1,3 title \"Experiment 6 against the carpet's run L (11 cm obstacle)\"\n"
+    << "set xlabel \"carpet run L [cm]\"\nset key outside below horizontal\nset yrange [0:*]\n"
+    << "set datafile separator \",\"\n";
+  const char* panels[3][3] = {{"P_t [W s]", "4", "5"}, {"specific resistance ε", "6", "7"}, {"time to 1 m [s]", "8", "9"}};
+  for (const auto& p : panels) {
+    g << "set ylabel \"" << p[0] << "\"\nplot ";
+    int i = 0;
+    for (double w : omegas) {
+      g << (i ? ", \\\n     " : "") << "\"energy_sweep.csv\" using ($1==" << num(w) << " ? $2 : 1/0):" << p[1] << ":"
+        << p[2] << " with yerrorlines lt " << (i + 1) << " pt 7 title \"ω = " << num(w) << "\"";
+      ++i;
+    }
+    g << "\n";
+  }
+  g << "unset multiplot\n";
+  s.figures.push_back(b.figure("energy_sweep", "Experiment 6 against the carpet's run L", "",
+                               {{"energy_sweep.csv", data}}, 1500, 550, g.str()));
+  b.write("tables/energy_sweep.csv", data);
+  s.tables.push_back(t);
+  s.files = {{"CSV", "tables/energy_sweep.csv"}};
+  s.sentence = "Energy P_t, specific resistance ε and time of the 1 m trial per ω (the factor on ρ1) against the horizontal "
+               "run L of the carpet's drape in front of the 11 cm box (L = 0: a carpet-covered step), mean ± SD over the "
+               "repetitions; the paper gives no L (docs/model.md, docs/energetics.md).";
+  out.push_back(s);
 }
 
 // Energy breakdown per joint group and per leg (energy records, else single trials).
@@ -1263,6 +1330,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
     Bundle b(tmp, o.gnuplot);
     std::vector<Section> secs;
     energySections(in, b, secs);
+    energySweepSection(in, b, secs);
     breakdownSection(in, b, secs);
     heatmapSection(in, b, secs);
     weightsSections(in, b, secs);
@@ -1272,7 +1340,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
     validationSection(in, b, secs);
     // Page order: as the paper's experiments, energy last.
     const std::vector<std::string> order = {"fig8", "fig9", "fig10", "fig11", "fig12", "climb", "table1", "fig14",
-                                            "energy-breakdown", "validation"};
+                                            "energy-sweep", "energy-breakdown", "validation"};
     std::vector<Section> sorted;
     for (const auto& id : order)
       for (const Section& s : secs)

@@ -30,6 +30,7 @@
 #include "reports/Climb.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
+#include "reports/Welch.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -305,6 +306,16 @@ TEST(Report, TablesHoldTheAggregatedNumbers) {
   std::snprintf(buf, sizeof buf, "%.1f ± %.1f", meanOf(e.energy.at("10")), sdOf(e.energy.at("10")));
   EXPECT_NE(md.find(buf), std::string::npos) << md;
   EXPECT_NE(readText(t.path / "bundle" / "tables" / "table1.tex").find("\\begin{tabular}"), std::string::npos);
+  // Table 1's tests: Welch's t-test of P_t for each pair of omegas.
+  const auto tt = readCsvText(t.path / "bundle" / "tables" / "table1_tests.csv");
+  ASSERT_EQ(tt.size(), 4u);  // header + 3 pairs
+  EXPECT_EQ(tt[0][8], "energy_p");
+  for (std::size_t i = 1; i < tt.size(); ++i) {
+    const auto w = amos::reports::welchTest(e.energy.at(tt[i][1]), e.energy.at(tt[i][2]));
+    EXPECT_NEAR(std::stod(tt[i][8]), w.p, 1e-5 * w.p + 1e-12) << tt[i][1] << " vs " << tt[i][2];
+    EXPECT_NEAR(std::stod(tt[i][5]), w.mean_difference, 1e-5 * std::abs(w.mean_difference));
+  }
+  EXPECT_NE(readText(t.path / "bundle" / "tables" / "table1_tests.md").find("0.1 vs 10"), std::string::npos);
   // Fig. 12: success rate per cell.
   const auto f12 = readCsvText(t.path / "bundle" / "figures" / "fig12.csv");
   ASSERT_EQ(f12.size(), e.heat.size() + 1);
@@ -327,6 +338,60 @@ TEST(Report, TablesHoldTheAggregatedNumbers) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
+}
+
+TEST(Report, CarpetSweepGivesItsFigureAndNamedConditions) {
+  TempDir t;
+  std::ostringstream rec;
+  std::map<std::string, std::vector<double>> energy;  // "run_cm/omega"
+  for (double run : {0.0, 0.06, 0.3})
+    for (double om : {0.1, 1.0})
+      for (int rep = 0; rep < 3; ++rep) {
+        const double en = 400 - 500 * run + 30 * om + 7 * rep;
+        std::ostringstream name, key;
+        name << "carpet" << run * 100;
+        key << run * 100 << "/" << om;
+        energy[key.str()].push_back(en);
+        std::ostringstream spec;
+        spec << "carpet:h=0.11,run=" << run << ",d=0.5";
+        rec << json({{"key", "obstacle=" + name.str() + "/omega=" + std::to_string(om) + "/rep=" + std::to_string(rep)},
+                     {"experiment", "energy"},
+                     {"kind", "trial"},
+                     {"params", {{"obstacle", spec.str()}, {"obstacle_name", name.str()}, {"omega", om}, {"config", "omega"},
+                                 {"h_m", 0.11}, {"rep", rep}}},
+                     {"outcome", "success"},
+                     {"time_s", 30.0 + rep},
+                     {"energy_ws", en},
+                     {"specific_resistance", en / 56.9}})
+                   .dump()
+            << "\n";
+      }
+  writeText(t.path / "results" / "records.jsonl", rec.str());
+  writeText(t.path / "results" / "manifest.json",
+            json({{"experiment", "energy"}, {"version", "amos toy"}, {"commit", "toy"}, {"configuration", {{"seed", 1}}},
+                  {"seeds", {1}}, {"shard", nullptr}, {"started", "2000-01-01T00:00:00Z"},
+                  {"finished", "2000-01-01T00:01:00Z"}, {"machine", {{"hostname", "test"}, {"cores", 1}}}})
+                .dump(2));
+  std::ostringstream log;
+  const ReportResult r = makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  EXPECT_NE(std::find(r.made.begin(), r.made.end(), "energy-sweep"), r.made.end()) << log.str();
+  for (const char* ext : {".gp", ".svg", ".png", ".pdf"})
+    EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / (std::string("energy_sweep") + ext))) << ext;
+  const auto sw = readCsvText(t.path / "bundle" / "tables" / "energy_sweep.csv");
+  ASSERT_EQ(sw.size(), 7u);  // header + 3 runs x 2 omegas
+  for (std::size_t i = 1; i < sw.size(); ++i) {
+    const std::string k = sw[i][1] + "/" + sw[i][0];
+    ASSERT_TRUE(energy.count(k)) << k;
+    EXPECT_EQ(std::stoi(sw[i][2]), 3);
+    EXPECT_NEAR(std::stod(sw[i][3]), meanOf(energy.at(k)), 1e-6 * meanOf(energy.at(k))) << k;
+    EXPECT_NEAR(std::stod(sw[i][7]), 31.0, 1e-9) << k;  // mean time
+  }
+  // Several obstacles: Table 1 names them, and the tests pair omegas of one obstacle only.
+  const std::string md = readText(t.path / "bundle" / "tables" / "table1.md");
+  EXPECT_NE(md.find("carpet6, ω = 0.1"), std::string::npos) << md;
+  const auto tt = readCsvText(t.path / "bundle" / "tables" / "table1_tests.csv");
+  EXPECT_EQ(tt.size(), 4u);  // header + one pair per obstacle
+  for (std::size_t i = 1; i < tt.size(); ++i) EXPECT_TRUE(tt[i][1] == "0.1" && tt[i][2] == "1") << i;
 }
 
 TEST(Report, MissingExperimentsGiveNoticesNotCrashes) {
