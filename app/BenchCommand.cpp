@@ -21,8 +21,8 @@ double peakRssMb() {
   return ru.ru_maxrss / 1024.0;
 }
 
-void printFigures(const char* what, const BenchFigures& f) {
-  std::cout << std::fixed << std::setprecision(1) << what << ": " << f.simulated_s << " s simulated in "
+void printFigures(std::ostream& out, const char* what, const BenchFigures& f) {
+  out << std::fixed << std::setprecision(1) << what << ": " << f.simulated_s << " s simulated in "
             << f.cpu_s << " s CPU, " << f.wall_s << " s wall: " << f.simulated_s / f.cpu_s
             << "x real time per core (CPU), " << f.simulated_s / f.wall_s << "x (wall)\n";
 }
@@ -83,22 +83,24 @@ int benchCommand(const std::vector<std::string>& args) {
                 {"control_rate_hz", spec.control_rate_hz}};
   j["integrator"] = "semi-implicit Euler, fixed step";
   j["threads"] = 1;
-  printFigures("closed-loop trial (wave gait, BJC, 8 cm step, noise, energy)", trial);
-  std::cout << std::setprecision(2) << "  peak RSS " << rss << " MB; h = " << trial.step_s * 1e3
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  printFigures(human, "closed-loop trial (wave gait, BJC, 8 cm step, noise, energy)", trial);
+  human << std::setprecision(2) << "  peak RSS " << rss << " MB; h = " << trial.step_s * 1e3
             << " ms; us per physics step:";
   for (const auto& [k, v] : j["breakdown_us_per_step"].items())
-    if (k.find('_') == std::string::npos) std::cout << ' ' << k << ' ' << v.get<double>();
-  std::cout << '\n';
+    if (k.find('_') == std::string::npos) human << ' ' << k << ' ' << v.get<double>();
+  human << '\n';
 
   const BenchFigures open = benchOpenLoop(desc, seconds);
   j["open_loop"] = open.toJson();
-  printFigures("open-loop walk (mechanics and sensors only)", open);
+  printFigures(human, "open-loop walk (mechanics and sensors only)", open);
   if (learnSeconds > 0) {
     const BenchFigures learn = benchLearning(desc, learnSeconds);
     j["learning"] = {{"simulated_s", learn.simulated_s}, {"cpu_s", learn.cpu_s}, {"wall_s", learn.wall_s},
                      {"cpu_real_time_factor", learn.simulated_s / learn.cpu_s},
                      {"real_time_factor", learn.simulated_s / learn.wall_s}};
-    printFigures("learning run (wave, 8 cm, mu 0.01, reset mode)", learn);
+    printFigures(human, "learning run (wave, 8 cm, mu 0.01, reset mode)", learn);
   }
 
   int rc = 0;
@@ -109,14 +111,14 @@ int benchCommand(const std::vector<std::string>& args) {
     ao.max_step_s = maxStep;
     const std::vector<GateResult> gates = runAccuracyGates(desc, ao);
     j["accuracy"] = nlohmann::json::array();
-    std::cout << "accuracy gates (h vs h/2, " << seeds << " seeds each):\n";
+    human << "accuracy gates (h vs h/2, " << seeds << " seeds each):\n";
     for (const GateResult& g : gates) {
       j["accuracy"].push_back(g.toJson());
-      std::cout << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.metric
+      human << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.metric
                 << " " << g.at_h << " vs " << g.at_half << std::setprecision(2) << " (" << g.change_pct
                 << " %, 2 SE " << 2 * g.se_pct << " %, tolerance " << g.tolerance_pct << " %)";
-      if (g.successes_h >= 0) std::cout << ", successes " << g.successes_h << " vs " << g.successes_half;
-      std::cout << '\n';
+      if (g.successes_h >= 0) human << ", successes " << g.successes_h << " vs " << g.successes_half;
+      human << '\n';
       if (!g.pass) rc = 1;
     }
   }

@@ -97,13 +97,15 @@ int learnCommand(const std::vector<std::string>& args) {
     writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
     control::saveRho1(outDir + "/rho1.json", {r.rho1_right, r.rho1_left});
   }
-  std::cout << std::fixed << std::setprecision(4) << (r.converged ? "converged" : "not converged") << ": rho1 = " << r.rho1
-            << " after ";
+  // Under --json, stdout is the one JSON document and the human line goes to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  human << std::fixed << std::setprecision(4) << (r.converged ? "converged" : "not converged") << ": rho1 = " << r.rho1
+        << " after ";
   if (spec.autonomous)
-    std::cout << r.reflexes << " reflexes, " << r.turns << " avoidance turns and " << r.climbs << " climbs in ";
+    human << r.reflexes << " reflexes, " << r.turns << " avoidance turns and " << r.climbs << " climbs in ";
   else
-    std::cout << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in ";
-  std::cout << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
+    human << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in ";
+  human << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return 0;
 }

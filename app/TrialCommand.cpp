@@ -157,10 +157,12 @@ int trialCommand(const std::vector<std::string>& args) {
             {"version", versionString()}});
   energy.summarize(robot, r, j);
   if (!outDir.empty()) writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
-  std::cout << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s
-            << " s: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")\n";
-  printEnergyLine(std::cout, j);
-  if (!outDir.empty()) std::cout << "wrote " << outDir << "/summary.json and timeseries.csv\n";
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  human << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s
+        << " s simulated: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")\n";
+  printEnergyLine(human, j);
+  if (!outDir.empty()) human << "wrote " << outDir << "/summary.json and timeseries.csv\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return r.outcome == "diverged" ? 1 : 0;
 }

@@ -444,7 +444,8 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::ostringstream s;
   s << "set title \"Specific resistance per ω (energy experiment)\"\n"
     << "set ylabel \"specific resistance ε (P_t / m g d)\"\nset xlabel \"ω (factor on the learned ρ_1)\"\n"
-    << "set xtics (" << tics << ")\nset xrange [-0.6:" << fx - 0.4 << "]\nset yrange [0:*]\nset boxwidth 0.55\n"
+    << "set xtics (" << tics << ")" << (Condition::named ? " rotate by -45 noenhanced" : "") << "\nset xrange [-0.6:"
+    << fx - 0.4 << "]\nset yrange [0:*]\nset boxwidth 0.55\n"
     << "set key outside below horizontal\n"
     << "PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)\n";
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
@@ -455,7 +456,8 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       << (std::isfinite(refSd) ? " ± " + num(refSd, "%.2g") : std::string("")) << "\", REF)";
   s << "\n";
   f14.figures.push_back(b.figure("fig14", "Fig. 14: specific resistance per omega", "",
-                                 {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd"}, fcsv)}}, 900, 600,
+                                 {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd"}, fcsv)}},
+                                 std::max(900, 55 * fx), Condition::named ? 750 : 600,
                                  s.str()));
   f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions; the dashed line is the model walking "
                  "1 m with no obstacle" + std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
@@ -501,10 +503,12 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
                                    csv);
   std::ostringstream g;
   g << "set multiplot layout 1,3 title \"Experiment 6 against the carpet's run L (11 cm obstacle)\"\n"
-    << "set xlabel \"carpet run L [cm]\"\nset key outside below horizontal\nset yrange [0:*]\n"
-    << "set datafile separator \",\"\n";
+    << "set xlabel \"carpet run L [cm]\"\nset logscale y\nset key top right\n";
+  // Log scale: weak leaning on a short drape costs an order of magnitude more.
   const char* panels[3][3] = {{"P_t [W s]", "4", "5"}, {"specific resistance ε", "6", "7"}, {"time to 1 m [s]", "8", "9"}};
-  for (const auto& p : panels) {
+  for (int k = 0; k < 3; ++k) {
+    const auto& p = panels[k];
+    if (k > 0) g << "unset key\n";  // one key, in the first panel
     g << "set ylabel \"" << p[0] << "\"\nplot ";
     int i = 0;
     for (double w : omegas) {
