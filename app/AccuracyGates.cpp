@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <thread>
 
@@ -41,16 +42,24 @@ double variance(const std::vector<Sample>& v) {
   return s / double(v.size() - 1);
 }
 
-// Runs tasks on `jobs` threads (each task owns its own robot and controller).
+// Runs tasks on `jobs` threads (each task owns its own robot and controller); the first
+// exception of any task is rethrown here once every thread has been joined.
 void runAll(std::vector<std::function<void()>>& tasks, int jobs) {
   std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> errors(tasks.size());
   auto worker = [&] {
-    for (size_t i; (i = next++) < tasks.size();) tasks[i]();
+    for (size_t i; (i = next++) < tasks.size();) try {
+        tasks[i]();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 EnergyRunSetup trialSetup(double c, const std::string& obstacle, double rho1, std::uint64_t seed, double h) {

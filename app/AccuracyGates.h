@@ -11,7 +11,9 @@
 // that is larger (then the cases are statistically indistinguishable at this n). The
 // outcome counts (successes of a climb) must agree within one trial. The flat-ground
 // energy reference (epsilon of the 1 m wave walk at 27 Hz, which the energy model is
-// calibrated to) is deterministic and is checked at h against 23.6 +- 1 %.
+// calibrated to at the default step) is deterministic: the gate is 23.6 +- 1 % at h (a new
+// step must not move the calibrated figure); its value at h/2 is reported beside it.
+// At the default step the wave walk fails its gate by a hair (docs/experiments.md).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -131,8 +131,10 @@ BenchFigures benchTrial(const model::Description& d, const BenchTrialSpec& spec)
   return f;
 }
 
-BenchFigures benchOpenLoop(const model::Description& d, double seconds) {
-  model::SimRobot robot(d, model::SimOptions{});
+BenchFigures benchOpenLoop(const model::Description& d, double seconds, double max_step_s) {
+  model::SimOptions so;
+  so.max_step_s = max_step_s;
+  model::SimRobot robot(d, so);
   OpenLoopGaitParams gp;
   gp.neutral = d.simulation.neutral_command;
   const OpenLoopGait gait(gp);
@@ -156,8 +158,9 @@ BenchFigures benchOpenLoop(const model::Description& d, double seconds) {
   return f;
 }
 
-BenchFigures benchLearning(const model::Description& d, double seconds) {
+BenchFigures benchLearning(const model::Description& d, double seconds, double max_step_s) {
   LearnSpec ls;
+  ls.sim.max_step_s = max_step_s;
   ls.cfg.c = 0.03;
   ls.cfg.control_period_s = 0.1;
   ls.cfg.ico.mu = 0.01;

@@ -1,4 +1,4 @@
-// What `amos bench` measures: the trial users run (the neural controller with BJC and ICO,
+// What `amos bench` measures: the trial users run (the neural controller with BJC at a fixed rho1,
 // the wave gait over an 8 cm step, all sensors with the original simulation's noise,
 // energy at every physics step), where its CPU time goes per physics step, the open-loop
 // mechanics alone and a learning run; plus the accuracy gates that any change of step or
@@ -39,8 +39,8 @@ struct BenchFigures {
 // The closed-loop trial, timed (process CPU and wall), with the per-part breakdown.
 BenchFigures benchTrial(const model::Description& d, const BenchTrialSpec& spec);
 // Open-loop walking on flat ground (mechanics and sensors, no controller, no energy).
-BenchFigures benchOpenLoop(const model::Description& d, double seconds);
+BenchFigures benchOpenLoop(const model::Description& d, double seconds, double max_step_s = 0);
 // A learning run (reset mode, wave gait, 8 cm step, mu 0.01) for `seconds` simulated.
-BenchFigures benchLearning(const model::Description& d, double seconds);
+BenchFigures benchLearning(const model::Description& d, double seconds, double max_step_s = 0);
 
 }  // namespace amos::app

@@ -44,7 +44,7 @@ int benchCommand(const std::vector<std::string>& args) {
       ("accuracy", "run the accuracy gates (trials at h and h/2; exit 1 if one fails)")
       ("seeds", po::value<int>()->default_value(5), "--accuracy: trials per case and step")
       ("jobs", po::value<int>()->default_value(1), "--accuracy: threads")
-      ("json", "print the figures as one JSON object on the last stdout line");
+      ("json", "print the figures as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
   if (!parseOptions("bench", "[options]", o, args, vm)) return 0;
   const double seconds = vm["seconds"].as<double>();
@@ -92,11 +92,11 @@ int benchCommand(const std::vector<std::string>& args) {
     if (k.find('_') == std::string::npos) human << ' ' << k << ' ' << v.get<double>();
   human << '\n';
 
-  const BenchFigures open = benchOpenLoop(desc, seconds);
+  const BenchFigures open = benchOpenLoop(desc, seconds, maxStep);
   j["open_loop"] = open.toJson();
   printFigures(human, "open-loop walk (mechanics and sensors only)", open);
   if (learnSeconds > 0) {
-    const BenchFigures learn = benchLearning(desc, learnSeconds);
+    const BenchFigures learn = benchLearning(desc, learnSeconds, maxStep);
     j["learning"] = {{"simulated_s", learn.simulated_s}, {"cpu_s", learn.cpu_s}, {"wall_s", learn.wall_s},
                      {"cpu_real_time_factor", learn.simulated_s / learn.cpu_s},
                      {"real_time_factor", learn.simulated_s / learn.wall_s}};

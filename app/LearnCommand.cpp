@@ -33,7 +33,7 @@ int learnCommand(const std::vector<std::string>& args) {
       ("seed", po::value<unsigned long long>()->default_value(1), "seed of the sensor noise")
       ("noise", po::value<double>()->default_value(0.02), "uniform sensor noise amplitude (the original's 0.02)")
       ("out", po::value<std::string>(), "directory for summary.json, learning.csv and rho1.json")
-      ("json", "print the summary as one JSON object on the last stdout line");
+      ("json", "print the summary as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
   if (!parseOptions("learn", "[options]", o, args, vm, "\n" + model::obstacleHelp())) return 0;
 

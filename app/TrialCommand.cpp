@@ -63,7 +63,7 @@ int trialCommand(const std::vector<std::string>& args) {
       ("energy-resolution", po::value<std::string>()->default_value("step"), "step: servo bus integrated at every physics step; period: on the control period's mean duty and speed (underestimates chattering servos)")
       ("energy-integrator", po::value<std::string>()->default_value("exact"), "exact: closed-form RL circuit (default); cvode: SUNDIALS CVODE, the reference")
       ("out", po::value<std::string>(), "directory for summary.json and timeseries.csv")
-      ("json", "print the summary as one JSON object on the last stdout line");
+      ("json", "print the summary as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
   if (!parseOptions("trial", "[options]", o, args, vm, "\n" + model::obstacleHelp() + "\n" + energyHelp())) return 0;
 

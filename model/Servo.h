@@ -7,7 +7,7 @@
 // state, set once per control period.
 //
 // The joint's mechanical stops belong to the same element: outside [lo, hi] a one-sided
-// spring-damper k x (1 + d |qdot|) pushes back (Simbody's MobilityLinearStop law), so one
+// spring-damper k x (1 +- d qdot) pushes back (Simbody's MobilityLinearStop law), so one
 // force element holds everything that acts on a joint and SimRobot's stepper can add it
 // in one call at Velocity stage.
 #pragma once

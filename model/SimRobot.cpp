@@ -151,8 +151,8 @@ void SimRobot::build() {
   system_.realizeModel(state_);  // fixes the q and u layout the stepper indexes
   for (int m = 0; m < kMotors; ++m) qIndex_[m] = servo_->qIndex(state_, m);
   quatIndex_ = rear_.getFirstQIndex(state_);
-  for (const auto& [name, idx] : named_) {
-    const MobilizedBody& b = matter_.getMobilizedBody(idx);
+  for (MobilizedBodyIndex i(1); i < matter_.getNumBodies(); ++i) {  // every body but Ground
+    const MobilizedBody& b = matter_.getMobilizedBody(i);
     const MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
     weights_.push_back({&b, mp.getMassCenter(), mp.getMass() * desc_.simulation.gravity});
   }

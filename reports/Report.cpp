@@ -369,7 +369,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     const Stat se = stat(e), sx = stat(eps);
     md.rows.push_back({cond.label(), std::to_string(se.n), std::to_string(ok), pm(se, "%.1f"), pm(sx, "%.2f")});
     csv.push_back({std::isnan(cond.omega) ? "none" : num(cond.omega), std::to_string(se.n), std::to_string(ok), num(se.mean),
-                   num(se.sd), std::to_string(sx.n), num(sx.mean), num(sx.sd)});
+                   num(se.sd), std::to_string(sx.n), num(sx.mean), num(sx.sd), std::isnan(cond.omega) ? "none" : cond.obstacle});
     auto texpm = [](const Stat& s, const char* f) {
       return s.n == 0 ? std::string("--") : num(s.mean, f) + (std::isfinite(s.sd) ? " $\\pm$ " + num(s.sd, f) : "");
     };
@@ -379,14 +379,14 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       ref = sx.mean, refSd = sx.sd;
     } else {
       samples.push_back({cond, {e, eps}});
-      fcsv.push_back({num(cond.omega), std::to_string(fx), std::to_string(sx.n), num(sx.mean), num(sx.sd)});
+      fcsv.push_back({num(cond.omega), std::to_string(fx), std::to_string(sx.n), num(sx.mean), num(sx.sd), cond.obstacle});
       tics += (tics.empty() ? "" : ", ") + std::string("\"") + cond.label() + "\" " + std::to_string(fx);
       ++fx;
     }
   }
   tex += "\\hline\n\\end{tabular}\n";
   const std::string csvT = csvText({"omega", "n", "successes", "energy_mean_ws", "energy_sd_ws", "n_epsilon", "epsilon_mean",
-                                    "epsilon_sd"},
+                                    "epsilon_sd", "obstacle"},
                                    csv);
   b.write("tables/table1.csv", csvT);
   b.write("tables/table1.md", md.md());
@@ -431,7 +431,8 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     t1.files.push_back({"tests Markdown", "tables/table1_tests.md"});
     t1.files.push_back({"tests LaTeX", "tables/table1_tests.tex"});
     t1.remarks.push_back("Second table: Welch's t-test (unequal variances) between each pair of ω, two-sided p-values; "
-                         "Δ is the first ω's mean minus the second's; n/a where a side has fewer than two trials.");
+                         "Δ is the first ω's mean minus the second's; n/a where a side has fewer than two trials. Every trial "
+                         "counts, also those that did not reach the goal (the successes column of the first table).");
   }
   if (noEnergy) t1.remarks.push_back(std::to_string(noEnergy) + " energy record(s) without energy_ws were left out.");
   out.push_back(t1);
@@ -456,7 +457,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       << (std::isfinite(refSd) ? " ± " + num(refSd, "%.2g") : std::string("")) << "\", REF)";
   s << "\n";
   f14.figures.push_back(b.figure("fig14", "Fig. 14: specific resistance per omega", "",
-                                 {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd"}, fcsv)}},
+                                 {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd", "obstacle"}, fcsv)}},
                                  std::max(900, 55 * fx), Condition::named ? 750 : 600,
                                  s.str()));
   f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions; the dashed line is the model walking "
