@@ -31,9 +31,11 @@ bool ProtocolResponder::chance(double p) {
 }
 
 void ProtocolResponder::close() {
+  {  // first the flag, then the hang-up: whoever sees the closed line also sees the flag
+    std::lock_guard<std::mutex> lk(mu_);
+    stats_.disconnected = true;
+  }
   port_.close();
-  std::lock_guard<std::mutex> lk(mu_);
-  stats_.disconnected = true;
 }
 
 ResponderStats ProtocolResponder::stats() const {

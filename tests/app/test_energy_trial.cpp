@@ -21,18 +21,23 @@ using namespace amos::app;
 namespace {
 
 // Runs a registered subcommand in-process, returning its exit code and stdout.
-int runCommand(const std::string& name, const std::vector<std::string>& args, std::string& out) {
-  std::ostringstream captured;
+// Runs a subcommand in-process with stdout captured into `out` and stderr into `err`.
+int runCommand(const std::string& name, const std::vector<std::string>& args, std::string& out, std::string* err = nullptr) {
+  std::ostringstream captured, capturedErr;
   std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+  std::streambuf* oldErr = std::cerr.rdbuf(capturedErr.rdbuf());
   int rc = -1;
   try {
     rc = commandRegistry().at(name).run(args);
   } catch (...) {
     std::cout.rdbuf(old);
+    std::cerr.rdbuf(oldErr);
     throw;
   }
   std::cout.rdbuf(old);
+  std::cerr.rdbuf(oldErr);
   out = captured.str();
+  if (err) *err = capturedErr.str();
   return rc;
 }
 
@@ -54,12 +59,12 @@ std::string tempDir() {
 
 TEST(EnergyTrial, AmosTrialReportsEnergyAndConsistentEpsilon) {
   const std::string dir = tempDir();
-  std::string out;
-  ASSERT_EQ(runCommand("trial", {"--gait", "wave", "--control-rate", "27", "--time-limit", "4", "--rho1", "0", "--out", dir, "--json"}, out), 0);
-  const nlohmann::json j = nlohmann::json::parse(lastLine(out));
+  std::string out, err;
+  ASSERT_EQ(runCommand("trial", {"--gait", "wave", "--control-rate", "27", "--time-limit", "4", "--rho1", "0", "--out", dir, "--json"}, out, &err), 0);
+  const nlohmann::json j = nlohmann::json::parse(out);  // stdout is the one JSON document
   for (const char* k : {"energy_Ws", "mean_current_A", "mean_power_W", "specific_resistance"})
     ASSERT_TRUE(j.contains(k) && j[k].is_number()) << k << " missing in " << j.dump();
-  EXPECT_NE(out.find("specific resistance"), std::string::npos);  // the human-readable line
+  EXPECT_NE(err.find("specific resistance"), std::string::npos);  // the human-readable line, on stderr
   const double mg = 5.799 * 9.81;
   ASSERT_NEAR(j["mass_kg"].get<double>() * 9.81, mg, 0.01);
   EXPECT_GT(j["distance_m"].get<double>(), 0.05);

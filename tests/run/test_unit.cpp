@@ -44,7 +44,7 @@ TEST(Experiments, FullScaleGridsHaveThePaperSizes) {
   EXPECT_EQ(makeRuns(fileConfig("weights"), 0.215).size(), 15u * 6 * 20);
   EXPECT_EQ(makeRuns(fileConfig("heatmap"), 0.215).size(), 15u * 6 * 3 * 20);
   EXPECT_EQ(makeRuns(fileConfig("complex"), 0.215).size(), 5u * 5);
-  EXPECT_EQ(makeRuns(fileConfig("energy"), 0.215).size(), 3u * 3 + 3);  // ramp x 3 omegas + none
+  EXPECT_EQ(makeRuns(fileConfig("energy"), 0.215).size(), 3u * 10 + 10);  // carpet x 3 omegas x 10 + none x 10
   EXPECT_EQ(makeRuns(fileConfig("convergence"), 0.215).size(), 1u);
   const ExperimentConfig c = fileConfig("complex");
   EXPECT_DOUBLE_EQ(c.mu, 0.1);
