@@ -30,18 +30,23 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
-# Where the robot description and other data files live (used as the default).
+# Where the robot description and other data files live: the source tree's data/ for a
+# build, AMOS_INSTALL_DATA_SUBDIR under the prefix once installed (common/DataDir.h).
 set(AMOS_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
+set(AMOS_INSTALL_DATA_SUBDIR "share/amos")
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE AMOS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT AMOS_GIT_COMMIT)
-  set(AMOS_GIT_COMMIT "unknown")
-endif()
+# The commit in `amos --version` and in every record: regenerated at each build.
+set(AMOS_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
+add_custom_target(amos_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${AMOS_GENERATED_DIR}/amos_git_commit.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${AMOS_GENERATED_DIR}/amos_git_commit.h
+  COMMENT "" VERBATIM)
 
 # AMOS_MODULES narrows the build to some modules (e.g. "control" while working on it
 # alone); by default everything is built.
 set(AMOS_MODULES "control;energetics;model;bridge;reports;app" CACHE STRING "Modules to build")
+add_subdirectory(common)
 add_subdirectory(robot)
 foreach(m control energetics model bridge reports app)
   if(m IN_LIST AMOS_MODULES)
@@ -51,3 +56,4 @@ endforeach()
 
 enable_testing()
 add_subdirectory(tests)
+include(cmake/Packaging.cmake)

@@ -34,7 +34,9 @@ struct FitAtRate {
 FitAtRate fitAt(const energetics::ElectricalParams& ep, double rate, double target, double maxPlausible) {
   FitAtRate f;
   f.rate_hz = rate;
-  f.prior = runEnergyTrial(flatReferenceSetup(ep, rate));
+  EnergyRunSetup su = flatReferenceSetup(ep, rate);
+  su.progress_label = "calibrate-energy: reference walk at " + std::to_string(static_cast<int>(rate)) + " Hz";
+  f.prior = runEnergyTrial(su);
   const energetics::TrialSummary& s = f.prior.energy;
   if (f.prior.trial.outcome != "success")
     throw std::runtime_error("calibrate-energy: the reference trial at " + std::to_string(rate) +
@@ -143,7 +145,9 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
   if (fit.iq_a >= 0) {
     energetics::ElectricalParams fitted = ep;
     fitted.quiescent_current_a = fit.iq_a;
-    const EnergyRunResult check = runEnergyTrial(flatReferenceSetup(fitted, rate));
+    EnergyRunSetup su = flatReferenceSetup(fitted, rate);
+    su.progress_label = "calibrate-energy: check walk";
+    const EnergyRunResult check = runEnergyTrial(su);
     rec["check"] = {{"quiescent_current_a", fit.iq_a},
                     {"energy_ws", check.energy.energy_ws},
                     {"mean_current_a", check.energy.mean_current_a},
@@ -159,18 +163,20 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
   const auto slash = out.find_last_of('/');
   if (slash != std::string::npos && slash > 0) makeDirectories(out.substr(0, slash));
   writeFileAtomic(out, rec.dump(2) + "\n");
-  std::cout << std::fixed << std::setprecision(4) << "fit at " << rate << " Hz: I_q = " << fit.iq_a << " A per servo ("
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  human << std::fixed << std::setprecision(4) << "fit at " << rate << " Hz: I_q = " << fit.iq_a << " A per servo ("
             << fit.verdict << "); trial " << std::setprecision(2) << fit.prior.trial.time_s << " s for "
             << std::setprecision(3) << fit.prior.trial.distance_m << " m, motors alone "
             << std::setprecision(1) << fit.motors_ws << " W s\n";
   if (rec.contains("check"))
-    std::cout << std::setprecision(3) << "check: specific resistance " << rec["check"]["specific_resistance"].get<double>()
+    human << std::setprecision(3) << "check: specific resistance " << rec["check"]["specific_resistance"].get<double>()
               << " with I_q = " << std::setprecision(4) << fit.iq_a << " A\n";
   if (rec.contains("comparison"))
-    std::cout << std::setprecision(4) << "at " << compare << " Hz the fit would be I_q = "
+    human << std::setprecision(4) << "at " << compare << " Hz the fit would be I_q = "
               << rec["comparison"]["fitted_quiescent_current_a"].get<double>() << " A ("
               << rec["comparison"]["verdict"].get<std::string>() << ")\n";
-  std::cout << "wrote " << out << "\n";
+  human << "wrote " << out << "\n";
   if (vm.count("json")) std::cout << rec.dump() << "\n";
   return fit.feasible ? 0 : 1;
 }

@@ -5,9 +5,7 @@
 #ifndef AMOS_VERSION
 #define AMOS_VERSION "0"
 #endif
-#ifndef AMOS_GIT_COMMIT
-#define AMOS_GIT_COMMIT "unknown"
-#endif
+#include "amos_git_commit.h"  // generated at build time (cmake/GitCommit.cmake)
 
 namespace amos::app {
 
@@ -16,6 +14,7 @@ std::map<std::string, CommandInfo>& commandRegistry() {
   return registry;
 }
 
+std::string gitCommit() { return AMOS_GIT_COMMIT; }
 std::string versionString() { return std::string("amos ") + AMOS_VERSION + " (commit " + AMOS_GIT_COMMIT + ")"; }
 
 bool parseOptions(const std::string& command, const std::string& synopsis, const po::options_description& opts,

@@ -20,6 +20,7 @@ bool parseOptions(const std::string& command, const std::string& synopsis, const
                   const std::vector<std::string>& args, po::variables_map& vm, const std::string& epilog = "");
 
 std::string versionString();  // "amos 0.1.0 (commit abc123)"
+std::string gitCommit();      // "abc123": the source tree's commit when amos was built
 
 // Subcommands register themselves at static-initialisation time, one per *Command.cpp:
 //   static const CommandRegistration reg{"trial", "run one trial", trialCommand};

@@ -5,10 +5,12 @@
 #include <ctime>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "app/Cli.h"
+#include "app/TrialProgress.h"
 #include "app/NeuralController.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
@@ -56,10 +58,16 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
   EnergyObserver energy(su.electrical, {}, su.resolution);
   energy.attach(robot);
   spec.observers.push_back(&energy);
+  std::optional<TrialProgress> progress;
+  if (!su.progress_label.empty()) {
+    progress.emplace(su.progress_label, su.time_limit_s);
+    spec.observers.push_back(&*progress);
+  }
   CountingController controller(su.controller, su.reflex_ends_trial);
 
   EnergyRunResult out;
   out.trial = runTrial(robot, controller, spec);
+  if (progress) progress->close();
   out.energy = energy.summary(robot.weight(), out.trial.distance_m);
   out.reflex_periods = controller.reflexPeriods();
   out.max_bj_rad = controller.maxBj();

@@ -26,6 +26,7 @@ struct EnergyRunSetup {
   // trial; the energy study lets the robot push on over the carpet ramp as the real one did.
   bool reflex_ends_trial = true;
   std::string timeseries_path;  // empty: none
+  std::string progress_label;   // non-empty: progress lines on stderr (app/TrialProgress.h)
 };
 
 struct EnergyRunResult {

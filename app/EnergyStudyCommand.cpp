@@ -130,7 +130,9 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   casesCsv << "case,omega,rho1,n,successes,P_t_mean_ws,P_t_sd_ws,epsilon_mean,epsilon_sd,time_mean_s,"
               "mean_power_w,sensor_epsilon_mean\n";
 
-  std::cout << std::fixed;
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  human << std::fixed;
   for (const Case& c : cases) {
     nlohmann::json cj = {{"case", c.name}, {"omega", c.omega}, {"rho1", rho1}, {"obstacle", c.obstacle},
                          {"trials", nlohmann::json::array()}};
@@ -145,6 +147,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
       su.controller.ico.omega = c.omega;
       su.time_limit_s = limit;
       su.reflex_ends_trial = false;
+      su.progress_label = "energy-study " + c.name + " seed " + std::to_string(seed);
       const EnergyRunResult r = runEnergyTrial(su);
       const auto& e = r.energy;
       const bool ok = r.trial.outcome == "success";
@@ -175,7 +178,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
                 << csvNum(r.max_bj_rad * 180 / M_PI) << ',' << r.reflex_periods;
       for (int g = 0; g < energetics::kJointGroups; ++g) trialsCsv << ',' << csvNum(e.energy_by_group_ws[g]);
       trialsCsv << '\n';
-      std::cout << std::setprecision(3) << c.name << " seed " << seed << ": " << r.trial.outcome << " in "
+      human << std::setprecision(3) << c.name << " seed " << seed << ": " << r.trial.outcome << " in "
                 << r.trial.time_s << " s, P_t " << std::setprecision(1) << e.energy_ws << " W s, epsilon "
                 << std::setprecision(2) << e.specific_resistance << std::endl;
     }
@@ -199,15 +202,15 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   writeFileAtomic(outDir + "/energy_study.json", study.dump(2) + "\n");
   writeFileAtomic(outDir + "/energy_study_cases.csv", casesCsv.str());
   writeFileAtomic(outDir + "/energy_study_trials.csv", trialsCsv.str());
-  std::cout << "\ncase           P_t [W s] mean +- SD    epsilon mean +- SD   (n ok)\n";
+  human << "\ncase           P_t [W s] mean +- SD    epsilon mean +- SD   (n ok)\n";
   for (const auto& cj : study["cases"]) {
     auto g = [&](const char* k) { return cj[k].is_number() ? cj[k].get<double>() : std::nan(""); };
-    std::cout << std::left << std::setw(14) << cj["case"].get<std::string>() << std::right << std::setprecision(1)
+    human << std::left << std::setw(14) << cj["case"].get<std::string>() << std::right << std::setprecision(1)
               << std::setw(9) << g("P_t_mean_ws") << " +- " << std::setw(6) << g("P_t_sd_ws") << "     "
               << std::setprecision(2) << std::setw(6) << g("epsilon_mean") << " +- " << std::setw(5) << g("epsilon_sd")
               << "   (" << cj["successes"].get<int>() << "/" << cj["n"].get<int>() << ")\n";
   }
-  std::cout << "wrote " << outDir << "/energy_study.json, energy_study_cases.csv, energy_study_trials.csv\n";
+  human << "wrote " << outDir << "/energy_study.json, energy_study_cases.csv, energy_study_trials.csv\n";
   if (vm.count("json")) std::cout << study.dump() << "\n";
   return 0;
 }

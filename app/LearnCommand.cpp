@@ -1,5 +1,6 @@
 // amos learn: a convergence trial (experiment 1), learning curve and final rho1.
 #include <iomanip>
+#include <sstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -7,6 +8,7 @@
 #include "app/Cli.h"
 #include "app/ControllerOptions.h"
 #include "app/FileSystem.h"
+#include "app/Heartbeat.h"
 #include "app/Learning.h"
 #include "control/StateIO.h"
 #include "model/Obstacles.h"
@@ -69,7 +71,22 @@ int learnCommand(const std::vector<std::string>& args) {
     spec.curve_path = outDir + "/learning.csv";
   }
 
-  const LearnResult r = runLearning(desc, spec);
+  // Progress on stderr (docs/experiments.md): simulated time against the budget, the
+  // approaches so far, rho1 and how long it has stayed unchanged.
+  Heartbeat beat(std::cerr);
+  const double convergence = spec.cfg.convergence_time_s;
+  auto progress = [&](const LearnResult& so, double lastChange) {
+    if (!beat.due()) return;
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "learn: " << so.time_s << " s simulated of " << spec.max_time_s
+         << " (" << 100.0 * so.time_s / spec.max_time_s << " %), " << so.trials
+         << (spec.autonomous ? " episodes, " : " approaches, ") << so.reflexes << " reflexes, rho1 "
+         << std::setprecision(4) << so.rho1 << std::setprecision(1) << " unchanged for " << so.time_s - lastChange
+         << " of " << convergence << " s simulated, " << beat.timing(so.time_s, spec.max_time_s) << " to the budget";
+    beat.show(line.str());
+  };
+  const LearnResult r = runLearning(desc, spec, progress);
+  beat.close();
   nlohmann::json j = {{"converged", r.converged},
                       {"rho1", r.rho1},
                       {"rho1_right", r.rho1_right},
@@ -105,7 +122,8 @@ int learnCommand(const std::vector<std::string>& args) {
     human << r.reflexes << " reflexes, " << r.turns << " avoidance turns and " << r.climbs << " climbs in ";
   else
     human << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in ";
-  human << std::setprecision(1) << r.time_s << " s simulated (" << r.reason << ")\n";
+  human << std::setprecision(1) << r.time_s << " s simulated, " << beat.wallSeconds() << " s wall (" << r.reason
+        << ")\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return 0;
 }

@@ -9,7 +9,7 @@
 
 namespace amos::app {
 
-LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
+LearnResult runLearning(const model::Description& desc, const LearnSpec& spec, const LearnProgressFn& on_period) {
   control::ControllerConfig cfg = spec.cfg;
   cfg.ico.learning = true;
   cfg.avoidance.enabled = spec.autonomous;
@@ -79,6 +79,10 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec) {
                    << p.y - start.y << ',' << p.yaw << ',' << event << '\n';
 
     r.time_s = t;
+    if (on_period) {
+      r.rho1 = rho;
+      on_period(r, lastChange);
+    }
     if (t - lastChange >= cfg.convergence_time_s && (!spec.autonomous || climbsSinceChange > 0)) {
       r.converged = true;
       r.convergence_time_s = lastChange;

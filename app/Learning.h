@@ -11,6 +11,7 @@
 //    convergence also needs a climb since the last change of rho1 (walking off must not count).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "control/Controller.h"
@@ -29,6 +30,11 @@ struct LearnSpec {
   std::string curve_path;         // learning curve CSV (empty: none)
 };
 
+struct LearnResult;
+// Called after every control period with the run so far (time_s, counts, rho1 = the mean of
+// both sides now) and the simulated time of rho1's last change: for progress lines.
+using LearnProgressFn = std::function<void(const LearnResult& so_far, double last_change_s)>;
+
 struct LearnResult {
   bool converged = false;
   double rho1 = 0;                  // mean of both sides at the end
@@ -42,6 +48,7 @@ struct LearnResult {
   std::string reason;
 };
 
-LearnResult runLearning(const model::Description& desc, const LearnSpec& spec);
+LearnResult runLearning(const model::Description& desc, const LearnSpec& spec,
+                        const LearnProgressFn& on_period = {});
 
 }  // namespace amos::app

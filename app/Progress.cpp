@@ -26,13 +26,13 @@ void Progress::finished(const std::string& key, const std::string& outcome, bool
   const double eta = remaining > 0 ? elapsed / double(done_) * double(remaining) : 0.0;
   std::ostringstream line;
   line << "done " << already_ + done_ << "/" << total_ << ", failures " << failed_ << ", elapsed " << clock(elapsed)
-       << ", ETA " << clock(eta);
+       << " wall, ETA " << clock(eta) << " wall";
   if (live_) {
     out_ << "\r" << line.str() << " (last: " << key << " " << outcome << ")\033[K" << std::flush;
   } else {
     char w[32];
     std::snprintf(w, sizeof w, "%.1f", wall_s);
-    out_ << line.str() << " | " << key << " " << outcome << " in " << w << " s\n" << std::flush;
+    out_ << line.str() << " | " << key << " " << outcome << " in " << w << " s wall\n" << std::flush;
   }
 }
 

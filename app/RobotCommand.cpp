@@ -100,12 +100,14 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
     if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << sum.records << " records)";
     std::cerr << "\n";
   }
-  std::cout << std::fixed << std::setprecision(3) << cmd << ": " << st.cycles << " cycles at " << rate << " Hz, "
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = json ? std::cerr : std::cout;
+  human << std::fixed << std::setprecision(3) << cmd << ": " << st.cycles << " cycles at " << rate << " Hz, "
             << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
             << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
             << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";
   if (logger)
-    std::cout << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy "
+    human << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy "
               << sum.energy_ws << " W·s over " << sum.duration_s << " s; wrote " << logger->path() << " and "
               << logger->path() << ".summary.json\n";
   if (json) {
@@ -153,7 +155,7 @@ int robotCommand(const std::vector<std::string>& args) {
       ("duration", po::value<double>(), "stop after this many seconds (duration·rate cycles); default: until Ctrl-C")
       ("log", po::value<std::string>(), "current log CSV, one record per cycle (+ FILE.summary.json)")
       ("max-skips", po::value<int>()->default_value(54), "fail after this many consecutive cycles without an answer (0: never)")
-      ("json", "print a JSON summary as the last stdout line");
+      ("json", "print a JSON summary as one JSON document on stdout (the human lines go to stderr)");
   addSerialConfigOption(o);
   po::variables_map vm;
   if (!parseOptions("robot", "--port DEV [options]", o, args, vm,
@@ -194,7 +196,7 @@ int robotCommand(const std::vector<std::string>& args) {
     } catch (const std::exception& e) {
       posture = std::string("failed: ") + e.what();
     }
-    std::cout << "robot: safe posture " << posture << "\n";
+    (vm.count("json") ? std::cerr : std::cout) << "robot: safe posture " << posture << "\n";
   }
   return report("robot", port, r, *robot, logger.get(), rate, vm.count("json") > 0,
                 {{"safe_posture", posture}, {"c", ccfg.c}, {"bjc", ccfg.bjc_enabled ? "ico" : "off"},
@@ -209,7 +211,7 @@ int logCommand(const std::vector<std::string>& args) {
       ("duration", po::value<double>(), "stop after this many seconds; default: until Ctrl-C")
       ("rate", po::value<double>()->default_value(27.0), "sensor requests per second [Hz]")
       ("max-skips", po::value<int>()->default_value(54), "fail after this many consecutive cycles without an answer (0: never)")
-      ("json", "print a JSON summary as the last stdout line");
+      ("json", "print a JSON summary as one JSON document on stdout (the human lines go to stderr)");
   addSerialConfigOption(o);
   po::variables_map vm;
   if (!parseOptions("log", "--port DEV --log FILE [options]", o, args, vm,

@@ -237,7 +237,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
     manifest = newManifest(cfg, hash, ctx.description_path, elPath, all.size(), slice, shardText, argsIn, started);
   }
   json session = {{"started", started}, {"finished", nullptr}, {"jobs", jobs}, {"machine", machineInfo()},
-                  {"amos_version", versionString()}, {"git_commit", AMOS_GIT_COMMIT}};
+                  {"amos_version", versionString()}, {"git_commit", gitCommit()}};
   manifest["sessions"].push_back(session);
   manifest["finished"] = nullptr;
   writeFileAtomic(manifestPath, manifest.dump(2) + "\n");

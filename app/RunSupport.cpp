@@ -23,7 +23,7 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
   return {{"format", "amos-results-1"},
           {"experiment", cfg.experiment},
           {"amos_version", versionString()},
-          {"git_commit", AMOS_GIT_COMMIT},
+          {"git_commit", gitCommit()},
           {"config", cfg.toJson()},
           {"config_hash", hash},
           {"data", {{"description", {{"path", description_path}, {"fnv1a", fileHash(description_path)}}},

@@ -58,6 +58,11 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
   for (TrialObserver* o : spec.observers) o->start(robot);
   const TrunkPose start = robot.trunkPose();
   TrialResult r;
+  // The rear segment's reference point is the trunk's middle at the normal BJ angle.
+  const double half_trunk = robot.description().trunk.length / 2;
+  const bool has_obstacle = robot.terrain().spec != "none" && !robot.terrain().spec.empty();
+  const double face = robot.terrain().faceX;
+  bool reached = false, climbed = false;
   auto finish = [&](const char* outcome, std::string reason) {
     r.outcome = outcome;
     r.reason = std::move(reason);
@@ -79,6 +84,8 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
       r.lateral_m = p.y - start.y;
       r.max_pitch_deg = std::max(r.max_pitch_deg, std::abs(p.pitch) * kRad2Deg);
       r.max_roll_deg = std::max(r.max_roll_deg, std::abs(p.roll) * kRad2Deg);
+      reached = reached || p.x + half_trunk >= face - kReachedMargin;
+      climbed = climbed || p.x - half_trunk > face;
       if (std::abs(p.roll) * kRad2Deg > spec.fall_angle_deg || std::abs(p.pitch) * kRad2Deg > spec.fall_angle_deg) {
         finish("fell", "trunk tilted beyond " + std::to_string(spec.fall_angle_deg) + " degrees");
         break;
@@ -105,6 +112,8 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
     r.time_s = robot.time();
     finish("diverged", e.what());
   }
+  if (has_obstacle)
+    r.at_obstacle = climbed ? "climbed" : r.outcome == "reflex" ? "reflex" : reached ? "stuck" : "not-reached";
   if (ts) ts->commit();
   return r;
 }
@@ -112,6 +121,7 @@ TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const 
 nlohmann::json trialResultJson(const TrialResult& r) {
   return {{"outcome", r.outcome},
           {"reason", r.reason},
+          {"at_obstacle", r.at_obstacle},
           {"time_s", r.time_s},
           {"distance_m", r.distance_m},
           {"lateral_m", r.lateral_m},

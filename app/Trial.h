@@ -48,13 +48,22 @@ struct TrialSpec {
   std::vector<TrialObserver*> observers;
 };
 
+// What happened at the obstacle, apart from why the trial stopped (outcome):
+//   climbed      the whole trunk got past the obstacle's face (x > face)
+//   reflex       the reflex fired: the robot ran into it
+//   stuck        the front came within kReachedMargin of the face but the trunk never got past
+//   not-reached  the front never came that close
+//   none         no obstacle
 struct TrialResult {
   std::string outcome;  // success | reflex | timeout | left-lane | fell | diverged | ended
   std::string reason;
+  std::string at_obstacle = "none";
   double time_s = 0, distance_m = 0, lateral_m = 0;
   double max_pitch_deg = 0, max_roll_deg = 0;
   long steps = 0;
 };
+
+constexpr double kReachedMargin = 0.03;  // [m] front face this close to the obstacle's face: reached
 
 TrialResult runTrial(model::SimRobot& robot, TrialController& controller, const TrialSpec& spec);
 

@@ -17,6 +17,7 @@
 #include "app/NeuralController.h"
 #include "app/OpenLoopGait.h"
 #include "app/Trial.h"
+#include "app/TrialProgress.h"
 #include "app/Weights.h"
 #include "model/Obstacles.h"
 
@@ -134,12 +135,15 @@ int trialCommand(const std::vector<std::string>& args) {
   EnergyObserver energy(ep, io, resolution);  // after the robot: detaches before it goes
   energy.attach(robot);
   spec.observers.push_back(&energy);
+  TrialProgress progress("trial", spec.time_limit_s);  // lines on stderr when it runs long
+  spec.observers.push_back(&progress);
   OpenLoopGaitParams gp;
   gp.neutral = desc.simulation.neutral_command;
   std::unique_ptr<TrialController> controller;
   if (neural) controller = std::make_unique<NeuralController>(ccfg);
   else controller = std::make_unique<OpenLoopController>(gp);
   const TrialResult r = runTrial(robot, *controller, spec);
+  progress.close();
 
   nlohmann::json j = trialResultJson(r);
   j.update({{"controller", controllerName},
@@ -160,7 +164,8 @@ int trialCommand(const std::vector<std::string>& args) {
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   human << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s
-        << " s simulated: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")\n";
+        << " s simulated: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")"
+        << (r.at_obstacle == "none" ? "" : "; at the obstacle: " + r.at_obstacle) << "\n";
   printEnergyLine(human, j);
   if (!outDir.empty()) human << "wrote " << outDir << "/summary.json and timeseries.csv\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";

@@ -216,7 +216,7 @@ int validateCommand(const std::vector<std::string>& args) {
       ("control-rate", po::value<double>(), "model period 1/HZ (default: the log's median period)")
       ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json)")
       ("electrical", po::value<std::string>(), "servo electrical parameters (default: data/servo_electrical.json)")
-      ("json", "print the summary as one JSON object on the last stdout line");
+      ("json", "print the summary as one JSON document on stdout (the human lines go to stderr)");
   addSerialConfigOption(o);
   std::vector<std::string> a = args;
   if (!a.empty() && a[0].rfind("-", 0) != 0) {  // LOG as the first argument
@@ -337,7 +337,9 @@ int validateCommand(const std::vector<std::string>& args) {
     writeFileAtomic(dir + "/validation.json", j.dump(2) + "\n");
   }
 
-  std::cout << std::fixed << std::setprecision(3) << "validate " << path << ": " << overall.n << " fresh records of "
+  // Under --json, stdout is the one JSON document and the human lines go to stderr.
+  std::ostream& human = vm.count("json") ? std::cerr : std::cout;
+  human << std::fixed << std::setprecision(3) << "validate " << path << ": " << overall.n << " fresh records of "
             << log.t.size() << " compared (lag " << lag << ", period " << period * 1000 << " ms, " << p.method << ")\n"
             << "  overall: measured " << overall.measured_mean_a << " A, predicted " << overall.predicted_mean_a
             << " A, bias " << overall.bias_a << " A, RMSE " << overall.rmse_a << " A (vs predicted ADC "
@@ -345,11 +347,11 @@ int validateCommand(const std::vector<std::string>& args) {
             << overall.energy_measured_ws << " vs " << overall.energy_predicted_ws << " W·s ("
             << std::showpos << overall.energy_diff_pct << std::noshowpos << " %)\n";
   for (const auto& [name, m] : phases)
-    std::cout << "  " << std::left << std::setw(22) << name << std::right << " n " << std::setw(5) << m.n << "  bias "
+    human << "  " << std::left << std::setw(22) << name << std::right << " n " << std::setw(5) << m.n << "  bias "
               << m.bias_a << " A, RMSE " << m.rmse_a << " A, corr " << m.correlation << ", energy " << std::showpos
               << m.energy_diff_pct << std::noshowpos << " %\n";
-  if (bestLag != lag) std::cout << "  note: lag " << bestLag << " fits better (see lag_scan)\n";
-  if (vm.count("out")) std::cout << "wrote " << vm["out"].as<std::string>() << "/validation.json and validation.csv\n";
+  if (bestLag != lag) human << "  note: lag " << bestLag << " fits better (see lag_scan)\n";
+  if (vm.count("out")) human << "wrote " << vm["out"].as<std::string>() << "/validation.json and validation.csv\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return 0;
 }

@@ -11,5 +11,4 @@ add_library(amos_bridge
 target_include_directories(amos_bridge PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_bridge
   PUBLIC amos_robot Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json util)
-target_compile_definitions(amos_bridge PRIVATE AMOS_BRIDGE_DATA_DIR="${AMOS_DATA_DIR}")
+  PRIVATE nlohmann_json::nlohmann_json util amos_common)

@@ -9,9 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#ifndef AMOS_BRIDGE_DATA_DIR
-#define AMOS_BRIDGE_DATA_DIR "data"
-#endif
+#include "common/DataDir.h"
+
 
 namespace amos::bridge {
 
@@ -316,6 +315,6 @@ SerialConfig loadSerialConfig(const std::string& path) {
   return parseSerialConfig(s.str(), path);
 }
 
-std::string defaultSerialConfigPath() { return std::string(AMOS_BRIDGE_DATA_DIR) + "/amos2_serial.json"; }
+std::string defaultSerialConfigPath() { return amos::dataDir() + "/amos2_serial.json"; }
 
 }  // namespace amos::bridge

@@ -100,7 +100,8 @@ struct SerialConfig {
 SerialConfig loadSerialConfig(const std::string& path);
 // Same for JSON text already in memory (source_name is used in messages).
 SerialConfig parseSerialConfig(const std::string& json_text, const std::string& source_name);
-// data/amos2_serial.json of the source tree this library was built from.
+// amos2_serial.json in amos::dataDir() ($AMOS_DATA_DIR, the installed share/amos, or the
+// source tree's data/).
 std::string defaultSerialConfigPath();
 
 }  // namespace amos::bridge

@@ -16,8 +16,7 @@ add_library(amos_energetics SHARED
 target_include_directories(amos_energetics PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_energetics
   PUBLIC amos_robot nlohmann_json::nlohmann_json
+  PRIVATE amos_common
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static
           SUNDIALS::sunlinsolband_static SUNDIALS::sunmatrixband_static)
 target_link_options(amos_energetics PRIVATE -Wl,--exclude-libs,ALL)
-target_compile_definitions(amos_energetics PRIVATE
-  AMOS_ENERGETICS_DEFAULT_PARAMS="${AMOS_DATA_DIR}/servo_electrical.json")

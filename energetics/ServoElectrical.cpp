@@ -7,9 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#ifndef AMOS_ENERGETICS_DEFAULT_PARAMS
-#define AMOS_ENERGETICS_DEFAULT_PARAMS "data/servo_electrical.json"
-#endif
+#include "common/DataDir.h"
+
 
 namespace amos::energetics {
 
@@ -92,7 +91,7 @@ ServoConstants ElectricalParams::backboneServo() const {
                               bj_extra_gear_efficiency);
 }
 
-std::string defaultParameterFile() { return AMOS_ENERGETICS_DEFAULT_PARAMS; }
+std::string defaultParameterFile() { return amos::dataDir() + "/servo_electrical.json"; }
 
 // ---------------------------------------------------------------------------------------
 // Loader

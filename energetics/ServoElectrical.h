@@ -97,7 +97,8 @@ struct ElectricalParams {
   ServoConstants servoFor(int motor) const { return motor == 18 ? backboneServo() : legServo(); }
 };
 
-// Path of data/servo_electrical.json in the source tree (compiled in).
+// servo_electrical.json in amos::dataDir() ($AMOS_DATA_DIR, the installed share/amos, or
+// the source tree's data/).
 std::string defaultParameterFile();
 
 // Reads a parameter file. Throws std::runtime_error whose message names the file and the

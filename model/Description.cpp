@@ -5,12 +5,10 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "common/DataDir.h"
 #include "model/JsonFields.h"
 #include "robot/RobotIO.h"
 
-#ifndef AMOS_DATA_DIR
-#define AMOS_DATA_DIR "data"
-#endif
 
 namespace amos::model {
 namespace {
@@ -33,10 +31,7 @@ std::array<double, 2> rangeDeg(const JsonFields& f, const std::string& p, double
 
 }  // namespace
 
-std::string dataDir() {
-  if (const char* env = std::getenv("AMOS_DATA_DIR")) return env;
-  return AMOS_DATA_DIR;
-}
+std::string dataDir() { return amos::dataDir(); }
 std::string defaultDescriptionPath() { return dataDir() + "/amos2.json"; }
 
 double Description::legMass() const {

@@ -81,8 +81,9 @@ struct Description {
 // Reads and validates a description file; throws std::runtime_error naming the file
 // and the offending field ("data/amos2.json: trunk.mass: must be > 0").
 Description loadDescription(const std::string& path);
-// The file shipped with amos (AMOS_DATA_DIR/amos2.json, or $AMOS_DATA_DIR if set).
+// The file shipped with amos: amos2.json in amos::dataDir() ($AMOS_DATA_DIR, the installed
+// share/amos, or the source tree's data/).
 std::string defaultDescriptionPath();
-std::string dataDir();
+std::string dataDir();  // amos::dataDir()
 
 }  // namespace amos::model

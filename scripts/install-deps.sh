@@ -1,16 +1,30 @@
 #!/usr/bin/env bash
-# Installs the Debian packages amos needs, only those that are missing.
+# Installs the Debian packages amos needs, only those that are missing. apt's own output
+# (about 1 500 lines on a bare Debian 12, and a harmless update-alternatives error about
+# PETSc) goes to a log file; the terminal gets a summary, or the log's tail on failure.
+#   AMOS_DEPS_LOG: the log file (default ${TMPDIR:-/tmp}/amos-install-deps.log)
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
       libsimbody-dev libeigen3-dev libsundials-dev libboost-program-options-dev
-      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox)
+      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]})); then
-  echo "install-deps: installing ${missing[*]}" >&2
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+((${#missing[@]})) || exit 0
+
+log="${AMOS_DEPS_LOG:-${TMPDIR:-/tmp}/amos-install-deps.log}"
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "install-deps: installing ${missing[*]} with their dependencies (log: $log)" >&2
+t0=$SECONDS
+before=$(dpkg-query -W -f='${Installed-Size}\n' 2>/dev/null | awk '{s+=$1} END {print s+0}')
+if ! { $SUDO apt-get update -q &&
+       DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"; } \
+     >"$log" 2>&1; then
+  echo "install-deps: apt-get failed; the end of $log:" >&2
+  tail -n 30 "$log" >&2
+  exit 1
 fi
+after=$(dpkg-query -W -f='${Installed-Size}\n' 2>/dev/null | awk '{s+=$1} END {print s+0}')
+count=$(grep -c '^Setting up ' "$log" || true)
+echo "install-deps: $count packages set up, $(((after - before) / 1024)) MiB installed, $((SECONDS - t0)) s" >&2

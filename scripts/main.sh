@@ -5,7 +5,7 @@
 # Re-running resumes: finished runs are skipped, the bundle is rebuilt.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-"$root/scripts/build.sh" >/dev/null
+"$root/scripts/build.sh"
 build="${AMOS_BUILD_DIR:-$root/build}"
 amos="$build/app/amos"
 out="${1:-$root/out}"

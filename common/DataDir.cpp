@@ -1,0 +1,41 @@
+#include "common/DataDir.h"
+
+#include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
+#include <fstream>
+
+#ifndef AMOS_SOURCE_DATA_DIR
+#define AMOS_SOURCE_DATA_DIR "data"
+#endif
+#ifndef AMOS_INSTALL_DATA_SUBDIR
+#define AMOS_INSTALL_DATA_SUBDIR "share/amos"
+#endif
+
+namespace amos {
+
+std::string installedDataDir() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "";
+  std::string exe(buf, static_cast<size_t>(n));
+  const auto slash = exe.rfind('/');
+  if (slash == std::string::npos) return "";
+  const std::string dir = exe.substr(0, slash) + "/../" AMOS_INSTALL_DATA_SUBDIR;
+  char real[PATH_MAX];
+  return realpath(dir.c_str(), real) ? std::string(real) : dir;  // /usr/share/amos, not /usr/bin/../share/amos
+}
+
+std::string dataDir() {
+  if (const char* env = std::getenv("AMOS_DATA_DIR"); env && *env) return env;
+  // Looked up once: the executable does not move while it runs.
+  static const std::string found = [] {
+    const std::string installed = installedDataDir();
+    if (!installed.empty() && std::ifstream(installed + "/amos2.json").good()) return installed;
+    return std::string(AMOS_SOURCE_DATA_DIR);
+  }();
+  return found;
+}
+
+}  // namespace amos

@@ -1,0 +1,17 @@
+// Where amos's data files (robot description, servo constants, experiments, learned
+// weights) are, so that a built and an installed amos both find them.
+#pragma once
+
+#include <string>
+
+namespace amos {
+
+// In this order: $AMOS_DATA_DIR if set and non-empty; the installed data directory next to
+// the running executable (EXE_DIR/../share/amos, as `cmake --install` and the .deb lay it
+// out) if it holds amos2.json; the source tree's data/ the build was configured from.
+std::string dataDir();
+
+// Where the installed layout is looked for, for the running executable ("" if unknown).
+std::string installedDataDir();
+
+}  // namespace amos
