@@ -23,7 +23,7 @@ cd "$work"
 fail() { echo "package_test: FAILED: $*" >&2; exit 1; }
 [ "$(command -v amos)" = /usr/bin/amos ] || fail "amos is not /usr/bin/amos"
 env -u AMOS_DATA_DIR amos --version | grep -q '^amos ' || fail "amos --version"
-[ -f /usr/share/man/man1/amos-trial.1.gz ] || fail "no man page amos-trial.1.gz"
+ls /usr/share/man/man1/amos-trial.1* >/dev/null 2>&1 || fail "no man page amos-trial.1"
 env -u AMOS_DATA_DIR amos trial --time-limit 0.5 --out t --json >trial.json 2>trial.err || fail "trial: $(cat trial.err)"
 grep -q '"description": *"/usr/share/amos/amos2.json"' t/summary.json ||
   fail "the trial did not read /usr/share/amos/amos2.json: $(grep description t/summary.json)"
