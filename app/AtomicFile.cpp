@@ -1,36 +1,61 @@
 #include "app/AtomicFile.h"
 
-#include <cstdio>
-#include <stdexcept>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 namespace amos::app {
 
+std::string tempNameFor(const std::string& path) {
+  static std::atomic<unsigned long> counter{0};
+  return path + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
 void writeFileAtomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path + ": cannot write (" + tmp + ")");
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(path + ": write failed");
+  const std::string tmp = tempNameFor(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw WriteError(path + ": cannot write (" + tmp + "): " + std::strerror(errno));
+  auto fail = [&](const char* what, int err) {
+    if (fd >= 0) ::close(fd);
+    std::remove(tmp.c_str());
+    return WriteError(path + ": " + what + ": " + std::strerror(err));
+  };
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw fail("write failed", n < 0 ? errno : ENOSPC);
+    done += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) throw fail("fsync failed", errno);
+  const int rc = ::close(fd);
+  if (rc != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw WriteError(path + ": write failed (close): " + std::strerror(err));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename temporary file into place");
+    throw WriteError(path + ": cannot rename temporary file into place: " + std::strerror(err));
   }
 }
 
 PartFile::PartFile(const std::string& path) : path_(path), out_(path + ".part", std::ios::trunc) {
-  if (!out_) throw std::runtime_error(path + ".part: cannot write");
+  if (!out_) throw std::runtime_error(path + ".part: cannot write: " + std::strerror(errno));
 }
 
 void PartFile::commit() {
   out_.flush();
-  if (!out_) throw std::runtime_error(path_ + ".part: write failed");
+  if (!out_) throw WriteError(path_ + ".part: write failed (disk full?)");
   out_.close();
+  if (!out_) throw WriteError(path_ + ".part: write failed (close)");
   if (std::rename((path_ + ".part").c_str(), path_.c_str()) != 0)
-    throw std::runtime_error(path_ + ": cannot rename .part file into place");
+    throw WriteError(path_ + ": cannot rename .part file into place: " + std::strerror(errno));
 }
 
 }  // namespace amos::app

@@ -1,5 +1,7 @@
 #include "app/ResultsStore.h"
 
+#include "app/AtomicFile.h"
+
 #include <fcntl.h>
 #include <sched.h>
 #include <sys/stat.h>
@@ -80,23 +82,43 @@ RecordWriter::~RecordWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void RecordWriter::append(const nlohmann::json& record) {
+bool RecordWriter::append(const nlohmann::json& record) {
   const std::string line = record.dump() + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
-  // One write(2): with O_APPEND the line lands whole at the end. A short write (disk full)
-  // is finished by further writes; a crash in between leaves a partial last line, which
-  // readers skip and resuming cuts off.
+  if (fd_ < 0) return false;
+  // This process owns the directory (OwnerLock), so the end of the file is the end of its
+  // last complete record: a failure cuts back to it, never leaving a fragment that the
+  // next record would be glued onto.
+  const off_t before = ::lseek(fd_, 0, SEEK_END);
+  if (before < 0) throw WriteError(path_ + ": cannot append a record: " + std::strerror(errno));
+  auto fail = [&](int err) {
+    std::string cut = " (cut back to its last complete record)";
+    if (::ftruncate(fd_, before) != 0)
+      cut = " (and cutting back the partial record failed: " + std::string(std::strerror(errno)) +
+            "; the next resume discards it)";
+    return WriteError(path_ + ": cannot append a record: " + std::strerror(err) + cut);
+  };
   size_t done = 0;
   while (done < line.size()) {
     const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(path_ + ": cannot append a record: " + std::strerror(errno));
-    }
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw fail(n < 0 ? errno : ENOSPC);
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd_) != 0 && errno != EINVAL)
-    throw std::runtime_error(path_ + ": fsync failed: " + std::strerror(errno));
+  if (::fsync(fd_) != 0 && errno != EINVAL) throw fail(errno);
+  ++appended_;
+  return true;
+}
+
+void RecordWriter::close() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+long RecordWriter::appended() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return appended_;
 }
 
 std::string utcNow() {

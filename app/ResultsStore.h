@@ -1,6 +1,6 @@
 // A results directory (docs/results.md): records.jsonl appended one complete line per
-// finished run (one write(2) with O_APPEND, then fsync), manifest.json and the tables
-// written atomically.
+// finished run (write(2) with O_APPEND, then fsync; a failed append is cut off again),
+// manifest.json and the tables written atomically.
 #pragma once
 
 #include <mutex>
@@ -31,11 +31,18 @@ class RecordWriter {
   ~RecordWriter();
   RecordWriter(const RecordWriter&) = delete;
   RecordWriter& operator=(const RecordWriter&) = delete;
-  void append(const nlohmann::json& record);  // one line, one write, fsync
+  // One line, then fsync; all or nothing: a failed or short write (ENOSPC, EIO, EFBIG) is
+  // cut back (ftruncate) to the last complete record and throws WriteError (AtomicFile.h)
+  // naming the file and the errno text. false: closed, nothing written.
+  bool append(const nlohmann::json& record);
+  // No append after this (the run is stopping); waits for one in progress.
+  void close();
+  long appended();  // records appended by this writer
 
  private:
   std::string path_;
   int fd_ = -1;
+  long appended_ = 0;
   std::mutex mutex_;
 };
 
