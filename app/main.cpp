@@ -1,5 +1,8 @@
 // amos: the command-line entry point. Each subcommand lives in its *Command.cpp and
 // registers itself (see Cli.h).
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,9 +19,32 @@ void usage(std::ostream& out) {
   out << "options: --help, --version\n";
 }
 
+// stdout that could not be written (a full device, a closed pipe) is a failure: the
+// output is what the user asked for. Flushed and closed here so that a deferred error
+// (ENOSPC on close) is seen too.
+int finishStdout(int code) {
+  errno = 0;
+  std::cout.flush();  // synced with stdio: fflush(stdout), errno from its write
+  bool bad = !std::cout;
+  int err = bad ? errno : 0;
+  if (std::fflush(stdout) != 0) bad = true, err = errno;
+  if (std::ferror(stdout)) bad = true;
+  if (std::fclose(stdout) != 0) bad = true, err = err ? err : errno;
+  if (!bad) return code;
+  std::cerr << "amos: error: cannot write the output to stdout" << (err ? std::string(": ") + std::strerror(err) : "")
+            << "\n";
+  return code == 0 ? 1 : code;
+}
+
+int runMain(int argc, char** argv);
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) { return finishStdout(runMain(argc, argv)); }
+
+namespace {
+
+int runMain(int argc, char** argv) {
   using namespace amos::app;
   if (argc < 2) {
     std::cerr << "amos: missing command\n";
@@ -51,3 +77,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace
