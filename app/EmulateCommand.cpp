@@ -21,11 +21,13 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "app/OwnedLink.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialPort.h"
 #include "energetics/ServoBus.h"
@@ -244,17 +246,8 @@ int emulateCommand(const std::vector<std::string>& args) {
 
   StopSignals signals;
   bridge::Pty pty;
-  std::string link;
-  if (vm.count("link")) {
-    link = vm["link"].as<std::string>();
-    struct stat st {};
-    if (::lstat(link.c_str(), &st) == 0) {
-      if (!S_ISLNK(st.st_mode)) throw std::runtime_error(link + ": exists and is not a symbolic link; not replacing it");
-      ::unlink(link.c_str());
-    }
-    if (::symlink(pty.slavePath().c_str(), link.c_str()) != 0)
-      throw std::runtime_error(link + ": cannot create symbolic link: " + std::strerror(errno));
-  }
+  std::unique_ptr<OwnedLink> link;
+  if (vm.count("link")) link = std::make_unique<OwnedLink>(vm["link"].as<std::string>(), pty.slavePath());
   bridge::ProtocolResponder responder(pty.takeMaster(), cfg, robot, faults);
   std::cout << pty.slavePath() << std::endl;  // first line, flushed: the device to open
 
@@ -284,7 +277,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   stop_model.store(true);
   if (model_thread.joinable()) model_thread.join();
   robot.finish();
-  if (!link.empty()) ::unlink(link.c_str());
+  if (link) link->remove();  // only while it is still this emulator's link
 
   const bridge::ResponderStats st = responder.stats();
   const ModelSnapshot s = robot.snapshot();

@@ -12,6 +12,7 @@
 #include "app/AtomicFile.h"
 #include "app/Cli.h"
 #include "app/FileSystem.h"
+#include "app/OwnerLock.h"
 #include "app/ControllerOptions.h"
 #include "app/EnergyObserver.h"
 #include "app/NeuralController.h"
@@ -129,6 +130,10 @@ int trialCommand(const std::vector<std::string>& args) {
   }
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(
       vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile());
+
+  // One trial per output directory: a second one would share timeseries.csv.part.
+  std::unique_ptr<OwnerLock> lock;
+  if (!outDir.empty()) lock = std::make_unique<OwnerLock>(outDir + "/.lock", "--out " + outDir);
 
   model::SimRobot robot(desc, so);
   EnergyObserver energy(ep, io, resolution);  // after the robot: detaches before it goes

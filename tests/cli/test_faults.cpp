@@ -164,6 +164,8 @@ void checkLeftovers(const std::string& dir, const std::string& label, int* compl
       ++*complete_series;
     } else if (f == "timeseries.csv.part" || f.rfind("summary.json.tmp", 0) == 0) {
       // an unfinished file under its temporary name: allowed
+    } else if (f == ".lock") {
+      // the trial's ownership of DIR (OwnerLock): not a result
     } else {
       ADD_FAILURE() << "unexpected file " << f;
     }
