@@ -1,7 +1,9 @@
 // amos report: a report bundle (index.html, README.md, tables, gnuplot figures) from result
 // files; the work is in reports/ (docs/reports.md).
+#include <csignal>
 #include <iostream>
 
+#include "app/BridgeApp.h"
 #include "app/Cli.h"
 #include "model/Description.h"
 #include "reports/Inputs.h"
@@ -54,7 +56,17 @@ int reportCommand(const std::vector<std::string>& args) {
   }
   ro.gnuplot = vm["gnuplot"].as<std::string>();
   ro.generator = versionString();
-  const reports::ReportResult r = reports::makeReport(ro, std::cerr);
+  // SIGINT/SIGTERM: makeReport stops at its next file and removes its temporary bundle.
+  StopSignals signals;
+  ro.stop = &StopSignals::flag();
+  reports::ReportResult r;
+  try {
+    r = reports::makeReport(ro, std::cerr);
+  } catch (const reports::Interrupted& e) {
+    std::cerr << "amos report: stopped by " << (StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM") << ": " << e.what()
+              << "\n";
+    return 128 + StopSignals::signal();
+  }
   std::cout << "wrote " << ro.out << ": " << r.made.size() << " sections (";
   for (std::size_t i = 0; i < r.made.size(); ++i) std::cout << (i ? ", " : "") << r.made[i];
   std::cout << "), " << r.files.size() << " files, " << r.notices.size() << " notices\n";

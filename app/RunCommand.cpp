@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <iostream>
 #include <mutex>
@@ -11,13 +13,16 @@
 #include <thread>
 
 #include "app/AtomicFile.h"
+#include "app/BridgeApp.h"
 #include "app/Cli.h"
 #include "app/Experiment.h"
 #include "app/ExperimentRuns.h"
 #include "app/ExperimentTables.h"
 #include "app/FileSystem.h"
+#include "app/OwnerLock.h"
 #include "app/Progress.h"
 #include "app/ResultsStore.h"
+#include "app/RunStop.h"
 #include "app/RunSupport.h"
 #include "model/Obstacles.h"
 
@@ -224,22 +229,28 @@ int runCommand(const std::vector<std::string>& argsIn) {
   const std::string out = vm["out"].as<std::string>();
   ctx.out_dir = out;
 
-  // --- the results directory: new, or resumed with the same configuration
+  // --- the results directory: new, or resumed with the same configuration. A refused
+  // directory is left untouched (checked before the lock); under the lock the manifest is
+  // read again, as another process may have made it meanwhile.
   const std::string started = utcNow();
   const std::string hash = configHash(cfg, ctx.description_path, elPath);
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
+  if (fileExists(manifestPath)) checkResumable(readManifest(manifestPath), cfg, hash, shardText, out);
+  makeDirectories(out);
+  const OwnerLock lock(out + "/.lock", "results directory " + out);
+  StopSignals signals;  // from here a signal ends the run through stopRun
   if (fileExists(manifestPath)) {
     manifest = readManifest(manifestPath);
     checkResumable(manifest, cfg, hash, shardText, out);
   } else {
-    makeDirectories(out);
     manifest = newManifest(cfg, hash, ctx.description_path, elPath, all.size(), slice, shardText, argsIn, started);
   }
   json session = {{"started", started}, {"finished", nullptr}, {"jobs", jobs}, {"machine", machineInfo()},
                   {"amos_version", versionString()}, {"git_commit", AMOS_GIT_COMMIT}};
   manifest["sessions"].push_back(session);
   manifest["finished"] = nullptr;
+  manifest["complete"] = false;
   writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
 
   const std::string recordsPath = out + "/records.jsonl";
@@ -267,23 +278,33 @@ int runCommand(const std::vector<std::string>& argsIn) {
             << (shardText.empty() ? "" : " in shard " + shardText + " of " + std::to_string(all.size())) << ", "
             << done.size() << " already done, " << pending.size() << " to run on " << jobs << " jobs -> " << out << "\n";
 
-  // --- workers
+  // --- workers. A signal (SIGINT, SIGTERM) or a failed append stops the run: no new run
+  // starts, the main thread closes the writer (so no record is half written) and exits;
+  // runs in flight are dropped, to be run again on resume (runs take minutes, and their
+  // results are determined by their keys).
   RecordWriter writer(recordsPath);
   Progress progress(std::cerr, ::isatty(2) == 1, static_cast<long>(slice.size()), static_cast<long>(done.size()));
   std::atomic<size_t> next{0};
   std::atomic<long> errors{0};
+  std::atomic<int> running{jobs};
+  std::atomic<bool> writeFailed{false};
   std::mutex errMutex;
   std::vector<std::string> errorLines;
+  std::string writeError;
   auto worker = [&]() {
-    while (true) {
+    while (!StopSignals::requested() && !writeFailed) {
       const size_t i = next++;
-      if (i >= pending.size()) return;
+      if (i >= pending.size()) break;
       const RunSpec& run = pending[i];
       try {
         const json rec = executeRun(ctx, run);
-        writer.append(rec);
+        if (!writer.append(rec)) break;
         const std::string outcome = rec.value("outcome", "");
         progress.finished(run.key, outcome, outcome == "diverged", rec.value("wall_s", 0.0));
+      } catch (const WriteError& e) {
+        std::lock_guard<std::mutex> lock(errMutex);
+        if (!writeFailed) writeError = e.what();
+        writeFailed = true;
       } catch (const std::exception& e) {
         ++errors;
         {
@@ -293,9 +314,31 @@ int runCommand(const std::vector<std::string>& argsIn) {
         progress.finished(run.key, std::string("error: ") + e.what(), true, 0);
       }
     }
+    --running;
   };
   std::vector<std::thread> threads;
   for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  while (running > 0 && !StopSignals::requested() && !writeFailed)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (running > 0 || StopSignals::requested() || writeFailed) {
+    writer.close();
+    progress.close();
+    StopReport stop;
+    stop.signo = StopSignals::requested() ? StopSignals::signal() : 0;
+    {
+      std::lock_guard<std::mutex> lock(errMutex);
+      stop.write_error = writeError;
+      stop.errors = errorLines;
+    }
+    stop.recorded = static_cast<long>(done.size()) + writer.appended();
+    stop.total = static_cast<long>(slice.size());
+    stop.ran = writer.appended();
+    stop.failed = errors.load();
+    stop.out = out;
+    stop.resume = resumeCommand(ctx.amos_exe, argsIn);
+    // Runs still in flight are dropped with the process (their threads never append).
+    std::_Exit(stopRun(manifest, manifestPath, stop, std::cerr));
+  }
   for (std::thread& t : threads) t.join();
   progress.close();
 

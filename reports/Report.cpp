@@ -131,18 +131,23 @@ struct Section {
 
 class Bundle {
  public:
-  Bundle(fs::path root, std::string gnuplot) : root_(std::move(root)), gnuplot_(std::move(gnuplot)) {
+  Bundle(fs::path root, std::string gnuplot, const std::atomic<bool>* stop)
+      : root_(std::move(root)), gnuplot_(std::move(gnuplot)), stop_(stop) {
     fs::create_directories(root_ / "figures");
     fs::create_directories(root_ / "tables");
     write("figures/style.gp", styleScript());
   }
   void write(const std::string& rel, const std::string& text) {
+    checkStop();
     const fs::path p = root_ / rel;
     fs::create_directories(p.parent_path());
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
-    if (!out) throw std::runtime_error(p.string() + ": cannot write");
+    if (!out) throw std::runtime_error(p.string() + ": cannot write: " + std::strerror(errno));
+  }
+  void checkStop() const {
+    if (stop_ && stop_->load()) throw Interrupted("interrupted; the unfinished bundle " + root_.string() + " was removed");
   }
   // Writes figures/ID.gp and its data, runs gnuplot, fixes the PDF.
   Figure figure(const std::string& id, const std::string& title, const std::string& caption,
@@ -169,6 +174,7 @@ class Bundle {
  private:
   fs::path root_;
   std::string gnuplot_;
+  const std::atomic<bool>* stop_;
   std::map<std::string, std::string> data_;
 };
 
@@ -1332,7 +1338,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
   const fs::path tmp(buf.data());
   ReportResult res;
   try {
-    Bundle b(tmp, o.gnuplot);
+    Bundle b(tmp, o.gnuplot, o.stop);
     std::vector<Section> secs;
     energySections(in, b, secs);
     energySweepSection(in, b, secs);
@@ -1363,6 +1369,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
     std::sort(res.files.begin(), res.files.end());
     fs::permissions(tmp, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
                              fs::perms::others_exec);
+    b.checkStop();
     // Into place: an old bundle moves aside first, then goes.
     fs::path old;
     if (fs::exists(out, ec)) {

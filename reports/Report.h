@@ -3,6 +3,9 @@
 // docs/reports.md describes the inputs it recognises and every file of a bundle.
 #pragma once
 
+#include <atomic>
+#include <stdexcept>
+
 #include <ostream>
 #include <string>
 #include <vector>
@@ -15,6 +18,13 @@ struct ReportOptions {
   std::string description;          // robot description for the climbing picture ("" = the trial's, else default)
   std::string generator = "amos report";  // version string recorded in the bundle's manifest
   std::string gnuplot = "gnuplot";
+  // Set (e.g. by a SIGINT/SIGTERM handler): makeReport stops at its next file and throws
+  // Interrupted, having removed the temporary bundle.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct ReportResult {
