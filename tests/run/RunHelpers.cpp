@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,29 +18,35 @@ extern char** environ;
 
 namespace amos::runtest {
 
-pid_t spawnAmos(const std::vector<std::string>& args, const std::string& prefix) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, (prefix + ".out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, (prefix + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+pid_t spawnAmos(const std::vector<std::string>& args, const std::string& prefix, const SpawnOptions& opts) {
   std::vector<std::string> all = {AMOS_EXE};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, AMOS_EXE, &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " AMOS_EXE);
+  const std::string outPath = opts.stdout_path.empty() ? prefix + ".out" : opts.stdout_path;
+  const std::string errPath = prefix + ".err";
+  // fork + exec (only async-signal-safe calls in the child) for the resource limit.
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot start " AMOS_EXE);
+  if (pid == 0) {
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out < 0 || err < 0) ::_exit(126);
+    ::dup2(in, 0), ::dup2(out, 1), ::dup2(err, 2);
+    if (opts.file_size_limit >= 0) {
+      ::signal(SIGXFSZ, SIG_IGN);  // kept across exec: a write beyond the limit fails with EFBIG
+      const rlimit rl{static_cast<rlim_t>(opts.file_size_limit), static_cast<rlim_t>(opts.file_size_limit)};
+      if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) ::_exit(126);
+    }
+    ::execve(AMOS_EXE, argv.data(), environ);
+    ::_exit(127);
+  }
   return pid;
 }
 
-Result runAmos(const std::vector<std::string>& args, double timeout_s) {
-  static int n = 0;
-  const std::string prefix = std::filesystem::temp_directory_path().string() + "/amos_runtest_" +
-                             std::to_string(::getpid()) + "_" + std::to_string(n++);
-  const pid_t pid = spawnAmos(args, prefix);
+Result waitAmos(pid_t pid, const std::string& prefix, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   int status = 0;
   Result r;
@@ -60,6 +66,13 @@ Result runAmos(const std::vector<std::string>& args, double timeout_s) {
   std::remove((prefix + ".out").c_str());
   std::remove((prefix + ".err").c_str());
   return r;
+}
+
+Result runAmos(const std::vector<std::string>& args, double timeout_s, const SpawnOptions& opts) {
+  static int n = 0;
+  const std::string prefix = std::filesystem::temp_directory_path().string() + "/amos_runtest_" +
+                             std::to_string(::getpid()) + "_" + std::to_string(n++);
+  return waitAmos(spawnAmos(args, prefix, opts), prefix, timeout_s);
 }
 
 std::string readFile(const std::string& path) {

@@ -15,10 +15,18 @@ struct Result {
   std::string out, err;
 };
 
+// How the child starts (the disk-full tests).
+struct SpawnOptions {
+  std::string stdout_path;         // empty: LOG_PREFIX.out
+  long long file_size_limit = -1;  // RLIMIT_FSIZE of the child, SIGXFSZ ignored (writes fail with EFBIG)
+};
+
 // Runs AMOS_EXE args; SIGKILL after timeout_s (then exit_code -1, signal 9).
-Result runAmos(const std::vector<std::string>& args, double timeout_s = 600);
-// Starts it with output to files in dir (for the kill test).
-pid_t spawnAmos(const std::vector<std::string>& args, const std::string& log_prefix);
+Result runAmos(const std::vector<std::string>& args, double timeout_s = 600, const SpawnOptions& opts = {});
+// Starts it with output to LOG_PREFIX.out and .err (for the kill and signal tests).
+pid_t spawnAmos(const std::vector<std::string>& args, const std::string& log_prefix, const SpawnOptions& opts = {});
+// Waits for a spawned child (SIGKILL after timeout_s) and collects its output files.
+Result waitAmos(pid_t pid, const std::string& log_prefix, double timeout_s);
 
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
