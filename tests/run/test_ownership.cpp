@@ -57,7 +57,7 @@ TEST(Ownership, SecondRunOnOneResultsDirectoryIsRefused) {
 TEST(Ownership, SecondTrialOnOneOutputDirectoryIsRefused) {
   TempDir t;
   const std::string out = t.path() + "/trial";
-  const std::vector<std::string> args = {"trial", "--time-limit", "6", "--energy-resolution", "period", "--out", out};
+  const std::vector<std::string> args = {"trial", "--time-limit", "12", "--energy-resolution", "period", "--out", out};
   const pid_t first = spawnAmos(args, t.path() + "/first");
   ASSERT_TRUE(waitFor([&] { return readFile(out + "/.lock").find("pid ") == 0; }, 60));
   const Result second = runAmos(args, 60);
