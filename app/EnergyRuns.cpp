@@ -1,4 +1,5 @@
 #include "app/EnergyRuns.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
 #include <cstdint>
@@ -103,11 +104,8 @@ EnergyRunSetup flatReferenceSetup(const energetics::ElectricalParams& ep, double
 }
 
 std::string fileFingerprint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
   std::uint64_t h = 14695981039346656037ull;
-  char c;
-  while (in.get(c)) {
+  for (const char c : readFileLimited(path, kJsonFileLimit)) {
     h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ull;
   }

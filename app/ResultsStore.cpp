@@ -1,4 +1,5 @@
 #include "app/ResultsStore.h"
+#include "common/ReadFile.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -23,17 +24,10 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (!exists && errno == ENOENT) return out;
   if (exists && S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-  std::string text;
-  try {
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  } catch (const std::ios_base::failure& e) {
-    throw std::runtime_error(path + ": cannot read: " + e.what());
-  }
-  in.close();
+  // A device or a pipe would read as some or no records (/dev/null: none) and cannot be
+  // appended to safely.
+  if (exists && !S_ISREG(st.st_mode)) throw std::runtime_error(path + ": not a regular file");
+  const std::string text = readFileLimited(path, kLineFileLimit);
   size_t complete = text.rfind('\n');
   complete = complete == std::string::npos ? 0 : complete + 1;  // bytes of complete lines
   if (complete < text.size()) {
@@ -131,14 +125,11 @@ nlohmann::json machineInfo() {
 }
 
 nlohmann::json readJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
 }
 

@@ -1,4 +1,5 @@
 #include "app/RobotLog.h"
+#include "common/ReadFile.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -27,14 +28,19 @@ double parseNumber(const std::string& s, const std::string& where, const std::st
 }  // namespace
 
 RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
-  std::string line;
-  try {
-    if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
+  std::string text = readFileLimited(path, kLineFileLimit);
+  // A last record without its newline is what a crash of the logger leaves: skipped (and
+  // reported by the caller), as amos run and amos report skip a partial last line. A
+  // header without its newline is still read (nothing else to go on).
+  long partial = 0;
+  const std::size_t last_nl = text.rfind('\n');
+  if (last_nl != std::string::npos && last_nl + 1 < text.size()) {
+    partial = static_cast<long>(text.size() - last_nl - 1);
+    text.resize(last_nl + 1);
   }
+  std::istringstream in(std::move(text));
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::vector<std::string> header;
   {
@@ -65,6 +71,7 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
     throw std::runtime_error(path + ":1: joint angle columns q_* are incomplete (" + std::to_string(nq) + " of 19)");
 
   RobotLog log;
+  log.partial_bytes = partial;
   int lineno = 1;
   std::vector<std::string> f;
   while (std::getline(in, line)) {

@@ -20,10 +20,12 @@ struct RobotLog {
   std::vector<double> current;                 // raw through the sensor's calibration [A]
   std::vector<MotorFrame> cmd;                 // NaN where nothing was commanded
   std::vector<std::array<double, kMotors>> q;  // empty unless logged
+  long partial_bytes = 0;                      // a cut last line (no newline) skipped: its bytes
 };
 
 // Reads and checks a log; errors (std::runtime_error) start with "PATH:LINE: " (or "PATH: ")
-// and name the column. At least 2 records and at least one command that is not NaN.
+// and name the column. A last line without its newline (a crash while logging) is skipped
+// and its size put in partial_bytes; the caller warns. At least 2 records and at least one command that is not NaN.
 RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg);
 
 // The log's control period [s]: the median record spacing, taken as 1/N exactly for a whole

@@ -1,4 +1,5 @@
 #include "app/Weights.h"
+#include "common/ReadFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -120,15 +121,12 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
 }
 
 WeightsTable loadWeights(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read the weights table");
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   return WeightsTable::fromJson(j, path);
 }
@@ -175,11 +173,7 @@ std::string fnv1aHex(const std::string& bytes) {
 }
 
 std::string fileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return fnv1aHex(ss.str());
+  return fnv1aHex(readFileLimited(path, kJsonFileLimit));
 }
 
 }  // namespace amos::app

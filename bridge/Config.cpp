@@ -1,4 +1,5 @@
 #include "bridge/Config.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
 #include <fstream>
@@ -309,11 +310,7 @@ SerialConfig parseSerialConfig(const std::string& text, const std::string& sourc
 }
 
 SerialConfig loadSerialConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the serial data file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseSerialConfig(s.str(), path);
+  return parseSerialConfig(readFileLimited(path, kJsonFileLimit), path);
 }
 
 std::string defaultSerialConfigPath() { return std::string(AMOS_BRIDGE_DATA_DIR) + "/amos2_serial.json"; }

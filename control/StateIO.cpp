@@ -1,4 +1,5 @@
 #include "control/StateIO.h"
+#include "common/ReadFile.h"
 
 #include <fstream>
 #include <iomanip>
@@ -13,14 +14,11 @@ using nlohmann::json;
 namespace {
 
 json readFile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for reading");
+  const std::string text = amos::readFileLimited(path, amos::kJsonFileLimit);
   try {
-    return json::parse(f);
+    return json::parse(text);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read (" + e.what() + ")");
   }
 }
 

@@ -1,4 +1,5 @@
 #include "energetics/Replay.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
 #include <fstream>
@@ -166,8 +167,16 @@ std::vector<std::string> splitCsv(const std::string& line) {
 }  // namespace
 
 RecordedTrajectory readTrajectoryCsv(const std::string& path, const ElectricalParams& p) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open trajectory file");
+  std::string text = readFileLimited(path, kLineFileLimit);
+  // One rule for line files (docs/reliability.md): a last line without its newline is what
+  // a crash of the writer leaves; it is skipped and its size reported in partial_bytes.
+  long partial = 0;
+  const std::size_t last_nl = text.rfind('\n');
+  if (last_nl != std::string::npos && last_nl + 1 < text.size()) {
+    partial = static_cast<long>(text.size() - last_nl - 1);
+    text.resize(last_nl + 1);
+  }
+  std::istringstream in(std::move(text));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file");
   const std::vector<std::string> header = splitCsv(line);
@@ -186,6 +195,7 @@ RecordedTrajectory readTrajectoryCsv(const std::string& path, const ElectricalPa
     bool present = false;
   };
   RecordedTrajectory tr;
+  tr.partial_bytes = partial;
   Group groups[] = {{"duty_", &tr.duty, {}, false},      {"torque_", &tr.torque_nm, {}, false},
                     {"omega_", &tr.omega_rad_s, {}, false}, {"cmd_", &tr.command, {}, false},
                     {"q_", &tr.joint_rad, {}, false}};

@@ -29,6 +29,7 @@ struct RecordedTrajectory {
   std::vector<MotorRow> command;
   std::vector<MotorRow> joint_rad;
   std::vector<double> measured_current_a;  // optional log to compare with
+  long partial_bytes = 0;                  // a cut last line (no newline) skipped: its bytes
 };
 
 enum class ReplaySource { Auto, DutyOmega, TorqueOmega, CommandPosition };
@@ -64,7 +65,9 @@ ReplayResult replay(const ElectricalParams& p, const RecordedTrajectory& traj,
 // Reads a CSV trajectory with a header row: "t_s", and for any of the inputs one column
 // per motor named <prefix><motor name> with prefix duty_, torque_, omega_, cmd_, q_
 // (e.g. duty_TR0 ... duty_BJ), plus optionally "current_a" or "current_adc" (raw counts,
-// decoded with the sensor model of p). Throws std::runtime_error naming file and line.
+// decoded with the sensor model of p). A last line without its newline is skipped
+// (partial_bytes). Throws std::runtime_error naming file and line; a file over
+// kLineFileLimit (common/ReadFile.h) is "too large".
 RecordedTrajectory readTrajectoryCsv(const std::string& path, const ElectricalParams& p);
 
 }  // namespace amos::energetics

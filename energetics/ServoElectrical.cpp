@@ -1,4 +1,5 @@
 #include "energetics/ServoElectrical.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
 #include <fstream>
@@ -221,15 +222,12 @@ ElectricalParams parseElectricalParams(const nlohmann::json& j, const std::strin
 }
 
 ElectricalParams loadElectricalParams(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open servo electrical parameter file");
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   return parseElectricalParams(j, path);
 }

@@ -1,4 +1,5 @@
 #include "model/JsonFields.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
 #include <fstream>
@@ -56,14 +57,11 @@ std::string JsonFields::string(const std::string& path) const {
 }
 
 nlohmann::json parseJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(path + ": malformed JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
 }
 

@@ -1,3 +1,6 @@
+#include <unistd.h>
+
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -133,4 +136,30 @@ TEST(Replay, ReadsCsvWithAdcCurrent) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("duty_"), std::string::npos) << e.what();
   }
+}
+
+// docs/reliability.md, issue 16: a cut last line is skipped, not an error; a file over the
+// limit is refused naming it, before anything is read.
+TEST(Replay, SkipsPartialLastLineAndRefusesHugeFiles) {
+  const ElectricalParams p = params();
+  const std::string path = ::testing::TempDir() + "energetics_traj_partial.csv";
+  {
+    std::ofstream out(path);
+    out << "t_s";
+    for (int m = 0; m < kMotors; ++m) out << ",duty_" << motorName(m);
+    out << "\n0";
+    for (int m = 0; m < kMotors; ++m) out << ",0.5";
+    out << "\n0.04,0.5,0.";  // cut while writing
+  }
+  const RecordedTrajectory tr = readTrajectoryCsv(path, p);
+  EXPECT_EQ(tr.time_s.size(), 1u);
+  EXPECT_EQ(tr.partial_bytes, 11);
+  ASSERT_EQ(::truncate(path.c_str(), 2ll * 1024 * 1024 * 1024), 0);  // sparse 2 GiB
+  try {
+    readTrajectoryCsv(path, p);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": too large (more than 1 GiB"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }

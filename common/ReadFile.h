@@ -1,0 +1,78 @@
+// Reading a file that comes from outside, with a cap on its size (issue 16, class 3).
+// A multi-GB file, /dev/zero or a FIFO given as an input must be refused naming the file
+// and the limit, not read until std::bad_alloc. Every reader of outside files goes through
+// readFileLimited; the limits are generous for real use (docs/reliability.md).
+// Header only: bridge, model, control, energetics, reports and app all use it, and they
+// share no compiled library.
+#pragma once
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace amos {
+
+inline constexpr std::uint64_t kMiB = 1024ull * 1024ull;
+// JSON files: experiment files, descriptions, serial data files, weights, rho1, controller
+// state, electrical parameters, manifests, summaries, report inputs.
+inline constexpr std::uint64_t kJsonFileLimit = 16 * kMiB;
+// Line-based files: records.jsonl, robot logs, time series, trajectories and other CSVs.
+inline constexpr std::uint64_t kLineFileLimit = 1024 * kMiB;
+
+inline std::string sizeText(std::uint64_t bytes) {
+  if (bytes % kMiB == 0) {
+    const std::uint64_t mib = bytes / kMiB;
+    return mib % 1024 == 0 ? std::to_string(mib / 1024) + " GiB" : std::to_string(mib) + " MiB";
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
+// Thrown when a file is larger than its limit; what() names the file and the limit.
+struct FileTooLarge : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline FileTooLarge fileTooLarge(const std::string& path, std::uint64_t limit) {
+  return FileTooLarge(path + ": too large (more than " + sizeText(limit) + ", the limit for this file)");
+}
+
+// The whole content of PATH, at most LIMIT bytes. Throws std::runtime_error naming the
+// file: cannot open (with errno's text), a directory, a read error, or FileTooLarge. A
+// regular file is judged by its size before anything is read (a sparse 100 GB file is
+// refused at once); anything else (a device, a pipe) is read up to the limit.
+inline std::string readFileLimited(const std::string& path, std::uint64_t limit) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": cannot read: is a directory");
+  if (S_ISREG(st.st_mode)) {
+    if (static_cast<std::uint64_t>(st.st_size) > limit) throw fileTooLarge(path, limit);
+  }
+  std::string text;
+  if (S_ISREG(st.st_mode)) text.reserve(static_cast<std::size_t>(st.st_size));
+  char buf[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::uint64_t>(n) > limit) throw fileTooLarge(path, limit);
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+}  // namespace amos
