@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/AccuracyGates.h"
+#include "model/Bounds.h"
 #include "app/Bench.h"
 #include "app/Cli.h"
 #include "model/Obstacles.h"
@@ -59,7 +60,7 @@ int benchCommand(const std::vector<std::string>& args) {
   double maxStep = 0;
   if (vm.count("max-step")) {
     maxStep = vm["max-step"].as<double>();
-    if (!(maxStep >= 1e-5 && maxStep <= 0.01)) throw UsageError("bench: --max-step must be in [1e-5, 0.01] s");
+    if (!model::kMaxStepS.contains(maxStep)) throw UsageError("bench: --max-step must be in " + std::string(model::kMaxStepS.text));
   }
 
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());

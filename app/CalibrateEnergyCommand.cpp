@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/AtomicFile.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/EnergyRuns.h"
 #include "app/FileSystem.h"
@@ -117,7 +118,7 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
   const double target = vm["target"].as<double>(), rate = vm["control-rate"].as<double>(),
                compare = vm["compare-rate"].as<double>(), maxPlausible = vm["max-plausible"].as<double>();
   if (!(target > 0 && target < 1e4)) throw UsageError("calibrate-energy: --target must be in (0, 1e4)");
-  if (!(rate >= 1 && rate <= 1000)) throw UsageError("calibrate-energy: --control-rate must be in [1, 1000] Hz");
+  if (!model::kControlRateHz.contains(rate)) throw UsageError("calibrate-energy: --control-rate must be in " + std::string(model::kControlRateHz.text));
   if (!(compare == 0 || (compare >= 1 && compare <= 1000)))
     throw UsageError("calibrate-energy: --compare-rate must be 0 or in [1, 1000] Hz");
   if (!(maxPlausible > 0 && maxPlausible <= 10))

@@ -1,5 +1,6 @@
 // Command-line options of the neural controller -> control::ControllerConfig.
 #include "app/ControllerOptions.h"
+#include "model/Bounds.h"
 
 #include "app/NeuralController.h"
 #include "control/Cpg.h"
@@ -18,7 +19,7 @@ control::ControllerConfig controllerConfigFromOptions(const po::variables_map& v
     throw UsageError(cmd + ": " + e.what());
   }
   const double rate = vm.count("control-rate") ? vm["control-rate"].as<double>() : kDefaultControlRateHz;
-  if (!(rate >= 1 && rate <= 1000)) throw UsageError(cmd + ": --control-rate must be in [1, 1000] Hz");
+  if (!model::kControlRateHz.contains(rate)) throw UsageError(cmd + ": --control-rate must be in " + std::string(model::kControlRateHz.text));
   cfg.control_period_s = 1.0 / rate;
   if (vm.count("bjc")) {
     const std::string bjc = vm["bjc"].as<std::string>();

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "app/BridgeApp.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialPort.h"
@@ -215,7 +216,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   if (pacing != "realtime" && pacing != "lockstep")
     throw UsageError("emulate: --pacing must be realtime or lockstep, got '" + pacing + "'");
   const double rate = vm["control-rate"].as<double>();
-  if (!(rate >= 1 && rate <= 1000)) throw UsageError("emulate: --control-rate must be in [1, 1000] Hz");
+  if (!model::kControlRateHz.contains(rate)) throw UsageError("emulate: --control-rate must be in " + std::string(model::kControlRateHz.text));
   const auto seed = vm["seed"].as<unsigned long long>();
   const bridge::FaultInjection faults = faultsFromOptions(vm, static_cast<std::uint32_t>(seed), "emulate");
   model::SimOptions so;
@@ -224,7 +225,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   so.seed = seed;
   if (vm.count("noise")) {
     so.noise = vm["noise"].as<double>();
-    if (!(so.noise >= 0 && so.noise <= 0.5)) throw UsageError("emulate: --noise must be in [0, 0.5]");
+    if (!model::kSensorNoise.contains(so.noise)) throw UsageError("emulate: --noise must be in " + std::string(model::kSensorNoise.text));
   }
   const model::Description desc = model::loadDescription(
       vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath());

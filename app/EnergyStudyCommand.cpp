@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/AtomicFile.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/EnergyRuns.h"
 #include "app/FileSystem.h"
@@ -87,8 +88,8 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   const int reps = vm["reps"].as<int>();
   if (!(rho1 >= 0 && rho1 <= 100)) throw UsageError("energy-study: --rho1 must be in [0, 100]");
   if (reps < 1 || reps > 100) throw UsageError("energy-study: --reps must be in [1, 100]");
-  if (!(noise >= 0 && noise <= 0.5)) throw UsageError("energy-study: --noise must be in [0, 0.5]");
-  if (!(rate >= 1 && rate <= 1000)) throw UsageError("energy-study: --control-rate must be in [1, 1000] Hz");
+  if (!model::kSensorNoise.contains(noise)) throw UsageError("energy-study: --noise must be in " + std::string(model::kSensorNoise.text));
+  if (!model::kControlRateHz.contains(rate)) throw UsageError("energy-study: --control-rate must be in " + std::string(model::kControlRateHz.text));
   if (!(limit > 0 && limit <= 1e5)) throw UsageError("energy-study: --time-limit must be in (0, 1e5] s");
   // The ramp's geometry, named by option (makeTerrain below checks the combination).
   if (!(h >= 0.001 && h <= 0.4)) throw UsageError("energy-study: --height must be in [0.001, 0.4] m");

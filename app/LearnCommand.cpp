@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/AtomicFile.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/ControllerOptions.h"
 #include "app/FileSystem.h"
@@ -54,7 +55,7 @@ int learnCommand(const std::vector<std::string>& args) {
                                             : spec.autonomous ? "arena:h=0.08,d=0.75" : "step:h=0.08,d=0.75";
   spec.sim.seed = vm["seed"].as<unsigned long long>();
   spec.sim.noise = vm["noise"].as<double>();
-  if (!(spec.sim.noise >= 0 && spec.sim.noise <= 0.5)) throw UsageError("learn: --noise must be in [0, 0.5]");
+  if (!model::kSensorNoise.contains(spec.sim.noise)) throw UsageError("learn: --noise must be in " + std::string(model::kSensorNoise.text));
   spec.sim.control_period_s = spec.cfg.control_period_s;
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
   try {

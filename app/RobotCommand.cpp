@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/BridgeApp.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
@@ -218,7 +219,7 @@ int logCommand(const std::vector<std::string>& args) {
   if (!vm.count("port")) throw UsageError("log: --port DEV is required");
   if (!vm.count("log")) throw UsageError("log: --log FILE is required");
   const double rate = vm["rate"].as<double>();
-  if (!(rate >= 1 && rate <= 1000)) throw UsageError("log: --rate must be in [1, 1000] Hz");
+  if (!model::kControlRateHz.contains(rate)) throw UsageError("log: --rate must be in [1, 1000] Hz");
   const long max_cycles = cyclesFor(vm, rate, "log");
   const int max_skips = vm["max-skips"].as<int>();
   if (max_skips < 0) throw UsageError("log: --max-skips must be >= 0");

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/AtomicFile.h"
+#include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
@@ -90,16 +91,16 @@ int trialCommand(const std::vector<std::string>& args) {
   model::SimOptions so;
   so.control_period_s = neural ? ccfg.control_period_s : (vm.count("control-rate") ? 1.0 / vm["control-rate"].as<double>() : 0.0);
   if (!neural && vm.count("control-rate") && !(vm["control-rate"].as<double>() >= 1 && vm["control-rate"].as<double>() <= 1000))
-    throw UsageError("trial: --control-rate must be in [1, 1000] Hz");
+    throw UsageError("trial: --control-rate must be in " + std::string(model::kControlRateHz.text));
   so.obstacle = vm["obstacle"].as<std::string>();
   so.seed = vm["seed"].as<unsigned long long>();
   if (vm.count("noise")) {
     so.noise = vm["noise"].as<double>();
-    if (!(so.noise >= 0 && so.noise <= 0.5)) throw UsageError("trial: --noise must be in [0, 0.5]");
+    if (!model::kSensorNoise.contains(so.noise)) throw UsageError("trial: --noise must be in " + std::string(model::kSensorNoise.text));
   }
   if (vm.count("max-step")) {
     so.max_step_s = vm["max-step"].as<double>();
-    if (!(so.max_step_s >= 1e-5 && so.max_step_s <= 0.01)) throw UsageError("trial: --max-step must be in [1e-5, 0.01] s");
+    if (!model::kMaxStepS.contains(so.max_step_s)) throw UsageError("trial: --max-step must be in " + std::string(model::kMaxStepS.text));
   }
   const std::string descPath = vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath();
   const model::Description desc = model::loadDescription(descPath);

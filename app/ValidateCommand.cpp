@@ -33,6 +33,7 @@
 #include <sstream>
 
 #include "app/AtomicFile.h"
+#include "model/Bounds.h"
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
 #include "app/FileSystem.h"
@@ -240,13 +241,16 @@ int validateCommand(const std::vector<std::string>& args) {
     throw UsageError(std::string("validate: --obstacle: ") + e.what());
   }
   if (vm.count("control-rate") && !(vm["control-rate"].as<double>() >= 1 && vm["control-rate"].as<double>() <= 1000))
-    throw UsageError("validate: --control-rate must be in [1, 1000] Hz");
+    throw UsageError("validate: --control-rate must be in " + std::string(model::kControlRateHz.text));
   const std::string elecPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(elecPath);
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const bridge::Codec codec(cfg);
   const std::string path = vm["log"].as<std::string>();
   const RobotLog log = readRobotLog(path, cfg);
+  if (log.partial_bytes > 0)
+    std::cerr << "amos validate: warning: " << path << ": skipped a partial last line (" << log.partial_bytes
+              << " bytes without a newline, as a crash while logging leaves it)\n";
 
   std::vector<double> dt(log.t.size());
   for (std::size_t k = 0; k + 1 < log.t.size(); ++k) dt[k] = log.t[k + 1] - log.t[k];

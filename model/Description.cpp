@@ -1,4 +1,5 @@
 #include "model/Description.h"
+#include "model/Bounds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -128,16 +129,17 @@ Description loadDescription(const std::string& path) {
   for (int i = 0; i < 3; ++i)
     d.sensors.ir_yaw_deg[i] = f.inRange(std::string("sensors.ir.yaw_deg.") + pairs[i], -90, 90);
   d.sensors.fc_full_scale_n = f.positive("sensors.foot_contact.full_scale_n");
-  d.sensors.noise_amplitude = f.inRange("sensors.noise_amplitude", 0, 0.5);
+  d.sensors.noise_amplitude = f.inRange("sensors.noise_amplitude", kSensorNoise.lo, kSensorNoise.hi);
 
   d.contact = {f.positive("contact.stiffness_n_per_m"), f.nonNegative("contact.dissipation_n_s_per_m"),
                f.inRange("contact.friction", 0, 5), f.positive("contact.tangential_stiffness_n_per_m"),
                f.nonNegative("contact.tangential_damping_n_s_per_m"),
                f.positive("contact.trunk_sphere_radius"), f.positive("contact.knee_sphere_radius")};
 
-  d.simulation.control_period_s = f.positive("simulation.control_period_s");
-  d.simulation.max_step_s = f.positive("simulation.max_step_s");
-  d.simulation.gravity = f.inRange("simulation.gravity", 0, 100);
+  // The same bounds as the command line's --control-rate and --max-step (model/Bounds.h).
+  d.simulation.control_period_s = f.inRange("simulation.control_period_s", kControlPeriodS.lo, kControlPeriodS.hi);
+  d.simulation.max_step_s = f.inRange("simulation.max_step_s", kMaxStepS.lo, kMaxStepS.hi);
+  d.simulation.gravity = f.inRange("simulation.gravity", kGravity.lo, kGravity.hi);
   d.simulation.start_height = f.inRange("simulation.start_height", 0, 1);
   for (int m = 0; m < kMotors; ++m) {
     std::string p;
