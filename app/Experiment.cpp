@@ -1,4 +1,6 @@
 #include "app/Experiment.h"
+#include "model/Bounds.h"
+#include "common/ReadFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -175,15 +177,12 @@ bool ExperimentConfig::needsWeights() const {
 }
 
 ExperimentConfig loadExperiment(const std::string& path, bool quick) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read the experiment file");
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
   ExperimentConfig c;
   readFields(j, c, path);
@@ -205,6 +204,10 @@ void validate(const ExperimentConfig& c) {
     for (double h : c.heights_m)
       if (!(h >= 0 && h <= 0.4)) fail("heights", "heights are in metres and must be in [0, 0.4], got " + formatNumber(h));
     if (c.obstacle.empty()) fail("obstacle", "needs an obstacle spec template (with {h})");
+    // Without {h} every cell would climb the same obstacle while the tables label it with
+    // the swept height.
+    if (c.obstacle.find("{h}") == std::string::npos)
+      fail("obstacle", "'" + c.obstacle + "' has no {h}: the heights would not reach the obstacle");
   } else {
     if (c.obstacles.empty()) fail("obstacles", "needs at least one obstacle");
     std::set<std::string> seen;
@@ -257,13 +260,36 @@ void validate(const ExperimentConfig& c) {
   if (c.autonomous && c.experiment != "convergence" && c.experiment != "weights")
     fail("autonomous", "learning without resets (--autonomous) is for convergence and weights, in the arena "
                        "(complex's obstacles are single: nothing is left to meet after a turn)");
-  if (!(c.noise >= 0 && c.noise <= 0.5)) fail("noise", "must be in [0, 0.5]");
-  if (!(c.control_rate_hz >= 1 && c.control_rate_hz <= 1000)) fail("control-rate", "must be in [1, 1000] Hz");
+  if (!model::kSensorNoise.contains(c.noise)) fail("noise", std::string("must be in ") + model::kSensorNoise.text);
+  if (!model::kControlRateHz.contains(c.control_rate_hz)) fail("control-rate", std::string("must be in ") + model::kControlRateHz.text);
   if (!(c.rho1 == -1 || (c.rho1 >= 0 && c.rho1 <= 100))) fail("rho1", "must be in [0, 100]");
   if (c.series != "none" && c.series != "first" && c.series != "all") fail("series", "must be none, first or all");
   if (c.energy_resolution != "step" && c.energy_resolution != "period")
     fail("energy-resolution", "must be step or period");
   if (!(c.duration_s > 0 && c.duration_s <= 1e5)) fail("duration", "must be in (0, 1e5] s");
+  // The grid's size before makeRuns builds it (each run is a few hundred bytes of JSON).
+  std::vector<std::pair<std::string, double>> dims;
+  if (grid) {
+    dims = {{"heights", double(c.heights_m.size())}, {"gaits", double(c.gaits.size())}};
+    if (c.experiment == "heatmap") dims.push_back({"configs", double(c.configs.size())});
+  } else {
+    dims = {{"obstacles", double(c.obstacles.size())}, {"gaits", double(c.gaits.size())}};
+    if (c.experiment == "energy") {
+      double omegas = 0;  // per obstacle: its own omegas or the experiment's
+      for (const NamedObstacle& o : c.obstacles) omegas += double(o.omegas.empty() ? c.omegas.size() : o.omegas.size());
+      dims = {{"obstacle omegas", omegas}, {"gaits", double(c.gaits.size())}};
+    }
+  }
+  dims.push_back({"trials", double(c.trials)});
+  double runs = 1;
+  std::string product;
+  for (const auto& [name, n] : dims) {
+    runs *= n;
+    product += (product.empty() ? "" : " x ") + formatNumber(n) + " " + name;
+  }
+  if (runs > kMaxRuns)
+    fail("trials", "the grid would have " + product + " = " + formatNumber(runs) + " runs, more than the limit of " +
+                       formatNumber(kMaxRuns));
 }
 
 double gaitC(const std::string& g) {

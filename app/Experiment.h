@@ -66,6 +66,9 @@ std::string experimentFilePath(const std::string& name);
 ExperimentConfig loadExperiment(const std::string& path, bool quick);
 
 // Checks every value; throws std::invalid_argument naming the field.
+// Most runs one experiment may have (the product of its grid's dimensions), checked by
+// validate before makeRuns builds anything: a million runs is months of CPU already.
+inline constexpr double kMaxRuns = 1e6;
 void validate(const ExperimentConfig& cfg);
 
 // One run of the grid.

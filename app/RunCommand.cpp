@@ -26,17 +26,22 @@ namespace {
 
 using nlohmann::json;
 
+// Every entry counts, the last too: getline would drop a trailing empty one ("0.02,0.04,").
 template <class T, class F>
 std::vector<T> splitList(const std::string& text, const std::string& opt, F convert) {
   std::vector<T> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
+  if (text.empty()) throw UsageError("run: --" + opt + " needs at least one value");
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (item.empty()) throw UsageError("run: --" + opt + ": empty entry in '" + text + "'");
     try {
       out.push_back(convert(item));
     } catch (const std::exception&) {
       throw UsageError("run: --" + opt + ": '" + item + "' is not valid");
     }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   if (out.empty()) throw UsageError("run: --" + opt + " needs at least one value");
   return out;
@@ -171,7 +176,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   ctx.desc = model::loadDescription(ctx.description_path);
   const std::string elPath = energetics::defaultParameterFile();
   ctx.electrical = energetics::loadElectricalParams(elPath);
-  if (cfg.needsWeights() && !vm.count("list")) {
+  if (cfg.needsWeights()) {  // --list too: it checks what a run checks
     const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
                            : !cfg.weights_file.empty() ? cfg.weights_file
                                                        : defaultWeightsPath();
@@ -214,24 +219,25 @@ int runCommand(const std::vector<std::string>& argsIn) {
       throw UsageError(std::string("run: ") + e.what());
     }
   }
+  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : usableCores();
+  if (!(jobs >= 1 && jobs <= 1024)) throw UsageError("run: --jobs must be in [1, 1024]");
+  const std::string hash = configHash(cfg, ctx.description_path, elPath);
+  std::optional<json> resumed;
+  if (vm.count("out")) resumed = checkResultsDir(vm["out"].as<std::string>(), cfg, hash, shardText, slice);
   if (vm.count("list")) {
     for (const RunSpec& r : slice) std::cout << r.key << " seed=" << r.seed << "\n";
     return 0;
   }
   if (!vm.count("out")) throw UsageError("run: --out DIR is required");
-  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : usableCores();
-  if (!(jobs >= 1 && jobs <= 1024)) throw UsageError("run: --jobs must be in [1, 1024]");
   const std::string out = vm["out"].as<std::string>();
   ctx.out_dir = out;
 
-  // --- the results directory: new, or resumed with the same configuration
+  // --- the results directory: new, or resumed with the same configuration (checked above)
   const std::string started = utcNow();
-  const std::string hash = configHash(cfg, ctx.description_path, elPath);
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
-  if (fileExists(manifestPath)) {
-    manifest = readManifest(manifestPath);
-    checkResumable(manifest, cfg, hash, shardText, out);
+  if (resumed) {
+    manifest = *resumed;
   } else {
     makeDirectories(out);
     manifest = newManifest(cfg, hash, ctx.description_path, elPath, all.size(), slice, shardText, argsIn, started);

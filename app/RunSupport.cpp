@@ -4,6 +4,10 @@
 #include "app/ResultsStore.h"
 #include "app/Weights.h"
 
+#include <sys/stat.h>
+
+#include <set>
+
 namespace amos::app {
 
 using nlohmann::json;
@@ -74,6 +78,32 @@ void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std
   if (was != shard)
     throw UsageError("run: " + dir + " holds " + (was.empty() ? "the whole experiment" : "shard " + was) + ", not " +
                      (shard.empty() ? "the whole experiment" : "shard " + shard) + "; use another --out");
+}
+
+std::optional<json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg, const std::string& hash,
+                                    const std::string& shard, const std::vector<RunSpec>& slice) {
+  const std::string manifestPath = dir + "/manifest.json", recordsPath = dir + "/records.jsonl";
+  std::optional<json> manifest;
+  if (fileExists(manifestPath)) {
+    manifest = readManifest(manifestPath);
+    checkResumable(*manifest, cfg, hash, shard, dir);
+  } else {
+    // Records without a manifest: nothing says which configuration made them, and a new
+    // manifest would claim this one for them.
+    struct stat st {};
+    if (::stat(recordsPath.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > 0))
+      throw UsageError("run: " + dir + " has records.jsonl but no manifest.json: cannot tell which configuration "
+                       "made those records; restore the manifest, move records.jsonl away, or use another --out");
+    return manifest;
+  }
+  std::set<std::string> keys;
+  for (const RunSpec& r : slice) keys.insert(r.key);
+  for (const json& r : readRecords(recordsPath, false).records) {
+    const std::string k = r["key"].get<std::string>();
+    if (!keys.count(k))
+      throw std::runtime_error(recordsPath + ": has a record for '" + k + "', which is not a run of this configuration");
+  }
+  return manifest;
 }
 
 }  // namespace amos::app

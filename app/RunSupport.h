@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,14 @@ nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash,
 // this configuration hash and shard; names the fields that differ.
 void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg, const std::string& hash,
                     const std::string& shard, const std::string& dir);
+
+// The checks of an --out directory before a run (and by --list, which must refuse what a
+// run refuses): its manifest, when there is one, must be resumable with this configuration
+// and shard, and its records runs of the slice. Records without a manifest are refused
+// (UsageError). Returns the manifest, or nothing for a new directory. Writes nothing.
+std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg,
+                                              const std::string& hash, const std::string& shard,
+                                              const std::vector<RunSpec>& slice);
 
 // "a: 1 vs 2; b: ..." for the top-level fields of two configuration objects that differ.
 std::string configDifferences(const nlohmann::json& a, const nlohmann::json& b);

@@ -1,6 +1,7 @@
 // amos run building blocks in-process: keys, shards, seeds, configuration checks, the
 // learned-weights table, the records store.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -324,4 +325,57 @@ TEST(Weights, CountsMustBeWholeNumbers) {
       writeTemp("w.json", R"({"format": "amos-weights-1", "mu": 0.01, "cells": [{"h_m": 0.05, "c": 0.03, "mean": 0.1, "n": 1e300}]})");
   EXPECT_NE(errorOf([&] { loadWeights(p); }).find("cells[0].n: "), std::string::npos);
   std::remove(p.c_str());
+}
+
+// Issue 16, class 3: every reader caps what it reads, naming the file and the limit; a
+// sparse file over the limit is refused without being read.
+TEST(Readers, FilesOverTheirLimitAreTooLarge) {
+  const std::string big = tempPath("big");
+  std::ofstream(big) << "";
+  ASSERT_EQ(::truncate(big.c_str(), 2ll << 30), 0);  // 2 GiB, sparse
+  const std::string records = errorOf([&] { readRecords(big, false); });
+  EXPECT_NE(records.find(big + ": too large (more than 1 GiB, the limit for this file)"), std::string::npos) << records;
+  for (const auto& [what, read] : std::vector<std::pair<std::string, std::function<void()>>>{
+           {"manifest", [&] { readManifest(big); }},
+           {"experiment", [&] { loadExperiment(big, false); }},
+           {"weights", [&] { loadWeights(big); }},
+           {"description", [&] { amos::model::loadDescription(big); }}}) {
+    const std::string e = errorOf(read);
+    EXPECT_NE(e.find(big + ": too large (more than 16 MiB"), std::string::npos) << what << ": " << e;
+  }
+  // Not a regular file: /dev/zero is read up to the limit only.
+  EXPECT_NE(errorOf([&] { readManifest("/dev/zero"); }).find("/dev/zero: too large (more than 16 MiB"), std::string::npos);
+  // records.jsonl must be a regular file (/dev/null would read as no records).
+  EXPECT_NE(errorOf([&] { readRecords("/dev/null", false); }).find("/dev/null: not a regular file"), std::string::npos);
+  std::remove(big.c_str());
+}
+
+// Issue 16, classes 3 and 5: the grid's size is checked before it is built, and a height
+// sweep must reach the obstacle.
+TEST(Config, GridSizeAndHeightTemplateAreChecked) {
+  ExperimentConfig c = fileConfig("heatmap");
+  c.trials = 100000;
+  try {
+    validate(c);
+    ADD_FAILURE() << "a grid of 27 million runs was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("15 heights x 6 gaits x 3 configs x 100000 trials = 2.7e+07 runs, more than "
+                                         "the limit of 1e+06"),
+              std::string::npos)
+        << e.what();
+  }
+  c.trials = 1000000 / (15 * 6 * 3);  // just under the limit
+  EXPECT_NO_THROW(validate(c));
+  c = fileConfig("energy");  // per obstacle: its own omegas or the experiment's
+  c.omegas = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100};
+  c.trials = 100000;
+  EXPECT_THROW(validate(c), std::invalid_argument);
+  c = fileConfig("weights");
+  c.obstacle = "step:h=0.15,d={d}";
+  try {
+    validate(c);
+    ADD_FAILURE() << "a height sweep over a fixed obstacle was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("obstacle: 'step:h=0.15,d={d}' has no {h}"), std::string::npos) << e.what();
+  }
 }
