@@ -60,8 +60,17 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     std::vector<json> records;
   };
   std::vector<Shard> shards;
+  std::map<std::string, std::string> canonical;  // a directory given twice is read once
+  namespace fs = std::filesystem;
   for (const std::string& d : positional) {
     if (!fileExists(d + "/manifest.json")) throw UsageError("merge: " + d + " has no manifest.json (not a results directory)");
+    std::error_code ec;
+    const std::string c = fs::weakly_canonical(d, ec).string();
+    if (!ec && canonical.count(c)) {
+      std::cerr << "amos merge: note: " << d << " is the same directory as " << canonical[c] << "; read once\n";
+      continue;
+    }
+    canonical[c] = d;
     Shard s{d, readManifest(d + "/manifest.json"), {}};
     const RecordsFile rf = readRecords(d + "/records.jsonl", false);
     if (rf.had_partial_line)
@@ -85,17 +94,30 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
       std::cerr << "amos merge: warning: " << s.dir << " was made by commit " << s.manifest.value("git_commit", "")
                 << ", " << shards.front().dir << " by " << first.value("git_commit", "") << "\n";
   }
+  // Each run once (docs/results.md): a record found again, identical, in another directory
+  // (a merged directory and one of its shards) counts once; a different record of the same
+  // run is a conflict.
   std::map<std::string, std::string> owner;  // key -> dir
+  std::map<std::string, const json*> byKey;
+  std::map<std::pair<std::string, std::string>, long> again;  // (dir, first dir) -> identical records
   std::vector<const json*> all;
   for (const Shard& s : shards)
     for (const json& r : s.records) {
       const std::string k = r["key"].get<std::string>();
-      if (owner.count(k))
-        throw UsageError("merge: run '" + k + "' is recorded in both " + owner[k] + " and " + s.dir +
-                         " (the same shard twice, or overlapping runs)");
+      if (owner.count(k)) {
+        if (*byKey[k] != r)
+          throw UsageError("merge: run '" + k + "' is recorded differently in " + owner[k] + "/records.jsonl and " +
+                           s.dir + "/records.jsonl (overlapping runs of two sessions?); remove one");
+        ++again[{s.dir, owner[k]}];
+        continue;
+      }
       owner[k] = s.dir;
+      byKey[k] = &r;
       all.push_back(&r);
     }
+  for (const auto& [dirs, n] : again)
+    std::cerr << "amos merge: note: " << n << " records of " << dirs.first << " are also in " << dirs.second
+              << " (identical); each counted once\n";
   const std::string firstManifest = shards.front().dir + "/manifest.json";
   ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
   try {
@@ -126,7 +148,6 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     writeFileAtomic(out + "/records.jsonl", text);
   }
   // Kept time series: copied.
-  namespace fs = std::filesystem;
   for (const Shard& s : shards)
     if (fs::exists(s.dir + "/series"))
       fs::copy(s.dir + "/series", out + "/series", fs::copy_options::recursive | fs::copy_options::skip_existing);

@@ -1,4 +1,6 @@
 #include "reports/Inputs.h"
+#include "reports/RunDedup.h"
+#include "common/ReadFile.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,11 +19,13 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string readWhole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // Summaries and manifests are JSON, but time series and records are line files: the
+  // larger limit for all (report inputs are what amos itself wrote).
+  try {
+    return readFileLimited(path, kLineFileLimit);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
 }
 
 // Splits on newlines; `complete` tells whether the text ended with one.
@@ -78,8 +82,17 @@ bool isFile(const fs::path& p) {
   return fs::is_regular_file(p, ec);
 }
 
+// Whether p exists; something that is not a regular file there (a directory, a device) is
+// an error, not "absent".
+bool present(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return false;
+  if (!isFile(p)) throw InputError(p.string() + ": not a regular file (a directory or a device?); cannot read it");
+  return true;
+}
+
 nlohmann::json readJsonIfExists(const fs::path& p) {
-  return isFile(p) ? readJsonFile(p.string()) : nlohmann::json();
+  return present(p) ? readJsonFile(p.string()) : nlohmann::json();
 }
 
 }  // namespace
@@ -197,7 +210,7 @@ ResultsDir readResultsDir(const fs::path& dir) {
   if (!r.manifest.is_null() && !r.manifest.is_object())
     throw InputError((dir / "manifest.json").string() + ":1: expected a JSON object");
   const fs::path rec = dir / "records.jsonl";
-  if (isFile(rec)) {
+  if (present(rec)) {
     const std::string text = readWhole(rec.string());
     bool complete = true;
     std::vector<std::string> lines = splitLines(text, &complete);
@@ -274,13 +287,22 @@ ResultsDir readResultsDir(const fs::path& dir) {
 Inputs readInputs(const std::vector<std::string>& paths) {
   Inputs in;
   if (paths.empty()) throw InputError("no results given");
+  std::map<std::string, std::string> canonical;  // of the paths read so far
   for (const std::string& p : paths) {
     const fs::path dir(p);
     std::error_code ec;
     if (!fs::exists(dir, ec)) throw InputError(p + ": no such file or directory");
     if (!fs::is_directory(dir, ec)) throw InputError(p + ": not a directory (give the directory that holds the results)");
-    if (isFile(dir / "manifest.json") || isFile(dir / "records.jsonl")) {
+    const std::string c = fs::canonical(dir, ec).string();
+    if (!ec && canonical.count(c)) {
+      in.notes.push_back(p + ": the same directory as " + canonical[c] + "; read once");
+      continue;
+    }
+    canonical[c] = p;
+    if (present(dir / "manifest.json") || fs::exists(dir / "records.jsonl", ec)) {
       ResultsDir r = readResultsDir(dir);
+      if (r.manifest.is_object() && r.manifest.value("format", nlohmann::json()) == "amos-report-1")
+        throw InputError(p + ": is a report bundle (amos report --out), not results; give the results it was made from");
       std::map<std::string, int> counts;
       for (const Record& R : r.records) ++counts[R.experiment];
       std::string what = "results directory";
@@ -314,6 +336,7 @@ Inputs readInputs(const std::vector<std::string>& paths) {
                            "(amos validate), learning.csv (amos learn), summary.json/timeseries.csv (amos trial)");
     }
   }
+  dedupRuns(in);
   for (const auto& t : in.trials)
     if (!t.summary.is_null() && !t.summary.is_object()) throw InputError(t.dir + "/summary.json:1: expected a JSON object");
   for (const auto& l : in.learns)

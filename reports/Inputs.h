@@ -88,10 +88,12 @@ struct Inputs {
   std::vector<LearnOutput> learns;
   std::vector<ValidationOutput> validations;
   std::vector<std::string> recognised;  // one line per input path: "PATH: what"
+  std::vector<std::string> notes;       // inputs read once, runs counted once (RunDedup.h)
 };
 
 // Recognises every path (see docs/reports.md) and reads its small files; large time series
-// are read when a figure needs them. Throws InputError.
+// are read when a figure needs them. A directory given twice is read once, each run counted
+// once (dedupRuns), a report bundle is refused. Throws InputError.
 Inputs readInputs(const std::vector<std::string>& paths);
 
 // Gait name of a record (params.gait, else from params.c), "" if neither.

@@ -1321,6 +1321,10 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
   std::error_code ec;
   if (fs::exists(out, ec) && !isBundle(out))
     throw std::runtime_error(out.string() + " exists and is not an amos report bundle; refusing to replace it");
+  for (const std::string& i : o.inputs)  // the bundle would replace its own input
+    if (fs::exists(out, ec) && fs::equivalent(fs::path(i), out, ec))
+      throw std::runtime_error("--out " + out.string() + " is also an input (" + i +
+                               "): the new bundle would replace it; write the bundle elsewhere");
   const Inputs in = readInputs(o.inputs);  // before anything is written
 
   const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -1350,6 +1354,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
     for (const auto& id : order)
       for (const Section& s : secs)
         if (s.id == id) sorted.push_back(s);
+    res.notices = in.notes;  // inputs read once, runs counted once
     for (const ResultsDir& r : in.results)
       for (const auto& n : r.partial_notices) res.notices.push_back(n);
     for (const Section& s : sorted) {

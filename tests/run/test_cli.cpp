@@ -184,10 +184,12 @@ TEST(Merge, ShardsMergeIntoTheSingleRun) {
   // the --out form
   r = runAmos({"merge", dirs[0], dirs[1], dirs[2], "--out", t.path() + "/merged2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  // refusals: a shard twice, a missing shard, an existing OUT, another configuration
+  // a shard given twice is read once (issue 16: each run counted once)
   r = runAmos({"merge", t.path() + "/m3", dirs[0], dirs[0], dirs[1], dirs[2]});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("recorded in both"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("is the same directory as " + dirs[0] + "; read once"), std::string::npos) << r.err;
+  EXPECT_EQ(byKey(records(t.path() + "/m3")), byKey(records(reference())));
+  // refusals: a missing shard, an existing OUT, another configuration
   r = runAmos({"merge", t.path() + "/m4", dirs[0], dirs[1]});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;

@@ -1,0 +1,131 @@
+// amos report counts each run once (reports/RunDedup.h, docs/reports.md): the same
+// directory twice, a merged directory with one of its shards, conflicting records of one
+// run, records.jsonl that is not a file, a report bundle given as an input.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "reports/Inputs.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace amos::reports;
+
+namespace {
+
+struct Scratch {
+  fs::path path;
+  Scratch() {
+    std::string t = (fs::temp_directory_path() / "amos-dedup-test-XXXXXX").string();
+    path = mkdtemp(t.data());
+  }
+  ~Scratch() { fs::remove_all(path); }
+};
+
+json record(const std::string& key, double rho1) {
+  return {{"key", key}, {"experiment", "weights"}, {"kind", "learn"}, {"rho1", rho1},
+          {"params", {{"h_m", 0.05}, {"c", 0.03}, {"gait", "wave"}}}};
+}
+
+// A results directory with these records (one line each) and a manifest.
+fs::path resultsDir(const fs::path& root, const std::string& name, const std::vector<json>& records) {
+  const fs::path d = root / name;
+  fs::create_directories(d);
+  std::ofstream(d / "manifest.json") << json{{"experiment", "weights"}, {"config_hash", "x"}}.dump();
+  std::ofstream out(d / "records.jsonl");
+  for (const json& r : records) out << r.dump() << "\n";
+  return d;
+}
+
+size_t recordCount(const Inputs& in) {
+  size_t n = 0;
+  for (const ResultsDir& r : in.results) n += r.records.size();
+  return n;
+}
+
+std::string errorOf(const std::vector<std::string>& paths) {
+  try {
+    readInputs(paths);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunDedup, SameDirectoryTwiceIsReadOnce) {
+  Scratch s;
+  const fs::path a = resultsDir(s.path, "a", {record("k0", 0.1), record("k1", 0.2)});
+  const Inputs in = readInputs({a.string(), (s.path / "." / "a").string() + "/"});
+  EXPECT_EQ(in.results.size(), 1u);
+  EXPECT_EQ(recordCount(in), 2u);
+  ASSERT_EQ(in.notes.size(), 1u);
+  EXPECT_NE(in.notes[0].find("the same directory as " + a.string() + "; read once"), std::string::npos) << in.notes[0];
+}
+
+TEST(RunDedup, MergedDirectoryAndItsShardCountEachRunOnce) {
+  Scratch s;
+  const fs::path shard0 = resultsDir(s.path, "shard-0", {record("k0", 0.1), record("k2", 0.3)});
+  const fs::path shard1 = resultsDir(s.path, "shard-1", {record("k1", 0.2)});
+  const fs::path merged = resultsDir(s.path, "merged", {record("k0", 0.1), record("k1", 0.2), record("k2", 0.3)});
+  // As `amos report RESULTS/*` lists them: merged before shard-*.
+  const Inputs in = readInputs({merged.string(), shard0.string(), shard1.string()});
+  EXPECT_EQ(recordCount(in), 3u);
+  EXPECT_EQ(in.results[0].records.size(), 3u);
+  EXPECT_TRUE(in.results[1].records.empty());
+  ASSERT_EQ(in.notes.size(), 2u);
+  EXPECT_NE(in.notes[0].find(shard0.string() + ": 2 records are also in " + (merged / "records.jsonl").string()),
+            std::string::npos)
+      << in.notes[0];
+  // Different experiments may share keys: not duplicates.
+  json other = record("k0", 0.1);
+  other["experiment"] = "convergence";
+  const fs::path conv = resultsDir(s.path, "conv", {other});
+  EXPECT_EQ(recordCount(readInputs({merged.string(), conv.string()})), 4u);
+}
+
+TEST(RunDedup, ConflictingRecordsOfOneRunAreAnErrorNamingBothFiles) {
+  Scratch s;
+  const fs::path a = resultsDir(s.path, "a", {record("k0", 0.1)});
+  const fs::path b = resultsDir(s.path, "b", {record("k1", 0.2), record("k0", 0.7)});
+  const std::string e = errorOf({a.string(), b.string()});
+  EXPECT_NE(e.find((b / "records.jsonl").string() + ":2: run 'k0' of experiment weights is recorded differently in " +
+                   (a / "records.jsonl").string() + ":1"),
+            std::string::npos)
+      << e;
+}
+
+TEST(RunDedup, RepeatedKeyInOneFileCountsTheFirst) {
+  Scratch s;
+  const fs::path a = resultsDir(s.path, "a", {record("k0", 0.1), record("k0", 0.9)});
+  const Inputs in = readInputs({a.string()});
+  ASSERT_EQ(recordCount(in), 1u);
+  EXPECT_EQ(in.results[0].records[0].j["rho1"], 0.1);
+  ASSERT_EQ(in.notes.size(), 1u);
+}
+
+TEST(RunDedup, RecordsThatAreNotAFileAreAnError) {
+  Scratch s;
+  const fs::path a = s.path / "a";
+  fs::create_directories(a / "records.jsonl");
+  std::ofstream(a / "manifest.json") << json{{"experiment", "weights"}}.dump();
+  EXPECT_NE(errorOf({a.string()}).find((a / "records.jsonl").string() + ": not a regular file"), std::string::npos);
+  const fs::path dev = s.path / "dev";
+  fs::create_directories(dev);
+  fs::create_symlink("/dev/null", dev / "records.jsonl");  // no manifest: recognised by records.jsonl alone
+  EXPECT_NE(errorOf({dev.string()}).find("records.jsonl: not a regular file"), std::string::npos);
+}
+
+TEST(RunDedup, ReportBundleIsNotAnInput) {
+  Scratch s;
+  const fs::path b = s.path / "bundle";
+  fs::create_directories(b);
+  std::ofstream(b / "manifest.json") << json{{"format", "amos-report-1"}}.dump();
+  EXPECT_NE(errorOf({b.string()}).find(b.string() + ": is a report bundle"), std::string::npos);
+}
+
+}  // namespace
