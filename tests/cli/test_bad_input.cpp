@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -151,6 +152,17 @@ const std::vector<BadInput>& cases() {
       {"DescriptionNegativeTorque", {"trial", "--description", "{tmp}/desc_negative.json"}, 1, "servo.stall_torque_nm"},
       {"DescriptionTextInPosition", {"trial", "--description", "{tmp}/desc_position.json"}, 1, "position"},
       {"DescriptionBadRange", {"trial", "--description", "{tmp}/desc_range.json"}, 1, "joints.CTr"},
+      // issue 16: the bounds of the command line (--max-step, --control-rate) hold in the file too
+      {"DescriptionMaxStepTiny", {"trial", "--description", "{tmp}/desc_maxstep.json"}, 1, "simulation.max_step_s"},
+      {"DescriptionMaxStepUnderflowing", {"trial", "--description", "{tmp}/desc_maxstep_tiny.json"}, 1, "simulation.max_step_s"},
+      {"DescriptionGravityZero", {"trial", "--description", "{tmp}/desc_gravity.json"}, 1, "simulation.gravity"},
+      {"DescriptionControlPeriodTiny", {"trial", "--description", "{tmp}/desc_period.json"}, 1, "simulation.control_period_s"},
+      // issue 16: every reader caps what it reads (sparse files, /dev/zero)
+      {"DescriptionHuge", {"trial", "--description", "{big}/huge.json"}, 1, "too large (more than 16 MiB"},
+      {"DescriptionDevZero", {"trial", "--description", "/dev/zero"}, 1, "/dev/zero: too large"},
+      {"Rho1FileDevZero", {"trial", "--rho1-file", "/dev/zero"}, 1, "/dev/zero: too large"},
+      {"ElectricalHuge", {"trial", "--electrical", "{big}/huge.json"}, 1, "too large", true, "trial --electrical"},
+      {"WeightsDevZero", {"trial", "--weights", "/dev/zero"}, 1, "/dev/zero: too large", true, "trial --weights"},
       {"Rho1FileMissing", {"trial", "--rho1-file", "{tmp}/nope.json"}, 1, "nope.json"},
       {"Rho1FileIsDirectory", {"trial", "--rho1-file", "{tmp}/adir"}, 1, "adir"},
       {"Rho1FileMalformed", {"trial", "--rho1-file", "{tmp}/malformed.json"}, 1, "malformed.json"},
@@ -248,6 +260,17 @@ const std::vector<BadInput>& cases() {
       {"RunHeightsAbsurd", {"run", "weights", "--quick", "--heights", "5", "--out", "{case}/r"}, 2, "heights"},
       {"RunHeightsText", {"run", "weights", "--quick", "--heights", "0.05,high", "--out", "{case}/r"}, 2, "'high'"},
       {"RunHeightsEmptyEntry", {"run", "weights", "--quick", "--heights", "0.05,,0.08", "--out", "{case}/r"}, 2, "--heights"},
+      {"RunHeightsTrailingEmptyEntry", {"run", "weights", "--quick", "--heights", "0.02,0.04,", "--out", "{case}/r"}, 2, "empty entry"},
+      {"RunHeightsLeadingEmptyEntry", {"run", "weights", "--quick", "--heights", ",0.02", "--out", "{case}/r"}, 2, "empty entry"},
+      {"RunGaitsTrailingEmptyEntry", {"run", "weights", "--quick", "--gaits", "wave,", "--out", "{case}/r"}, 2, "empty entry"},
+      {"RunHeightsOnlyComma", {"run", "weights", "--quick", "--heights", ",", "--out", "{case}/r"}, 2, "empty entry"},
+      {"RunTrialsGridTooLarge", {"run", "heatmap", "--trials", "100000", "--rho1", "0.5", "--out", "{case}/r"}, 2, "runs, more than the limit of 1e+06"},
+      {"RunListTrialsGridTooLarge", {"run", "heatmap", "--trials", "100000", "--rho1", "0.5", "--list"}, 2, "runs, more than the limit"},
+      {"RunObstacleWithoutHeight", {"run", "weights", "--quick", "--obstacle", "step:h=0.15", "--out", "{case}/r"}, 2, "no {h}"},
+      {"RunExperimentFileObstacleWithoutHeight", {"run", "--experiment-file", "{tmp}/exp_noh.json", "--out", "{case}/r"}, 2, "no {h}"},
+      {"RunExperimentFileHuge", {"run", "--experiment-file", "{big}/huge.json", "--out", "{case}/r"}, 2, "too large (more than 16 MiB"},
+      {"RunExperimentFileDevZero", {"run", "--experiment-file", "/dev/zero", "--out", "{case}/r"}, 2, "/dev/zero: too large"},
+      {"RunListWeightsMissing", {"run", "heatmap", "--quick", "--weights", "{tmp}/nope.json", "--list"}, 2, "nope.json"},
       {"RunHeightsTwice", {"run", "weights", "--quick", "--heights", "0.05,0.05", "--out", "{case}/r"}, 2, "twice"},
       {"RunHeightsNaN", {"run", "weights", "--quick", "--heights", "nan", "--out", "{case}/r"}, 2, "--heights"},
       {"RunGaitsUnknown", {"run", "weights", "--quick", "--gaits", "wave,gallop", "--out", "{case}/r"}, 2, "gallop"},
@@ -287,6 +310,11 @@ const std::vector<BadInput>& cases() {
       {"RunResumeGarbageRecords", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_garbage"}, 1, "records.jsonl:2", true, nullptr, "res_garbage"},
       {"RunResumeForeignRecord", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_foreign"}, 1, "not a run of this configuration", true, nullptr, "res_foreign"},
       {"RunResumeManifestMalformed", {"run", "weights", "--quick", "--out", "{case}/res_badjson"}, 1, "manifest.json", true, nullptr, "res_badjson"},
+      {"RunResumeWithoutManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_nomanifest"}, 2, "no manifest.json", true, nullptr, "res_nomanifest"},
+      {"RunListResumeOtherConfiguration", {"run", "weights", "--quick", "--heights", "0.08", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--list", "--out", "{tmp}/res_w"}, 2, "different configuration"},
+      {"RunListResumeWithoutManifest", {"run", "weights", "--quick", "--list", "--out", "{tmp}/res_nomanifest"}, 2, "no manifest.json"},
+      {"RunResumeHugeRecords", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{big}/res_huge"}, 1, "too large (more than 1 GiB"},
+      {"RunResumeRecordsIsDevice", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{tmp}/res_devnull"}, 1, "not a regular file"},
       {"RunResumeManifestNotAManifest", {"run", "weights", "--quick", "--out", "{case}/res_notmanifest"}, 1, "config_hash", true, nullptr, "res_notmanifest"},
       // ---- amos merge
       {"MergeNothing", {"merge"}, 2, "OUT"},
@@ -296,7 +324,10 @@ const std::vector<BadInput>& cases() {
       {"MergeIntoExistingResults", {"merge", "{tmp}/res_w", "{tmp}/res_half"}, 2, "already holds"},
       {"MergeOtherConfigurations", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_w2"}, 2, "different configuration"},
       {"MergeOtherExperiments", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_c"}, 2, "experiment"},
-      {"MergeSameShardTwice", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_w"}, 2, "recorded in both"},
+      {"MergeConflictingRecords", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_conflict"}, 2, "recorded differently"},
+      {"MergeHugeRecords", {"merge", "{case}/m", "{big}/res_huge"}, 1, "too large"},
+      {"MergeRecordsIsDirectory", {"merge", "{case}/m", "{tmp}/res_recdir"}, 1, "is a directory"},
+      {"MergeRecordsIsDevice", {"merge", "{case}/m", "{tmp}/res_devnull"}, 1, "not a regular file"},
       {"MergeIncomplete", {"merge", "{case}/m", "{tmp}/res_half"}, 2, "missing"},
       {"MergeGarbageRecords", {"merge", "{case}/m", "{tmp}/res_garbage"}, 1, "records.jsonl:2"},
       {"MergeForeignRecord", {"merge", "{case}/m", "{tmp}/res_foreign"}, 2, "not a run of its configuration"},
@@ -312,6 +343,12 @@ const std::vector<BadInput>& cases() {
       {"ReportNoOut", {"report", "{tmp}/res_w"}, 2, "--out"},
       {"ReportMissingDirectory", {"report", "{tmp}/nope", "--out", "{case}/b"}, 1, "nope"},
       {"ReportNotAResultsDirectory", {"report", "{tmp}/adir", "--out", "{case}/b"}, 1, "adir"},
+      {"ReportConflictingRecords", {"report", "{tmp}/res_w", "{tmp}/res_conflict", "--out", "{case}/b"}, 1, "recorded differently"},
+      {"ReportRecordsIsDirectory", {"report", "{tmp}/res_recdir", "--out", "{case}/b"}, 1, "not a regular file"},
+      {"ReportRecordsIsDevice", {"report", "{tmp}/res_devnull", "--out", "{case}/b"}, 1, "not a regular file"},
+      {"ReportHugeRecords", {"report", "{big}/res_huge", "--out", "{case}/b"}, 1, "too large"},
+      {"ReportBundleAsInput", {"report", "{tmp}/bundle", "--out", "{case}/b"}, 1, "is a report bundle"},
+      {"ReportBundleAsItsOwnInput", {"report", "{tmp}/bundle", "--out", "{tmp}/bundle"}, 1, "also an input"},
       {"ReportGarbageRecords", {"report", "{tmp}/res_garbage", "--out", "{case}/b"}, 1, "records.jsonl:2"},
       {"ReportManifestMalformed", {"report", "{tmp}/res_badjson", "--out", "{case}/b"}, 1, "manifest.json"},
       {"ReportOutUnderRegularFile", {"report", "{tmp}/res_w", "--out", "{tmp}/afile/x"}, 1, "afile"},
@@ -345,6 +382,8 @@ const std::vector<BadInput>& cases() {
       {"RobotJsonWithValue", {"robot", "--port", "{tmp}/nope-tty", "--json=1"}, 2, "--json"},
       {"RobotSerialConfigMissing", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/nope.json"}, 1, "nope.json"},
       {"RobotSerialConfigMalformed", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"RobotSerialConfigDevZero", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "/dev/zero"}, 1, "/dev/zero: too large"},
+      {"RobotSerialConfigHuge", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{big}/huge.json"}, 1, "too large"},
       {"RobotPositionalArgument", {"robot", "--port", "{tmp}/nope-tty", "fast"}, 2, "positional"},
       // ---- amos log
       {"LogNoPort", {"log", "--log", "{case}/l.csv"}, 2, "--port"},
@@ -390,6 +429,7 @@ const std::vector<BadInput>& cases() {
       {"ValidateLogTimeGoesBack", {"validate", "{tmp}/log_back.csv"}, 1, "does not increase"},
       {"ValidateLogPeriodOfDays", {"validate", "{tmp}/log_days.csv"}, 1, "t_s"},
       {"ValidateLogWithoutCommands", {"validate", "{tmp}/log_nocmd.csv"}, 1, "no commands"},
+      {"ValidateLogHuge", {"validate", "{big}/huge.csv"}, 1, "too large (more than 1 GiB"},
       {"ValidateLagAboveRange", {"validate", "{tmp}/log_ok.csv", "--lag", "11"}, 2, "--lag"},
       {"ValidateLagNegative", {"validate", "{tmp}/log_ok.csv", "--lag", "-1"}, 2, "--lag"},
       {"ValidateObstacleUnknown", {"validate", "{tmp}/log_ok.csv", "--obstacle", "wall:h=0.1"}, 2, "'wall'"},
@@ -470,6 +510,10 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     variant("desc_negative.json", [](nlohmann::json& j) { j["servo"]["stall_torque_nm"] = -2.9; });
     variant("desc_position.json", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["position"] = {"a", 0, 0}; });
     variant("desc_range.json", [](nlohmann::json& j) { j["joints"]["CTr"] = {75, -75}; });
+    variant("desc_maxstep.json", [](nlohmann::json& j) { j["simulation"]["max_step_s"] = 1e-8; });
+    variant("desc_maxstep_tiny.json", [](nlohmann::json& j) { j["simulation"]["max_step_s"] = 5e-11; });
+    variant("desc_gravity.json", [](nlohmann::json& j) { j["simulation"]["gravity"] = 0; });
+    variant("desc_period.json", [](nlohmann::json& j) { j["simulation"]["control_period_s"] = 1e-6; });
     {  // a number no double holds: nlohmann throws out_of_range, not parse_error
       std::string text = desc.dump(1);
       const std::string key = "\"stall_torque_nm\": ";
@@ -485,6 +529,16 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     writeFile(d + "/exp_unknown.json", R"({"experiment": "weights", "bogus": 1})");
     writeFile(d + "/exp_trials.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "trials": 1e300})");
     writeFile(d + "/exp_seed.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "seed": -1})");
+    writeFile(d + "/exp_noh.json", R"({"experiment": "weights", "heights_m": [0.02, 0.04], "gaits": ["wave"], "obstacle": "step:h=0.15"})");
+    ASSERT_EQ(::mkdir((d + "/bundle").c_str(), 0755), 0);
+    writeFile(d + "/bundle/manifest.json", R"({"format": "amos-report-1", "inputs": []})");
+    // Sparse files far over the limits, apart from the suite's files (whose content every
+    // case compares): nothing may read them.
+    big_ = new TempDir();
+    for (const auto& [name, size] : {std::pair<const char*, long long>{"huge.json", 20ll << 30}, {"huge.csv", 20ll << 30}}) {
+      writeFile(big_->path() + "/" + name, "");
+      ASSERT_EQ(::truncate((big_->path() + "/" + name).c_str(), size), 0);
+    }
     writeFile(d + "/exp_noquick.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}"})");
   }
 
@@ -518,6 +572,26 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
       writeFile(d + "/" + name + "/records.jsonl", r);
     };
     dir("res_garbage", manifest, records + "not json\n");
+    dir("res_nomanifest", "", records);
+    ::unlink((d + "/res_nomanifest/manifest.json").c_str());
+    {  // the same run, recorded with another result
+      nlohmann::json other = nlohmann::json::parse(records.substr(0, records.find('\n')));
+      other["wall_s"] = other.value("wall_s", 0.0) + 1;
+      dir("res_conflict", manifest, other.dump() + "\n");
+    }
+    dir("res_recdir", manifest, "");
+    ::unlink((d + "/res_recdir/records.jsonl").c_str());
+    ASSERT_EQ(::mkdir((d + "/res_recdir/records.jsonl").c_str(), 0755), 0);
+    dir("res_devnull", manifest, "");
+    ::unlink((d + "/res_devnull/records.jsonl").c_str());
+    ASSERT_EQ(::symlink("/dev/null", (d + "/res_devnull/records.jsonl").c_str()), 0);
+    {
+      const std::string h = big_->path() + "/res_huge";
+      ASSERT_EQ(::mkdir(h.c_str(), 0755), 0);
+      writeFile(h + "/manifest.json", manifest);
+      writeFile(h + "/records.jsonl", records);
+      ASSERT_EQ(::truncate((h + "/records.jsonl").c_str(), 20ll << 30), 0);
+    }
     nlohmann::json foreign = nlohmann::json::parse(records.substr(0, records.find('\n')));
     foreign["key"] = "h=0.999/c=0.03/rep=0";
     dir("res_foreign", manifest, records + foreign.dump() + "\n");
@@ -579,16 +653,20 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
   static void TearDownTestSuite() {
     delete files_;
     files_ = nullptr;
+    delete big_;
+    big_ = nullptr;
   }
 
  protected:
   static TempDir* files_;
+  static TempDir* big_;  // {big}: the sparse huge files
 };
 TempDir* BadInputTest::files_ = nullptr;
+TempDir* BadInputTest::big_ = nullptr;
 
-std::string substitute(std::string s, const std::string& tmp, const std::string& dir) {
+std::string substitute(std::string s, const std::string& tmp, const std::string& dir, const std::string& big) {
   for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}, {"{data}", AMOS_DATA_DIR}})
+       {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}, {"{data}", AMOS_DATA_DIR}, {"{big}", big}})
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
 }
@@ -598,7 +676,7 @@ TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
   if (!available(c.needs)) GTEST_SKIP() << "no " << c.needs << " yet";
   TempDir work;
   std::vector<std::string> args;
-  for (const std::string& a : c.args) args.push_back(substitute(a, files_->path(), work.path()));
+  for (const std::string& a : c.args) args.push_back(substitute(a, files_->path(), work.path(), big_->path()));
   // Trials also get an output directory (unless the case is about --out): a failing
   // trial must not leave a summary or a time series there.
   bool hasOut = false;
@@ -609,7 +687,8 @@ TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
   if (!args.empty() && args[0] == "calibrate-energy" && !hasOut)
     args.insert(args.begin() + 1, {"--out", work.path() + "/fit.json"});
   bool results = c.copy != nullptr;
-  for (const std::string& a : c.args) results = results || a.find("{tmp}/res_") != std::string::npos;
+  for (const std::string& a : c.args)
+    results = results || a.find("{tmp}/res_") != std::string::npos || a.find("{big}/res_") != std::string::npos;
   if (results) needResults();
   const std::string snapshot = contentOf(files_->path());
   if (c.copy) std::filesystem::copy(files_->path() + "/" + c.copy, work.path() + "/" + c.copy, std::filesystem::copy_options::recursive);
