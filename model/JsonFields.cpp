@@ -2,6 +2,7 @@
 #include "common/ReadFile.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -44,9 +45,12 @@ double JsonFields::nonNegative(const std::string& path) const {
 
 double JsonFields::inRange(const std::string& path, double lo, double hi) const {
   const double x = number(path);
-  if (x < lo || x > hi)
-    fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                   std::to_string(x));
+  if (x < lo || x > hi) {
+    // %g: std::to_string would print 1e-8 as 0.000000, the bound 1e-5 as 0.000010
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "must be in [%g, %g], got %g", lo, hi, x);
+    fail(path, buf);
+  }
   return x;
 }
 
