@@ -31,17 +31,22 @@ namespace {
 
 using nlohmann::json;
 
+// Every entry counts, the last too: getline would drop a trailing empty one ("0.02,0.04,").
 template <class T, class F>
 std::vector<T> splitList(const std::string& text, const std::string& opt, F convert) {
   std::vector<T> out;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
+  if (text.empty()) throw UsageError("run: --" + opt + " needs at least one value");
+  for (size_t start = 0;;) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (item.empty()) throw UsageError("run: --" + opt + ": empty entry in '" + text + "'");
     try {
       out.push_back(convert(item));
     } catch (const std::exception&) {
       throw UsageError("run: --" + opt + ": '" + item + "' is not valid");
     }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   if (out.empty()) throw UsageError("run: --" + opt + " needs at least one value");
   return out;
@@ -176,7 +181,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   ctx.desc = model::loadDescription(ctx.description_path);
   const std::string elPath = energetics::defaultParameterFile();
   ctx.electrical = energetics::loadElectricalParams(elPath);
-  if (cfg.needsWeights() && !vm.count("list")) {
+  if (cfg.needsWeights()) {  // --list too: it checks what a run checks
     const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
                            : !cfg.weights_file.empty() ? cfg.weights_file
                                                        : defaultWeightsPath();
@@ -219,30 +224,31 @@ int runCommand(const std::vector<std::string>& argsIn) {
       throw UsageError(std::string("run: ") + e.what());
     }
   }
+  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : usableCores();
+  if (!(jobs >= 1 && jobs <= 1024)) throw UsageError("run: --jobs must be in [1, 1024]");
+  const std::string hash = configHash(cfg, ctx.description_path, elPath);
+  std::optional<json> resumed;
+  if (vm.count("out")) resumed = checkResultsDir(vm["out"].as<std::string>(), cfg, hash, shardText, slice);
   if (vm.count("list")) {
     for (const RunSpec& r : slice) std::cout << r.key << " seed=" << r.seed << "\n";
     return 0;
   }
   if (!vm.count("out")) throw UsageError("run: --out DIR is required");
-  int jobs = vm.count("jobs") ? vm["jobs"].as<int>() : usableCores();
-  if (!(jobs >= 1 && jobs <= 1024)) throw UsageError("run: --jobs must be in [1, 1024]");
   const std::string out = vm["out"].as<std::string>();
   ctx.out_dir = out;
 
-  // --- the results directory: new, or resumed with the same configuration. A refused
-  // directory is left untouched (checked before the lock); under the lock the manifest is
-  // read again, as another process may have made it meanwhile.
+  // --- the results directory: new, or resumed with the same configuration (checked above,
+  // before the lock, so that a refused directory is left untouched); under the lock it is
+  // checked again, as another process may have made it meanwhile.
   const std::string started = utcNow();
-  const std::string hash = configHash(cfg, ctx.description_path, elPath);
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
-  if (fileExists(manifestPath)) checkResumable(readManifest(manifestPath), cfg, hash, shardText, out);
   makeDirectories(out);
   const OwnerLock lock(out + "/.lock", "results directory " + out);
   StopSignals signals;  // from here a signal ends the run through stopRun
-  if (fileExists(manifestPath)) {
-    manifest = readManifest(manifestPath);
-    checkResumable(manifest, cfg, hash, shardText, out);
+  resumed = checkResultsDir(out, cfg, hash, shardText, slice);
+  if (resumed) {
+    manifest = *resumed;
   } else {
     manifest = newManifest(cfg, hash, ctx.description_path, elPath, all.size(), slice, shardText, argsIn, started);
   }

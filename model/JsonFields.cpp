@@ -1,6 +1,8 @@
 #include "model/JsonFields.h"
+#include "common/ReadFile.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -43,9 +45,12 @@ double JsonFields::nonNegative(const std::string& path) const {
 
 double JsonFields::inRange(const std::string& path, double lo, double hi) const {
   const double x = number(path);
-  if (x < lo || x > hi)
-    fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                   std::to_string(x));
+  if (x < lo || x > hi) {
+    // %g: std::to_string would print 1e-8 as 0.000000, the bound 1e-5 as 0.000010
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "must be in [%g, %g], got %g", lo, hi, x);
+    fail(path, buf);
+  }
   return x;
 }
 
@@ -56,14 +61,11 @@ std::string JsonFields::string(const std::string& path) const {
 }
 
 nlohmann::json parseJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(path + ": malformed JSON: " + e.what());
-  } catch (const std::ios_base::failure& e) {  // e.g. a directory
-    throw std::runtime_error(path + ": cannot read: " + e.what());
   }
 }
 
