@@ -8,52 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "reports/ClimbPhases.h"
 #include "reports/Gnuplot.h"
 
 namespace amos::reports {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double field(const nlohmann::json& j, const std::string& file, const std::vector<std::string>& path) {
-  const nlohmann::json* p = &j;
-  std::string name;
-  for (const std::string& k : path) {
-    name += (name.empty() ? "" : ".") + k;
-    if (!p->is_object() || !p->contains(k)) throw InputError(file + ": missing field " + name);
-    p = &(*p)[k];
-  }
-  if (!p->is_number() || !(p->get<double>() > 0)) throw InputError(file + ": field " + name + " must be a positive number");
-  return p->get<double>();
-}
-
-using V3 = std::array<double, 3>;
-
-V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-
-struct Pose {
-  V3 p{};
-  double qw = 1, qx = 0, qy = 0, qz = 0;
-  V3 apply(const V3& v) const {  // p + R(q) v
-    const V3 u{qx, qy, qz};
-    V3 t = cross(u, v);
-    for (double& c : t) c *= 2;
-    const V3 ut = cross(u, t);
-    return {p[0] + v[0] + qw * t[0] + ut[0], p[1] + v[1] + qw * t[1] + ut[1], p[2] + v[2] + qw * t[2] + ut[2]};
-  }
-};
-
-Pose poseAt(const CsvTable& ts, std::size_t row, const std::string& body) {
-  Pose P;
-  P.p = {ts.at(row, body + "_x"), ts.at(row, body + "_y"), ts.at(row, body + "_z")};
-  P.qw = ts.at(row, body + "_qw");
-  P.qx = ts.at(row, body + "_qx");
-  P.qy = ts.at(row, body + "_qy");
-  P.qz = ts.at(row, body + "_qz");
-  return P;
-}
-
-const char* kLegs[6] = {"R0", "R1", "R2", "L0", "L1", "L2"};
 
 std::map<std::string, std::string> specKeys(const std::string& spec, std::string* kind) {
   const auto colon = spec.find(':');
@@ -87,20 +48,14 @@ ProfilePolygon box(double x0, double x1, double h, bool secondary = false, const
   return {{{x0, 0}, {x0, h}, {x1, h}, {x1, 0}}, secondary, label};
 }
 
-}  // namespace
-
-RobotGeometry readGeometry(const std::string& path) {
-  const nlohmann::json j = readJsonFile(path);
-  RobotGeometry g;
-  g.trunk_length = field(j, path, {"trunk", "length"});
-  g.front_length = field(j, path, {"trunk", "front_length"});
-  g.trunk_height = field(j, path, {"trunk", "height"});
-  g.coxa = field(j, path, {"legs", "coxa", "length"});
-  g.femur = field(j, path, {"legs", "femur", "length"});
-  g.foot_distance = field(j, path, {"legs", "foot", "distance"});
-  g.foot_radius = field(j, path, {"legs", "foot", "radius"});
-  return g;
+// A footprint in the plan (x forward, y left).
+ProfilePolygon rect(double x0, double x1, double y0, double y1, bool secondary = false) {
+  return {{{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}, secondary, ""};
 }
+
+const double kW = 1.0;  // half the lane (model/Obstacles.cpp)
+
+}  // namespace
 
 // Geometry as model/Obstacles.cpp builds it (docs/model.md), cut at the lane centre y = 0.
 ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
@@ -114,12 +69,15 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
   }
   if (P.kind == "step") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec);
-    P.polygons.push_back(box(fx, fx + keyNum(kv, "length", 1.0, spec), h));
+    const double len = keyNum(kv, "length", 1.0, spec);
+    P.polygons.push_back(box(fx, fx + len, h));
+    P.plan.push_back(rect(fx, fx + len, -kW, kW));
     P.face_x = fx, P.height = h;
   } else if (P.kind == "pen") {
     const double a = front_x + keyNum(kv, "d", 0.75, spec), w = keyNum(kv, "thickness", 0.6, spec), h = keyNum(kv, "h", none, spec);
     P.polygons.push_back(box(a, a + w, h));
     P.polygons.push_back(box(-a - w, -a, h));
+    P.plan = {rect(a, a + w, -a - w, a + w), rect(-a - w, -a, -a - w, a + w), rect(-a, a, a, a + w), rect(-a, a, -a - w, -a)};
     P.face_x = a, P.height = h;
   } else if (P.kind == "arena") {
     const double a = front_x + keyNum(kv, "d", 0.75, spec), w = keyNum(kv, "width", 1.0, spec), h = keyNum(kv, "h", none, spec);
@@ -128,6 +86,8 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
       const double in = a + (k - 1) * w, out = in + (k == levels ? 10.0 : w);
       P.polygons.push_back(box(in, out, k * h));
       P.polygons.push_back(box(-out, -in, k * h));
+      for (const ProfilePolygon& q : {rect(in, out, -out, out), rect(-out, -in, -out, out), rect(-in, in, in, out), rect(-in, in, -out, -in)})
+        P.plan.push_back(q);
     }
     P.face_x = a, P.height = h;
   } else if (P.kind == "hetero") {
@@ -135,16 +95,29 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
     // Seen from the left: the left half in front (full colour), the right half behind it.
     if (r > 0) P.polygons.push_back(box(fx, fx + 1.0, r, true, "right half"));
     if (l > 0) P.polygons.push_back(box(fx, fx + 1.0, l, false, "left half"));
+    if (l > 0) P.plan.push_back(rect(fx, fx + 1.0, 0, kW));
+    if (r > 0) P.plan.push_back(rect(fx, fx + 1.0, -kW, 0));
     P.face_x = fx, P.height = std::min(l > 0 ? l : r, r > 0 ? r : l);
   } else if (P.kind == "slanted") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec);
     const double a = keyNum(kv, "angle", 45, spec) * M_PI / 180;
     P.polygons.push_back(box(fx, fx + 1.0 / std::cos(a), h));  // the face crosses y = 0 at fx
+    // Plan: the box turned by the angle about z at (fx, 0), as wide as model/Obstacles.cpp makes it.
+    const double len = 1.0, hw = kW / std::cos(a) + len * std::tan(a);
+    const double ux = std::cos(a), uy = std::sin(a);
+    P.plan.push_back({{{fx + hw * uy, -hw * ux}, {fx - hw * uy, hw * ux}, {fx - hw * uy + len * ux, hw * ux + len * uy},
+                       {fx + hw * uy + len * ux, -hw * ux + len * uy}}, false, ""});
     P.face_x = fx, P.height = h;
   } else if (P.kind == "valley") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec), c = keyNum(kv, "centre", none, spec);
     P.polygons.push_back(box(fx, fx + 1.0, h, true, "sides"));
     if (c > 0) P.polygons.push_back(box(fx, fx + 1.0, c, false, "centre"));
+    const double cw = keyNum(kv, "centre_width", 0.3, spec) / 2, sw = keyNum(kv, "slope_width", 0.3, spec);
+    if (c > 0) P.plan.push_back(rect(fx, fx + 1.0, -cw, cw));
+    P.plan.push_back(rect(fx, fx + 1.0, cw, cw + sw, true));
+    P.plan.push_back(rect(fx, fx + 1.0, -cw - sw, -cw, true));
+    P.plan.push_back(rect(fx, fx + 1.0, cw + sw, kW));
+    P.plan.push_back(rect(fx, fx + 1.0, -kW, -cw - sw));
     P.face_x = fx, P.height = c > 0 ? c : h;
   } else if (P.kind == "stairs") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec);
@@ -159,8 +132,10 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
     poly.pts.push_back({fx, 0});
     for (std::size_t i = 0; i < lengths.size(); ++i) {
       poly.pts.push_back({x, h * static_cast<double>(i + 1)});
+      const double x0 = x;
       x += lengths[i] + (i + 1 == lengths.size() ? 1.0 : 0.0);
       poly.pts.push_back({x, h * static_cast<double>(i + 1)});
+      P.plan.push_back(rect(x0, x, -kW, kW));
     }
     poly.pts.push_back({x, 0});
     P.polygons.push_back(poly);
@@ -168,10 +143,13 @@ ObstacleProfile obstacleProfile(const std::string& spec, double front_x) {
   } else if (P.kind == "ramp") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec), len = keyNum(kv, "length", 0.3, spec);
     P.polygons.push_back({{{fx - len, 0}, {fx, h}, {fx + 1.0, h}, {fx + 1.0, 0}}, false, ""});
+    P.plan = {rect(fx - len, fx, -kW, kW, true), rect(fx, fx + 1.0, -kW, kW)};
     P.face_x = fx - len, P.height = h;
   } else if (P.kind == "carpet") {
     const double fx = front_x + keyNum(kv, "d", 0.5, spec), h = keyNum(kv, "h", none, spec), run = keyNum(kv, "run", 0.06, spec);
     P.polygons.push_back({{{fx - run, 0}, {fx, h}, {fx + 1.0, h}, {fx + 1.0, 0}}, false, ""});
+    if (run > 0) P.plan.push_back(rect(fx - run, fx, -kW, kW, true));
+    P.plan.push_back(rect(fx, fx + 1.0, -kW, kW));
     P.face_x = fx - run, P.height = h;
   } else {
     P.known = false;
@@ -185,51 +163,23 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
   ClimbPicture pic;
   const std::size_t n = ts.rows.size();
   if (n < 2) throw InputError(ts.path + ": fewer than 2 rows; nothing to draw");
-  for (const char* b : {"rear", "front"})
-    for (const char* k : {"_x", "_z", "_qw"}) ts.index(std::string(b) + k);
-  const bool haveBj = ts.has("angle_BJ_rad");
-
-  auto frontTip = [&](std::size_t r) { return poseAt(ts, r, "front").apply({g.front_length, 0, 0}); };
-  auto foot = [&](std::size_t r, int leg) {
-    const double s = leg >= 3 ? 1 : -1;
-    return poseAt(ts, r, std::string(kLegs[leg]) + "_tibia").apply({0, s * g.foot_distance, 0});
-  };
+  requirePoseColumns(ts);
 
   // The instants: approach, leaning, front legs on top, flexion over the edge, the end.
   std::vector<std::pair<std::size_t, std::string>> inst;
-  if (profile.known && std::isfinite(profile.face_x)) {
-    const double fx = profile.face_x, h = profile.height;
-    std::size_t iApp = 0;
-    while (iApp < n && frontTip(iApp)[0] < fx - 0.12) ++iApp;
-    if (iApp < n) {
-      inst.push_back({iApp, "approach"});
-      std::size_t iTop = n;
-      for (std::size_t r = iApp; r < n && iTop == n; ++r) {
-        const V3 a = foot(r, 0), b = foot(r, 3);
-        if (a[0] > fx + 0.02 && b[0] > fx + 0.02 && a[2] > 0.6 * h + g.foot_radius && b[2] > 0.6 * h + g.foot_radius) iTop = r;
-      }
-      if (haveBj) {
-        std::size_t iLean = iApp;
-        for (std::size_t r = iApp; r < std::min(n, iTop == n ? n : iTop + 1); ++r)
-          if (ts.at(r, "angle_BJ_rad") > ts.at(iLean, "angle_BJ_rad")) iLean = r;
-        if (iLean != iApp) inst.push_back({iLean, "leaning (BJ up)"});
-      }
-      if (iTop < n) {
-        inst.push_back({iTop, "front legs on top"});
-        std::size_t iOver = iTop;
-        while (iOver < n && poseAt(ts, iOver, "rear").apply({-g.trunk_length / 2, 0, 0})[0] < fx) ++iOver;
-        if (haveBj) {
-          std::size_t iFlex = iTop;
-          for (std::size_t r = iTop; r < std::min(n, iOver + 1); ++r)
-            if (ts.at(r, "angle_BJ_rad") < ts.at(iFlex, "angle_BJ_rad")) iFlex = r;
-          if (iFlex != iTop) inst.push_back({iFlex, "flexion over the edge (BJ down)"});
-        }
-        if (iOver < n) inst.push_back({iOver, "hind end over the face"});
-      } else {
-        pic.notices.push_back("the front legs never got on top of the obstacle in this trial");
-      }
-      if (inst.back().first != n - 1) inst.push_back({n - 1, "end of the trial"});
+  const ClimbInstants c = findClimbInstants(ts, g, profile);
+  const std::size_t never = ClimbInstants::kNever;
+  if (c.approach != never) {
+    inst.push_back({c.approach, "approach"});
+    if (c.lean != never) inst.push_back({c.lean, "leaning (BJ up)"});
+    if (c.top != never) {
+      inst.push_back({c.top, "front legs on top"});
+      if (c.flex != never) inst.push_back({c.flex, "flexion over the edge (BJ down)"});
+      if (c.over != never) inst.push_back({c.over, "hind end over the face"});
+    } else {
+      pic.notices.push_back("the front legs never got on top of the obstacle in this trial");
     }
+    if (inst.back().first != n - 1) inst.push_back({n - 1, "end of the trial"});
   }
   if (inst.size() < 3) {  // no climb to follow: evenly spaced instants
     inst.clear();
@@ -245,7 +195,6 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
     rows.push_back({std::to_string(panel), std::to_string(part), num(a[0], "%.5f"), num(a[2], "%.5f"), num(b[0], "%.5f"),
                     num(b[2], "%.5f")});
   };
-  const double hz = g.trunk_height / 2;
   std::ostringstream body;
   const int cols = inst.size() <= 4 ? 2 : 3;
   const int nrows = (static_cast<int>(inst.size()) + cols - 1) / cols;
@@ -275,25 +224,13 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
   for (std::size_t k = 0; k < inst.size(); ++k) {
     const std::size_t r = inst[k].first;
     const int panel = static_cast<int>(k);
-    for (int leg = 0; leg < 6; ++leg) {
-      const double s = leg >= 3 ? 1 : -1;
-      const int part = leg >= 3 ? 1 : 0;
-      const std::string L = kLegs[leg];
-      const Pose c = poseAt(ts, r, L + "_coxa"), f = poseAt(ts, r, L + "_femur"), t = poseAt(ts, r, L + "_tibia");
-      seg(panel, part, c.apply({0, 0, 0}), c.apply({0, s * g.coxa, 0}));
-      seg(panel, part, f.apply({0, 0, 0}), f.apply({0, s * g.femur, 0}));
-      const V3 tip = t.apply({0, s * g.foot_distance, 0});
-      seg(panel, part, t.apply({0, 0, 0}), tip);
-      rows.push_back({std::to_string(panel), std::to_string(part + 3), num(tip[0], "%.5f"), num(tip[2], "%.5f"),
+    const RobotShape shape = robotShapeAt(ts, r, g);
+    for (const Segment3& sg : shape.segments)
+      if (sg.part != kTrunkPlan) seg(panel, sg.part, sg.a, sg.b);
+    for (const Foot& f : shape.feet)
+      rows.push_back({std::to_string(panel), std::to_string(f.part + 3), num(f.c[0], "%.5f"), num(f.c[2], "%.5f"),
                       num(g.foot_radius, "%.5f"), "0"});
-    }
-    const Pose rear = poseAt(ts, r, "rear"), front = poseAt(ts, r, "front");
-    const double x0 = -g.trunk_length / 2, x1 = g.trunk_length / 2 - g.front_length;
-    const V3 rc[4] = {rear.apply({x0, 0, -hz}), rear.apply({x1, 0, -hz}), rear.apply({x1, 0, hz}), rear.apply({x0, 0, hz})};
-    const V3 fc[4] = {front.apply({0, 0, -hz}), front.apply({g.front_length, 0, -hz}), front.apply({g.front_length, 0, hz}),
-                      front.apply({0, 0, hz})};
-    for (int e = 0; e < 4; ++e) seg(panel, 2, rc[e], rc[(e + 1) % 4]);
-    for (int e = 0; e < 4; ++e) seg(panel, 2, fc[e], fc[(e + 1) % 4]);
+    const Pose rear = poseAt(ts, r, "rear");
     const double cx = rear.p[0] + 0.06;
     const double t = ts.rows[r][0];
     char title[160];

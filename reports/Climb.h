@@ -7,17 +7,12 @@
 #include <vector>
 
 #include "reports/Inputs.h"
+#include "reports/RobotPose.h"
 
 namespace amos::reports {
 
-// The few lengths the drawing needs, read from the robot description (data/amos2.json).
-struct RobotGeometry {
-  double trunk_length = 0, front_length = 0, trunk_height = 0;
-  double coxa = 0, femur = 0, foot_distance = 0, foot_radius = 0;
-};
-RobotGeometry readGeometry(const std::string& description_path);  // InputError naming file and field
-
-// Side profile (x forward, z up) of an obstacle spec as in docs/model.md, at the lane centre.
+// Side profile (x forward, z up) of an obstacle spec as in docs/model.md, at the lane centre,
+// and its plan (x forward, y left): the footprints seen from above.
 struct ProfilePolygon {
   std::vector<std::pair<double, double>> pts;
   bool secondary = false;  // drawn lighter: the other half (hetero) or the sides (valley)
@@ -28,7 +23,8 @@ struct ObstacleProfile {
   bool known = true;       // false: kind not drawn (a notice says so)
   double face_x = 0;       // where the climb starts (the face, or the foot of a ramp)
   double height = 0;       // the top the front legs should reach
-  std::vector<ProfilePolygon> polygons;
+  std::vector<ProfilePolygon> polygons;  // side profile
+  std::vector<ProfilePolygon> plan;      // top view; secondary: slopes (drape, ramp, valley sides)
 };
 // front_x: the robot's front face at the start (half the trunk length). Throws
 // std::invalid_argument on a malformed spec.

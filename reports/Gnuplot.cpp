@@ -1,8 +1,5 @@
 #include "reports/Gnuplot.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "reports/Program.h"
 
 namespace amos::reports {
 
@@ -96,33 +95,13 @@ std::string figureScript(const std::string& id, const std::string& title, const 
 }
 
 void runGnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script) {
-  int pipefd[2];
-  if (pipe(pipefd) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    dup2(pipefd[1], 1);
-    dup2(pipefd[1], 2);
-    close(pipefd[0]);
-    close(pipefd[1]);
-    if (chdir(dir.c_str()) != 0) _exit(126);
-    execlp(gnuplot.c_str(), gnuplot.c_str(), script.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+  try {
+    runProgram({gnuplot, script}, dir, "Debian: apt-get install gnuplot-nox");
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    if (m.rfind("cannot run", 0) == 0) throw;
+    throw std::runtime_error("gnuplot failed on " + dir + "/" + script + ":\n" + m.substr(m.find('\n') + 1));
   }
-  close(pipefd[1]);
-  std::string out;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(pipefd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
-    if (n > 0) out.append(buf, static_cast<std::size_t>(n));
-  close(pipefd[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw std::runtime_error("cannot run '" + gnuplot + "' (not installed? Debian: apt-get install gnuplot-nox)");
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed on " + dir + "/" + script + ":\n" + out);
 }
 
 void stripPdfDates(const std::string& path) {
