@@ -23,7 +23,9 @@ namespace {
 
 struct BadInput {
   const char* name;               // test name
-  std::vector<std::string> args;  // {tmp}: the suite's file dir, {case}: this case's dir
+  std::vector<std::string> args;  // {tmp}: the suite's file dir, {case}: this case's dir,
+                                  // {trials}: trial outputs for amos render (kept apart: the
+                                  // suite's dir must hold no result file)
   int exit_code;                  // 2 usage, 1 runtime
   const char* mentions;           // the first stderr line must contain this
   bool one_line = true;           // false: a usage listing may follow (unknown command)
@@ -320,6 +322,47 @@ const std::vector<BadInput>& cases() {
       {"ReportGnuplotMissing", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", "{tmp}/no-gnuplot"}, 1, "no-gnuplot"},
       {"ReportGnuplotEmpty", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", ""}, 2, "--gnuplot"},
       {"ReportUnknownOption", {"report", "{tmp}/res_w", "--out", "{case}/b", "--bogus"}, 2, "--bogus"},
+      // ---- amos render (option values are checked before the trial is read)
+      {"RenderNoTrial", {"render", "--out", "{case}/a.gif"}, 2, "TRIAL_DIR"},
+      {"RenderTwoTrials", {"render", "{tmp}/adir", "{tmp}/adir", "--out", "{case}/a.gif"}, 2, "one TRIAL_DIR"},
+      {"RenderNoOut", {"render", "{tmp}/adir"}, 2, "--out"},
+      {"RenderOutSvg", {"render", "{tmp}/adir", "--out", "{case}/a.svg"}, 2, "animated SVG is not supported"},
+      {"RenderOutUnknownFormat", {"render", "{tmp}/adir", "--out", "{case}/a.avi"}, 2, "'.avi'"},
+      {"RenderOutNoExtension", {"render", "{tmp}/adir", "--out", "{case}/a"}, 2, "use .gif"},
+      {"RenderOutUnderRegularFile", {"render", "{trials}/ts_ok", "--out", "{tmp}/afile/a.gif"}, 1, "afile"},
+      {"RenderMissingDirectory", {"render", "{tmp}/nope", "--out", "{case}/a.gif"}, 1, "nope: not a directory"},
+      {"RenderNoTimeSeries", {"render", "{tmp}/adir", "--out", "{case}/a.gif"}, 1, "adir/timeseries.csv"},
+      {"RenderGarbageTimeSeries", {"render", "{trials}/ts_bad", "--out", "{case}/a.gif"}, 1, "ts_bad/timeseries.csv:3"},
+      {"RenderTimeSeriesWithoutPoses", {"render", "{trials}/ts_cols", "--out", "{case}/a.gif"}, 1, "ts_cols/timeseries.csv"},
+      {"RenderSummaryMalformed", {"render", "{trials}/ts_badsummary", "--out", "{case}/a.gif"}, 1, "ts_badsummary/summary.json"},
+      {"RenderFpsZero", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--fps", "0"}, 2, "--fps must be a number in [1, 50]"},
+      {"RenderFpsAbove", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--fps", "51"}, 2, "--fps"},
+      {"RenderFpsNaN", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--fps", "nan"}, 2, "--fps"},
+      {"RenderFpsText", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--fps", "fast"}, 2, "'fast'"},
+      {"RenderFpsEmpty", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--fps", ""}, 2, "--fps"},
+      {"RenderSpeedZero", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--speed", "0"}, 2, "--speed must be a number in (0, 100]"},
+      {"RenderSpeedNegative", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--speed", "-2"}, 2, "--speed"},
+      {"RenderSpeedInf", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--speed", "inf"}, 2, "--speed"},
+      {"RenderSpeedTrailing", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--speed", "2x"}, 2, "'2x'"},
+      {"RenderSizeNoX", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--size", "800"}, 2, "--size must be WxH"},
+      {"RenderSizeTooSmall", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--size", "100x100"}, 2, "--size"},
+      {"RenderSizeTooLarge", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--size", "4000x3000"}, 2, "--size"},
+      {"RenderSizeNegative", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--size", "-800x600"}, 2, "--size"},
+      {"RenderSizeFraction", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--size", "800.5x600"}, 2, "'800.5x600'"},
+      {"RenderFromNegative", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--from", "-1"}, 2, "--from must be a number"},
+      {"RenderFromText", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--from", "start"}, 2, "--from"},
+      {"RenderFromPastTheEnd", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--from", "100"}, 2, "past the end of the trial"},
+      {"RenderToZero", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--to", "0"}, 2, "--to must be a number"},
+      {"RenderToNaN", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--to", "nan"}, 2, "--to"},
+      {"RenderToBeforeFrom", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--from", "2", "--to", "1"}, 2, "--to 1 must be after --from 2"},
+      {"RenderFrameCap", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--fps", "50", "--speed", "0.001"}, 2, "exceed the cap"},
+      {"RenderDescriptionMissing", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--description", "{tmp}/nope.json"}, 1, "nope.json"},
+      {"RenderDescriptionMalformed", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--description", "{tmp}/malformed.json"}, 1, "malformed.json"},
+      {"RenderGnuplotMissing", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--gnuplot", "{tmp}/no-gnuplot"}, 1, "no-gnuplot"},
+      {"RenderGnuplotEmpty", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--gnuplot", ""}, 2, "--gnuplot"},
+      {"RenderFfmpegMissing", {"render", "{trials}/ts_ok", "--out", "{case}/a.mp4", "--ffmpeg", "{tmp}/no-ffmpeg"}, 1, "no-ffmpeg"},
+      {"RenderFfmpegEmpty", {"render", "{trials}/ts_ok", "--out", "{case}/a.mp4", "--ffmpeg", ""}, 2, "--ffmpeg"},
+      {"RenderUnknownOption", {"render", "{tmp}/adir", "--out", "{case}/a.gif", "--bogus"}, 2, "--bogus"},
       // ---- amos robot (serial port; a bad option is refused before the port is opened)
       {"RobotNoPort", {"robot", "--duration", "1"}, 2, "--port"},
       {"RobotPortMissing", {"robot", "--port", "{tmp}/nope-tty", "--duration", "1"}, 1, "nope-tty"},
@@ -459,6 +502,28 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     writeFile(d + "/array.json", "[1, 2, 3]\n");
     writeFile(d + "/afile", "a regular file\n");
     ASSERT_EQ(::mkdir((d + "/adir").c_str(), 0755), 0);
+    // Time series for amos render: a tiny valid one (every body at rest for 2 s), garbage, no poses.
+    trials_ = new TempDir();
+    {
+      const std::string d = trials_->path();
+      std::string header = "time_s", row;
+      std::vector<std::string> bodies = {"rear", "front"};
+      for (const char* leg : {"R0", "R1", "R2", "L0", "L1", "L2"})
+        for (const char* seg : {"_coxa", "_femur", "_tibia"}) bodies.push_back(std::string(leg) + seg);
+      for (const std::string& b : bodies)
+        for (const char* k : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"}) {
+          header += "," + b + k;
+          row += std::string(",") + (std::string(k) == "_qw" ? "1" : "0");
+        }
+      for (const char* sub : {"/ts_ok", "/ts_bad", "/ts_cols", "/ts_badsummary"}) ASSERT_EQ(::mkdir((d + sub).c_str(), 0755), 0);
+      std::string text = header + "\n";
+      for (int i = 1; i <= 20; ++i) text += std::to_string(0.1 * i) + row + "\n";
+      writeFile(d + "/ts_ok/timeseries.csv", text);
+      writeFile(d + "/ts_ok/summary.json", "{\"obstacle\": \"none\"}\n");
+      writeFile(d + "/ts_bad/timeseries.csv", "time_s,rear_x\n0.1,1\n0.2,oops\n");
+      writeFile(d + "/ts_cols/timeseries.csv", "time_s,x\n0.1,1\n0.2,2\n");
+      writeFile(d + "/ts_badsummary/summary.json", "{\"obstacle\": ");
+    }
     const nlohmann::json desc = nlohmann::json::parse(readFile(std::string(AMOS_DATA_DIR) + "/amos2.json"));
     auto variant = [&](const char* name, auto&& edit) {
       nlohmann::json j = desc;
@@ -579,16 +644,20 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
   static void TearDownTestSuite() {
     delete files_;
     files_ = nullptr;
+    delete trials_;
+    trials_ = nullptr;
   }
 
  protected:
   static TempDir* files_;
+  static TempDir* trials_;
 };
 TempDir* BadInputTest::files_ = nullptr;
+TempDir* BadInputTest::trials_ = nullptr;
 
-std::string substitute(std::string s, const std::string& tmp, const std::string& dir) {
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}, {"{data}", AMOS_DATA_DIR}})
+std::string substitute(std::string s, const std::string& tmp, const std::string& dir, const std::string& trials) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{tmp}", tmp}, {"{case}", dir}, {"{data}", AMOS_DATA_DIR},
+                                   {"{trials}", trials}})
     for (size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
   return s;
 }
@@ -598,7 +667,7 @@ TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
   if (!available(c.needs)) GTEST_SKIP() << "no " << c.needs << " yet";
   TempDir work;
   std::vector<std::string> args;
-  for (const std::string& a : c.args) args.push_back(substitute(a, files_->path(), work.path()));
+  for (const std::string& a : c.args) args.push_back(substitute(a, files_->path(), work.path(), trials_->path()));
   // Trials also get an output directory (unless the case is about --out): a failing
   // trial must not leave a summary or a time series there.
   bool hasOut = false;
