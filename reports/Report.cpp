@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "reports/Animation.h"
 #include "reports/Climb.h"
 #include "reports/Gnuplot.h"
 #include "reports/Inputs.h"
@@ -127,6 +128,7 @@ struct Section {
   std::vector<std::string> table_notes;
   std::vector<std::pair<std::string, std::string>> files;  // (label, relative path)
   std::vector<std::string> remarks;                        // extra sentences (e.g. notices inside a made section)
+  std::vector<std::pair<std::string, std::string>> animations;  // (title, relative path of a GIF)
 };
 
 class Bundle {
@@ -161,6 +163,7 @@ class Bundle {
     data_[id] = names;
     return {id, title, caption};
   }
+  const fs::path& root() const { return root_; }
   std::string dataOf(const std::string& id) const {
     const auto it = data_.find(id);
     return it == data_.end() ? "" : it->second;
@@ -328,8 +331,8 @@ std::vector<std::string> orderedGaits(const std::set<std::string>& present) {
 // ---------------------------------------------------------------------------------------
 // Table 1 and Fig. 14 (experiment "energy").
 void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section t1{"table1", "Table 1: energy of a 1 m trial", "", "", {}, {}, {}, {}, {}};
-  Section f14{"fig14", "Fig. 14: specific resistance per ω", "", "", {}, {}, {}, {}, {}};
+  Section t1{"table1", "Table 1: energy of a 1 m trial", "", "", {}, {}, {}, {}, {}, {}};
+  Section f14{"fig14", "Fig. 14: specific resistance per ω", "", "", {}, {}, {}, {}, {}, {}};
   const auto recs = recordsOf(in, "energy", "trial");
   nameConditionsIfSeveral(recs);
   std::map<Condition, std::vector<const Record*>> by;
@@ -469,7 +472,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 // Sensitivity of experiment 6 to the carpet's drape: P_t, epsilon and time per omega
 // against the run L of the carpet obstacles (data/experiments/energy_carpet_sweep.json).
 void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"energy-sweep", "Experiment 6 over the carpet's drape", "", "", {}, {}, {}, {}, {}};
+  Section s{"energy-sweep", "Experiment 6 over the carpet's drape", "", "", {}, {}, {}, {}, {}, {}};
   // (omega, run) -> P_t, epsilon, time of each trial
   std::map<std::pair<double, double>, std::array<std::vector<double>, 3>> by;
   std::set<double> runs;
@@ -533,7 +536,7 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
 
 // Energy breakdown per joint group and per leg (energy records, else single trials).
 void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"energy-breakdown", "Energy per joint group and per leg", "", "", {}, {}, {}, {}, {}};
+  Section s{"energy-breakdown", "Energy per joint group and per leg", "", "", {}, {}, {}, {}, {}, {}};
   struct Cond {
     std::string label;
     std::vector<const json*> js;
@@ -612,7 +615,7 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 
 // Fig. 12 A-C (experiment "heatmap").
 void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"fig12", "Fig. 12 A–C: success rate over obstacle height × gait", "", "", {}, {}, {}, {}, {}};
+  Section s{"fig12", "Fig. 12 A–C: success rate over obstacle height × gait", "", "", {}, {}, {}, {}, {}, {}};
   const auto recs = sectionRecords(s, out, in, "heatmap", "trial");
   if (recs.empty()) return;
   struct Cell {
@@ -701,8 +704,8 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 
 // Fig. 9 and Fig. 10 (experiment "weights": learn records, else weights.json).
 void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section f9{"fig9", "Fig. 9: learned weight ρ1* against obstacle height", "", "", {}, {}, {}, {}, {}};
-  Section f10{"fig10", "Fig. 10: convergence time", "", "", {}, {}, {}, {}, {}};
+  Section f9{"fig9", "Fig. 9: learned weight ρ1* against obstacle height", "", "", {}, {}, {}, {}, {}, {}};
+  Section f10{"fig10", "Fig. 10: convergence time", "", "", {}, {}, {}, {}, {}, {}};
   struct Pair {
     std::vector<double> rho_conv, rho_all, time_conv;
     int n = 0, conv = 0;
@@ -853,7 +856,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 
 // Fig. 11 (experiment "complex").
 void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"fig11", "Fig. 11: ρ1* per complex obstacle", "", "", {}, {}, {}, {}, {}};
+  Section s{"fig11", "Fig. 11: ρ1* per complex obstacle", "", "", {}, {}, {}, {}, {}, {}};
   const auto recs = sectionRecords(s, out, in, "complex", "learn");
   if (recs.empty()) return;
   std::vector<std::string> order;
@@ -906,7 +909,7 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
 
 // Fig. 8: one learning run's time series.
 void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"fig8", "Fig. 8: a learning run", "", "", {}, {}, {}, {}, {}};
+  Section s{"fig8", "Fig. 8: a learning run", "", "", {}, {}, {}, {}, {}, {}};
   const LearnOutput* pick = nullptr;
   for (const ResultsDir& r : in.results)
     for (const Series& se : r.series)
@@ -1044,9 +1047,32 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   out.push_back(s);
 }
 
+// The same trial as an animation (side and top view, time and phase; docs/reports.md): at
+// 10 fps, sped up so that it plays in at most 30 s.
+void climbAnimation(const TrialOutput& trial, const CsvTable& ts, const RobotGeometry& g, const ObstacleProfile& prof,
+                    const ReportOptions& o, Bundle& b, Section& s) {
+  AnimationOptions ao;
+  ao.width = 640, ao.height = 480;
+  const double span = ts.rows.back()[0] - ts.rows.front()[0];
+  ao.speed = std::max(1.0, std::ceil(span / 30));
+  const Animation a = makeAnimation(trial, ts, g, prof, ao, AnimationFormat::kGif, "climb_animation.gif");
+  b.write("figures/climb_animation.gp", a.script);
+  runGnuplot(o.gnuplot, (b.root() / "figures").string(), "climb_animation.gp");
+  if (!fs::is_regular_file(b.root() / "figures" / "climb_animation.gif"))
+    throw std::runtime_error("gnuplot did not write figures/climb_animation.gif");
+  s.animations.push_back({"The trial as an animation", "figures/climb_animation.gif"});
+  s.files.push_back({"animation (GIF)", "figures/climb_animation.gif"});
+  s.files.push_back({"its gnuplot script", "figures/climb_animation.gp"});
+  s.remarks.push_back("The animation (figures/climb_animation.gif, " + std::to_string(a.frames) + " frames at 10 fps, " +
+                      num(ao.speed) + "x the simulated time) shows the same trial from the side and from above, with the "
+                      "simulated time and the phase of the climb (approach, lean, climb, over) in each frame; "
+                      "amos render makes it in other sizes, spans and speeds, or as MP4.");
+  for (const std::string& n : a.notices) s.remarks.push_back("Note (animation): " + n + ".");
+}
+
 // The climbing picture.
 void climbSection(const Inputs& in, const ReportOptions& o, Bundle& b, std::vector<Section>& out) {
-  Section s{"climb", "The robot climbing (side view)", "", "", {}, {}, {}, {}, {}};
+  Section s{"climb", "The robot climbing (side view)", "", "", {}, {}, {}, {}, {}, {}};
   auto obstacleOf = [](const TrialOutput& t) {
     return t.summary.is_object() && t.summary.contains("obstacle") && t.summary["obstacle"].is_string()
                ? t.summary["obstacle"].get<std::string>() : std::string();
@@ -1088,12 +1114,13 @@ void climbSection(const Inputs& in, const ReportOptions& o, Bundle& b, std::vect
   s.sentence = pic.caption + ": each leg segment drawn from its body's origin along its axis (lengths from " + desc +
                "), the trunk's two segments as outlines, over the obstacle's side profile at the lane centre — the "
                "approach, the leaning, the front legs on top and the flexion over the edge.";
+  climbAnimation(*pick, ts, g, prof, o, b, s);
   out.push_back(s);
 }
 
 // Measured vs predicted current (amos validate --out).
 void validationSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
-  Section s{"validation", "Real robot: measured vs predicted current", "", "", {}, {}, {}, {}, {}};
+  Section s{"validation", "Real robot: measured vs predicted current", "", "", {}, {}, {}, {}, {}, {}};
   if (in.validations.empty()) {
     s.notice = "no validation (amos validate --out) among the inputs";
     out.push_back(s);
@@ -1261,6 +1288,10 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
       md << "\n![" << f.title << "](figures/" << f.id << ".png)\n\n" << figureLinks(f, b.dataOf(f.id), true) << "\n";
       h << "<figure><a href=\"figures/" << f.id << ".svg\"><img src=\"figures/" << f.id << ".png\" alt=\"" << html(f.title)
         << "\"></a>\n<figcaption class=\"files\">" << figureLinks(f, b.dataOf(f.id), false) << "</figcaption></figure>\n";
+    }
+    for (const auto& [title, path] : s.animations) {
+      md << "\n![" << title << "](" << path << ")\n";
+      h << "<figure><img src=\"" << html(path) << "\" alt=\"" << html(title) << "\"></figure>\n";
     }
     for (const Table& t : s.tables) {
       md << "\n" << t.md();

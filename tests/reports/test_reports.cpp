@@ -28,6 +28,7 @@
 #include <sstream>
 
 #include "reports/Climb.h"
+#include "reports/ClimbPhases.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "reports/Welch.h"
@@ -268,6 +269,8 @@ TEST(Report, EveryFileFromEveryKindOfInput) {
     }
   const std::string index = readText(t.path / "bundle" / "index.html");
   for (const std::string& id : kAllFigures) EXPECT_NE(index.find("figures/" + id + ".png"), std::string::npos) << id;
+  EXPECT_GT(fs::file_size(t.path / "bundle" / "figures" / "climb_animation.gif"), 10000u);  // the trial, animated
+  EXPECT_NE(index.find("figures/climb_animation.gif"), std::string::npos);
   EXPECT_EQ(index.find("http://"), std::string::npos);  // no network
   EXPECT_EQ(index.find("https://"), std::string::npos);
   EXPECT_NE(index.find("2000-01-01T00:01:00Z"), std::string::npos);  // the results' manifest
@@ -540,4 +543,35 @@ TEST(ClimbProfile, ArenaTerracesAheadAndBehindAsTheModelBuildsThem) {
     for (const auto& [x, z] : poly.pts) top = std::max(top, z), far = std::max(far, x);
   EXPECT_NEAR(top, 0.15, 1e-12);             // three levels of 5 cm
   EXPECT_NEAR(far, 0.965 + 2.0 + 10.0, 1e-9);  // the last level is the 10 m plateau
+}
+
+TEST(ClimbPhase, FollowsTheInstantsOfTheClimb) {
+  ClimbInstants c;
+  EXPECT_EQ(climbPhase(c, 0), "walking");  // no obstacle
+  c.obstacle = true;
+  EXPECT_EQ(climbPhase(c, 50), "approach");  // never came near the face
+  c.approach = 10, c.top = 20, c.over = 30;
+  const std::vector<std::pair<std::size_t, std::string>> expect = {
+      {0, "approach"}, {9, "approach"}, {10, "lean"}, {19, "lean"}, {20, "climb"}, {29, "climb"}, {30, "over"}, {99, "over"}};
+  for (const auto& [row, phase] : expect) EXPECT_EQ(climbPhase(c, row), phase) << row;
+  c.over = ClimbInstants::kNever;
+  EXPECT_EQ(climbPhase(c, 99), "climb");
+  c.top = ClimbInstants::kNever;
+  EXPECT_EQ(climbPhase(c, 99), "lean");
+}
+
+TEST(ClimbProfile, PlanFootprintsCoverTheLane) {
+  const ObstacleProfile step = obstacleProfile("step:h=0.1,d=0.5,length=2", 0.215);
+  ASSERT_EQ(step.plan.size(), 1u);
+  EXPECT_DOUBLE_EQ(step.plan[0].pts[0].first, 0.715);
+  EXPECT_DOUBLE_EQ(step.plan[0].pts[2].first, 2.715);
+  EXPECT_DOUBLE_EQ(step.plan[0].pts[0].second, -1.0);
+  EXPECT_DOUBLE_EQ(step.plan[0].pts[1].second, 1.0);
+  const ObstacleProfile carpet = obstacleProfile("carpet:h=0.11,run=0.06", 0.215);
+  ASSERT_EQ(carpet.plan.size(), 2u);
+  EXPECT_TRUE(carpet.plan[0].secondary);  // the drape, lighter
+  const ObstacleProfile hetero = obstacleProfile("hetero:left=0.05,right=0.1", 0.215);
+  ASSERT_EQ(hetero.plan.size(), 2u);
+  EXPECT_DOUBLE_EQ(hetero.plan[0].pts[0].second, 0.0);  // left half: y from 0 to 1
+  EXPECT_DOUBLE_EQ(hetero.plan[0].pts[1].second, 1.0);
 }
