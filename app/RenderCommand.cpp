@@ -68,11 +68,12 @@ int renderCommand(const std::vector<std::string>& args) {
     }
   }
   const std::string epilog =
-      "\nTRIAL_DIR is the --out directory of amos trial (timeseries.csv, summary.json) or a kept trial\n"
-      "series of amos run. Frames: round((to - from) x fps / speed), at most " +
+      "\nTRIAL_DIR is the --out directory of amos trial (timeseries.csv, summary.json) or a kept\n"
+      "trial series of amos run. Frames: round((to - from) x fps / speed), at most " +
       std::to_string(reports::kMaxAnimationFrames) +
-      ". Each shows the simulated time and the phase\n(approach, lean, climb, over) above a side and a top view "
-      "(docs/reports.md).\n";
+      ".\nEach frame shows the simulated time and the phase (approach, lean, climb, over) above a\n"
+      "side and a top view of the robot and its obstacle. GIF needs gnuplot (Debian gnuplot-nox),\n"
+      "MP4 also ffmpeg (Debian ffmpeg). Details: docs/reports.md.\n";
   po::variables_map vm;
   if (!parseOptions("render", "TRIAL_DIR --out FILE [options]", o, opts, vm, epilog)) return 0;
   if (inputs.empty()) throw UsageError("render: give the TRIAL_DIR to animate");
