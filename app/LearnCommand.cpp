@@ -2,6 +2,7 @@
 #include <iomanip>
 #include <sstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/AtomicFile.h"
@@ -11,6 +12,7 @@
 #include "app/FileSystem.h"
 #include "app/Heartbeat.h"
 #include "app/Learning.h"
+#include "app/OwnerLock.h"
 #include "control/StateIO.h"
 #include "model/Obstacles.h"
 
@@ -71,6 +73,9 @@ int learnCommand(const std::vector<std::string>& args) {
     makeDirectories(outDir);
     spec.curve_path = outDir + "/learning.csv";
   }
+  // One learning run per output directory: a second one would share learning.csv.part.
+  std::unique_ptr<OwnerLock> lock;
+  if (!outDir.empty()) lock = std::make_unique<OwnerLock>(outDir + "/.lock", "--out " + outDir);
 
   // Progress on stderr (docs/experiments.md): simulated time against the budget, the
   // approaches so far, rho1 and how long it has stayed unchanged.

@@ -10,6 +10,7 @@
 
 #include "app/AtomicFile.h"
 #include "app/Cli.h"
+#include "app/OwnerLock.h"
 #include "app/Experiment.h"
 #include "app/ExperimentTables.h"
 #include "app/FileSystem.h"
@@ -142,6 +143,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     return order[(*a)["key"].get<std::string>()] < order[(*b)["key"].get<std::string>()];
   });
   makeDirectories(out);
+  // One merge per output: a second one into the same directory is refused while this runs.
+  const OwnerLock lock(out + "/.lock", "merged results directory " + out);
+  if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
+    throw UsageError("merge: " + out + " already holds results; merge into a new directory");
   {
     std::string text;
     for (const json* r : all) text += r->dump() + "\n";
