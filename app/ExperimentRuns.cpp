@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -144,6 +146,20 @@ struct Child {
   int out = -1;  // read end of its stdout
 };
 
+// The children alive now (all workers'), so that a stopped run does not leave them behind.
+std::mutex& childrenMutex() {
+  static std::mutex m;
+  return m;
+}
+std::set<pid_t>& liveChildren() {
+  static std::set<pid_t> s;
+  return s;
+}
+bool& childrenStopped() {  // set by stopRunChildren: no new child after it
+  static bool stopped = false;
+  return stopped;
+}
+
 Child spawn(const std::string& exe, const std::vector<std::string>& args, const std::string& stderr_path) {
   int p[2];
   if (::pipe2(p, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
@@ -165,6 +181,9 @@ Child spawn(const std::string& exe, const std::vector<std::string>& args, const 
     throw std::runtime_error("cannot start " + exe + ": " + std::strerror(rc));
   }
   c.out = p[0];
+  std::lock_guard<std::mutex> lock(childrenMutex());
+  liveChildren().insert(c.pid);
+  if (childrenStopped()) ::kill(c.pid, SIGKILL);  // started as the run was being stopped
   return c;
 }
 
@@ -188,7 +207,7 @@ std::string readOut(int fd, double deadline, bool first_line) {
   return s;
 }
 
-int reap(pid_t pid, double timeout_s) {
+int reapNow(pid_t pid, double timeout_s) {
   const double deadline = wallNow() + timeout_s;
   int status = 0;
   while (true) {
@@ -202,6 +221,13 @@ int reap(pid_t pid, double timeout_s) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+}
+
+int reap(pid_t pid, double timeout_s) {
+  const int status = reapNow(pid, timeout_s);
+  std::lock_guard<std::mutex> lock(childrenMutex());
+  liveChildren().erase(pid);
+  return status;
 }
 
 std::string lastLine(const std::string& s) {
@@ -317,6 +343,14 @@ json executeRun(const RunContext& ctx, const RunSpec& run) {
   rec["wall_s"] = wallNow() - t0;
   rec["cpu_s"] = threadCpu() - c0;  // of this worker thread (transfer: without its child processes)
   return rec;
+}
+
+void stopRunChildren() {
+  std::lock_guard<std::mutex> lock(childrenMutex());
+  for (pid_t pid : liveChildren()) ::kill(pid, SIGTERM);  // the emulator removes its link
+  for (pid_t pid : liveChildren()) reapNow(pid, 2.0);     // SIGKILL after 2 s
+  liveChildren().clear();
+  childrenStopped() = true;
 }
 
 }  // namespace amos::app

@@ -33,4 +33,8 @@ double learnedRho1(const RunContext& ctx, const RunSpec& run);
 // result (outcome "diverged").
 nlohmann::json executeRun(const RunContext& ctx, const RunSpec& run);
 
+// Ends the child processes of runs in flight (transfer: amos emulate, amos robot): SIGTERM,
+// then SIGKILL after 2 s. For a stopped amos run, which drops those runs.
+void stopRunChildren();
+
 }  // namespace amos::app

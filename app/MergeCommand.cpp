@@ -106,6 +106,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     for (const json& r : s.records) {
       const std::string k = r["key"].get<std::string>();
       if (owner.count(k)) {
+        if (owner[k] == s.dir) continue;  // within one file the first record of a run counts, as in amos run
         if (*byKey[k] != r)
           throw UsageError("merge: run '" + k + "' is recorded differently in " + owner[k] + "/records.jsonl and " +
                            s.dir + "/records.jsonl (overlapping runs of two sessions?); remove one");

@@ -90,6 +90,10 @@ bool RecordWriter::append(const nlohmann::json& record) {
     if (::ftruncate(fd_, before) != 0)
       cut = " (and cutting back the partial record failed: " + std::string(std::strerror(errno)) +
             "; the next resume discards it)";
+    // No later append may land behind this one (a fragment, if the cut failed): the writer
+    // closes, and the records of runs still in flight are dropped like those of a stop.
+    ::close(fd_);
+    fd_ = -1;
     return WriteError(path_ + ": cannot append a record: " + std::strerror(err) + cut);
   };
   size_t done = 0;

@@ -1,4 +1,5 @@
 #include "app/RobotLog.h"
+#include "common/PartialLine.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -32,12 +33,7 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
   // A last record without its newline is what a crash of the logger leaves: skipped (and
   // reported by the caller), as amos run and amos report skip a partial last line. A
   // header without its newline is still read (nothing else to go on).
-  long partial = 0;
-  const std::size_t last_nl = text.rfind('\n');
-  if (last_nl != std::string::npos && last_nl + 1 < text.size()) {
-    partial = static_cast<long>(text.size() - last_nl - 1);
-    text.resize(last_nl + 1);
-  }
+  const long partial = dropPartialLastLine(text);
   std::istringstream in(std::move(text));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");

@@ -342,7 +342,9 @@ int runCommand(const std::vector<std::string>& argsIn) {
     stop.failed = errors.load();
     stop.out = out;
     stop.resume = resumeCommand(ctx.amos_exe, argsIn);
-    // Runs still in flight are dropped with the process (their threads never append).
+    // Runs still in flight are dropped with the process (their threads never append), and
+    // so are their child processes (transfer).
+    stopRunChildren();
     std::_Exit(stopRun(manifest, manifestPath, stop, std::cerr));
   }
   for (std::thread& t : threads) t.join();

@@ -47,12 +47,17 @@ inline FileTooLarge fileTooLarge(const std::string& path, std::uint64_t limit) {
 // regular file is judged by its size before anything is read (a sparse 100 GB file is
 // refused at once); anything else (a device, a pipe) is read up to the limit.
 inline std::string readFileLimited(const std::string& path, std::uint64_t limit) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO without a writer must not hang (it then reads as empty);
+  // cleared at once, so a pipe with a writer is read to its end as before.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0)
+    throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": cannot read: is a directory");

@@ -22,20 +22,14 @@
 #include "reports/Animation.h"
 #include "reports/Climb.h"
 #include "reports/Gnuplot.h"
+#include "common/DataDir.h"
 #include "reports/Inputs.h"
-
-#ifndef AMOS_DATA_DIR
-#define AMOS_DATA_DIR "data"
-#endif
 
 namespace amos::reports {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string defaultDescriptionPath() {
-  if (const char* env = std::getenv("AMOS_DATA_DIR")) return std::string(env) + "/amos2.json";
-  return std::string(AMOS_DATA_DIR) + "/amos2.json";
-}
+std::string defaultDescriptionPath() { return amos::dataDir() + "/amos2.json"; }
 
 namespace {
 
@@ -1120,7 +1114,13 @@ void climbSection(const Inputs& in, const ReportOptions& o, Bundle& b, std::vect
   s.sentence = pic.caption + ": each leg segment drawn from its body's origin along its axis (lengths from " + desc +
                "), the trunk's two segments as outlines, over the obstacle's side profile at the lane centre — the "
                "approach, the leaning, the front legs on top and the flexion over the edge.";
-  climbAnimation(*pick, ts, g, prof, o, b, s);
+  // The animation is an extra: if it cannot be made (a gnuplot without the gif terminal, a
+  // series too short), the section keeps its picture and says why.
+  try {
+    climbAnimation(*pick, ts, g, prof, o, b, s);
+  } catch (const std::exception& e) {
+    s.remarks.push_back(std::string("No animation: ") + e.what() + ".");
+  }
   out.push_back(s);
 }
 

@@ -21,7 +21,7 @@ echo "install-deps: installing ${missing[*]} with their dependencies (log: $log)
 t0=$SECONDS
 before=$(dpkg-query -W -f='${Installed-Size}\n' 2>/dev/null | awk '{s+=$1} END {print s+0}')
 if ! { $SUDO apt-get update -q &&
-       DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"; } \
+       $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"; } \
      >"$log" 2>&1; then
   echo "install-deps: apt-get failed; the end of $log:" >&2
   tail -n 30 "$log" >&2

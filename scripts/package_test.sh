@@ -14,11 +14,11 @@ SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 deb=$(ls "$build"/amos_*.deb)
 echo "package_test: $(basename "$deb"), $(du -k "$deb" | cut -f1) KiB; depends: $(dpkg-deb -f "$deb" Depends)"
 log="${TMPDIR:-/tmp}/amos-package-install.log"
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q "$deb" >"$log" 2>&1 ||
+$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb" >"$log" 2>&1 ||
   { tail -n 30 "$log" >&2; exit 1; }
-trap 'DEBIAN_FRONTEND=noninteractive $SUDO apt-get remove -y -q amos >>"$log" 2>&1 || true' EXIT
-
 work=$(mktemp -d)
+trap '$SUDO env DEBIAN_FRONTEND=noninteractive apt-get remove -y -q amos >>"$log" 2>&1 || true; rm -rf "$work"' EXIT
+
 cd "$work"
 fail() { echo "package_test: FAILED: $*" >&2; exit 1; }
 [ "$(command -v amos)" = /usr/bin/amos ] || fail "amos is not /usr/bin/amos"
@@ -29,5 +29,4 @@ grep -q '"description": *"/usr/share/amos/amos2.json"' t/summary.json ||
   fail "the trial did not read /usr/share/amos/amos2.json: $(grep description t/summary.json)"
 env -u AMOS_DATA_DIR amos run weights --quick --list --out r >list.txt 2>&1 || fail "run --list: $(cat list.txt)"
 [ -s list.txt ] || fail "run --list printed nothing"
-rm -rf "$work"
 echo "package_test: installed amos runs from /usr/bin with its data in /usr/share/amos"
