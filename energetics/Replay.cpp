@@ -1,4 +1,5 @@
 #include "energetics/Replay.h"
+#include "common/PartialLine.h"
 #include "common/ReadFile.h"
 
 #include <cmath>
@@ -168,14 +169,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 RecordedTrajectory readTrajectoryCsv(const std::string& path, const ElectricalParams& p) {
   std::string text = readFileLimited(path, kLineFileLimit);
-  // One rule for line files (docs/reliability.md): a last line without its newline is what
-  // a crash of the writer leaves; it is skipped and its size reported in partial_bytes.
-  long partial = 0;
-  const std::size_t last_nl = text.rfind('\n');
-  if (last_nl != std::string::npos && last_nl + 1 < text.size()) {
-    partial = static_cast<long>(text.size() - last_nl - 1);
-    text.resize(last_nl + 1);
-  }
+  const long partial = dropPartialLastLine(text);  // reported in partial_bytes
   std::istringstream in(std::move(text));
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file");

@@ -5,14 +5,27 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "RunHelpers.h"
 
 namespace amos::runtest {
+
+// Polls cond every 5 ms until it holds (true) or seconds have passed (false).
+inline bool waitFor(const std::function<bool()>& cond, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!cond()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
 
 // 8 trials of 3 simulated seconds (a few seconds in all), one job by default.
 inline std::vector<std::string> tinyRun(const std::string& out, std::vector<std::string> extra = {}) {

@@ -17,15 +17,6 @@ using nlohmann::json;
 
 namespace {
 
-bool waitFor(const std::function<bool()>& cond, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!cond()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
-
 std::string joined(const std::vector<std::string>& args) {
   std::string s = AMOS_EXE;
   for (const std::string& a : args) s += " " + a;
