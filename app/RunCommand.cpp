@@ -246,7 +246,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   makeDirectories(out);
   const OwnerLock lock(out + "/.lock", "results directory " + out);
   StopSignals signals;  // from here a signal ends the run through stopRun
-  resumed = checkResultsDir(out, cfg, hash, shardText, slice);
+  resumed = checkResultsManifest(out, cfg, hash, shardText);  // records: checked as they are read below
   if (resumed) {
     manifest = *resumed;
   } else {

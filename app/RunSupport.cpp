@@ -80,22 +80,29 @@ void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std
                      (shard.empty() ? "the whole experiment" : "shard " + shard) + "; use another --out");
 }
 
-std::optional<json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg, const std::string& hash,
-                                    const std::string& shard, const std::vector<RunSpec>& slice) {
+std::optional<json> checkResultsManifest(const std::string& dir, const ExperimentConfig& cfg, const std::string& hash,
+                                         const std::string& shard) {
   const std::string manifestPath = dir + "/manifest.json", recordsPath = dir + "/records.jsonl";
   std::optional<json> manifest;
   if (fileExists(manifestPath)) {
     manifest = readManifest(manifestPath);
     checkResumable(*manifest, cfg, hash, shard, dir);
-  } else {
-    // Records without a manifest: nothing says which configuration made them, and a new
-    // manifest would claim this one for them.
-    struct stat st {};
-    if (::stat(recordsPath.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > 0))
-      throw UsageError("run: " + dir + " has records.jsonl but no manifest.json: cannot tell which configuration "
-                       "made those records; restore the manifest, move records.jsonl away, or use another --out");
     return manifest;
   }
+  // Records without a manifest: nothing says which configuration made them, and a new
+  // manifest would claim this one for them.
+  struct stat st {};
+  if (::stat(recordsPath.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > 0))
+    throw UsageError("run: " + dir + " has records.jsonl but no manifest.json: cannot tell which configuration "
+                     "made those records; restore the manifest, move records.jsonl away, or use another --out");
+  return manifest;
+}
+
+std::optional<json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg, const std::string& hash,
+                                    const std::string& shard, const std::vector<RunSpec>& slice) {
+  const std::string recordsPath = dir + "/records.jsonl";
+  std::optional<json> manifest = checkResultsManifest(dir, cfg, hash, shard);
+  if (!manifest) return manifest;
   std::set<std::string> keys;
   for (const RunSpec& r : slice) keys.insert(r.key);
   for (const json& r : readRecords(recordsPath, false).records) {

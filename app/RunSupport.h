@@ -31,6 +31,10 @@ void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg,
 std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg,
                                               const std::string& hash, const std::string& shard,
                                               const std::vector<RunSpec>& slice);
+// Its manifest part alone (resumable, or no records without one), for the check under the
+// lock: amos run then reads the records itself and refuses foreign keys as it does so.
+std::optional<nlohmann::json> checkResultsManifest(const std::string& dir, const ExperimentConfig& cfg,
+                                                   const std::string& hash, const std::string& shard);
 
 // "a: 1 vs 2; b: ..." for the top-level fields of two configuration objects that differ.
 std::string configDifferences(const nlohmann::json& a, const nlohmann::json& b);
