@@ -1,7 +1,9 @@
-// amos energy-study: experiment 6 (paper Table 1) on the model, with the calibrated
-// parameters and without refitting: an 11 cm obstacle covered by a carpet ramp, rho1 x omega
-// for omega = 0.1, 1, 10, plus walking 1 m without obstacle; repetitions with different
-// sensor-noise seeds. Writes energy_study.json, energy_study_cases.csv, energy_study_trials.csv.
+// amos energy-study: experiment 6 (paper Table 1) on the model in one process, with the
+// calibrated parameters and without refitting: experiment 6's obstacle (the carpet-covered
+// 11 cm step of data/experiments/energy.json), learned rho1 x omega for omega = 0.1, 1, 10,
+// plus walking 1 m without obstacle; repetitions with different sensor-noise seeds. Writes
+// energy_study.json, energy_study_cases.csv, energy_study_trials.csv. (`amos run energy` is
+// the same experiment as a resumable, parallel grid.)
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -12,7 +14,10 @@
 #include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/EnergyRuns.h"
+#include "app/Experiment.h"
 #include "app/FileSystem.h"
+#include "app/ResultsStore.h"
+#include "app/Weights.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "model/Obstacles.h"
@@ -41,12 +46,6 @@ Stat stat(const std::vector<double>& v) {
   return s;
 }
 
-std::string repoDir() {
-  const std::string p = energetics::defaultParameterFile();  // <repo>/data/servo_electrical.json
-  std::string d = p.substr(0, p.find_last_of('/'));
-  return d.substr(0, d.find_last_of('/'));
-}
-
 std::string csvNum(double v) {
   if (!std::isfinite(v)) return "";
   std::ostringstream os;
@@ -58,60 +57,88 @@ std::string csvNum(double v) {
 
 int energyStudyCommand(const std::vector<std::string>& args);
 const CommandRegistration kEnergyStudyRegistration{
-    "energy-study", "experiment 6: energy and specific resistance over an 11 cm carpet-ramp obstacle (rho1 x 0.1, 1, 10)",
+    "energy-study", "experiment 6: energy and specific resistance over the 11 cm carpet-covered obstacle (learned rho1 x 0.1, 1, 10)",
     energyStudyCommand};
 
 int energyStudyCommand(const std::vector<std::string>& args) {
+  // The defaults are experiment 6's own (data/experiments/energy.json), so this command and
+  // `amos run energy` study the same obstacle, rho1 table, noise, rate and repetitions.
+  const std::string expPath = experimentFilePath("energy");
+  const ExperimentConfig exp = loadExperiment(expPath, false);
+  std::string defaultObstacle;
+  for (const NamedObstacle& o : exp.obstacles)
+    if (o.spec != "none" && defaultObstacle.empty()) defaultObstacle = o.spec;
+  if (defaultObstacle.empty()) throw std::runtime_error(expPath + ": obstacles: needs an obstacle other than none");
   po::options_description o("energy-study options");
   o.add_options()
-      ("rho1", po::value<double>()->default_value(0.25), "hand value of rho1 for the 11 cm obstacle (no learned-weights table yet; see docs/energetics.md)")
-      ("height", po::value<double>()->default_value(0.11), "obstacle height [m]")
-      ("ramp-length", po::value<double>()->default_value(0.30), "horizontal length of the carpet slope [m] (0.30: 20 degrees for 11 cm)")
-      ("obstacle-distance", po::value<double>()->default_value(0.5), "robot front to the box face at the top of the ramp [m] (the middle of the 1 m traverse)")
-      ("reps", po::value<int>()->default_value(3), "repetitions per case (seeds 1..reps)")
-      ("noise", po::value<double>()->default_value(0.02), "uniform sensor noise (the original's 0.02)")
-      ("control-rate", po::value<double>()->default_value(27.0), "control rate [Hz] (27: the real robot's, as the calibration)")
-      ("time-limit", po::value<double>()->default_value(600.0), "simulated seconds per trial")
+      ("obstacle", po::value<std::string>()->default_value(defaultObstacle), "obstacle spec (the default is experiment 6's, from data/experiments/energy.json; the first version's rigid ramp: ramp:h=0.11,length=0.3,d=0.5)")
+      ("rho1", po::value<double>(), "fixed rho1 (default: the learned-weights table at the obstacle's height and the wave gait's c)")
+      ("weights", po::value<std::string>(), "learned-weights table (default: energy.json's weights_file, else data/learned_weights.json)")
+      ("reps", po::value<int>()->default_value(exp.trials), "repetitions per case (seeds 1..reps)")
+      ("noise", po::value<double>()->default_value(exp.noise), "uniform sensor noise (the original's 0.02)")
+      ("control-rate", po::value<double>()->default_value(exp.control_rate_hz), "control rate [Hz] (27: the real robot's, as the calibration)")
+      ("time-limit", po::value<double>()->default_value(exp.time_limit_s), "simulated seconds per trial")
       ("electrical", po::value<std::string>(), "servo electrical parameters (default: data/servo_electrical.json)")
-      ("out", po::value<std::string>()->default_value(repoDir() + "/results/energy_study"), "output directory")
+      ("out", po::value<std::string>()->default_value("results/energy_study"), "output directory")
       ("json", "print the study as one JSON object on the last stdout line");
   po::variables_map vm;
   if (!parseOptions("energy-study", "[options]", o, args, vm,
-                    "\nCases: no obstacle; ramp:h=H,length=L,d=D with omega = 0.1, 1, 10 (rho1 x omega). Every trial is a\n"
+                    "\nCases: no obstacle; the obstacle with omega = 0.1, 1, 10 (rho1 x omega). Every trial is a\n"
                     "1 m traverse (wave gait, neural controller, BJC on, learning off) with the reflex counted but not\n"
                     "ending the trial (the carpet lets even weak leaning get over, as in the real experiment).\n"
-                    "P_t mean +- SD (sample SD over the repetitions) and epsilon = P_t/(m g d) per case.\n"))
+                    "P_t mean +- SD (sample SD over the repetitions) and epsilon = P_t/(m g d) per case.\n"
+                    "`amos run energy` runs the same experiment as a resumable grid (docs/experiments.md).\n"))
     return 0;
-  const double rho1 = vm["rho1"].as<double>(), h = vm["height"].as<double>(), len = vm["ramp-length"].as<double>(),
-               d = vm["obstacle-distance"].as<double>(), noise = vm["noise"].as<double>(),
-               rate = vm["control-rate"].as<double>(), limit = vm["time-limit"].as<double>();
+  const std::string obstacle = vm["obstacle"].as<std::string>();
+  const double noise = vm["noise"].as<double>(), rate = vm["control-rate"].as<double>(),
+               limit = vm["time-limit"].as<double>();
   const int reps = vm["reps"].as<int>();
-  if (!(rho1 >= 0 && rho1 <= 100)) throw UsageError("energy-study: --rho1 must be in [0, 100]");
+  if (vm.count("rho1") && vm.count("weights")) throw UsageError("energy-study: --rho1 and --weights exclude each other");
+  if (vm.count("rho1") && !(vm["rho1"].as<double>() >= 0 && vm["rho1"].as<double>() <= 100))
+    throw UsageError("energy-study: --rho1 must be in [0, 100]");
   if (reps < 1 || reps > 100) throw UsageError("energy-study: --reps must be in [1, 100]");
   if (!model::kSensorNoise.contains(noise)) throw UsageError("energy-study: --noise must be in " + std::string(model::kSensorNoise.text));
   if (!model::kControlRateHz.contains(rate)) throw UsageError("energy-study: --control-rate must be in " + std::string(model::kControlRateHz.text));
   if (!(limit > 0 && limit <= 1e5)) throw UsageError("energy-study: --time-limit must be in (0, 1e5] s");
-  // The ramp's geometry, named by option (makeTerrain below checks the combination).
-  if (!(h >= 0.001 && h <= 0.4)) throw UsageError("energy-study: --height must be in [0.001, 0.4] m");
-  if (!(len > 0 && len <= 10)) throw UsageError("energy-study: --ramp-length must be in (0, 10] m");
-  if (!(d >= 0 && d <= 10)) throw UsageError("energy-study: --obstacle-distance must be in [0, 10] m");
-  std::ostringstream ramp;
-  ramp << "ramp:h=" << h << ",length=" << len << ",d=" << d;
+  if (obstacle == "none") throw UsageError("energy-study: --obstacle: the no-obstacle case is always run; give the obstacle");
   const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
+  double obstacleH = 0;
   try {
-    model::makeTerrain(ramp.str(), desc.trunk.length / 2);
+    model::makeTerrain(obstacle, desc.trunk.length / 2);
+    obstacleH = obstacleHeight(obstacle);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("energy-study: --height, --ramp-length, --obstacle-distance: ") + e.what());
+    throw UsageError(std::string("energy-study: --obstacle: ") + e.what());
+  }
+  // rho1: fixed, or looked up as `amos run energy` does (at the obstacle's h, wave's c).
+  double rho1 = 0;
+  std::string rho1Source;
+  if (vm.count("rho1")) {
+    rho1 = vm["rho1"].as<double>();
+    rho1Source = "--rho1";
+  } else {
+    const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
+                           : !exp.weights_file.empty() ? exp.weights_file
+                                                       : defaultWeightsPath();
+    if (!fileExists(wp))
+      throw UsageError("energy-study: no learned-weights table at " + wp + ": pass --weights FILE or a fixed --rho1");
+    WeightsTable t;
+    try {
+      t = loadWeights(wp);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("energy-study: --weights: ") + e.what());
+    }
+    rho1 = t.lookup(obstacleH, control::gaitByName("wave"));
+    std::ostringstream os;
+    os << wp << " at h = " << obstacleH << " m, c = " << control::gaitByName("wave");
+    rho1Source = os.str();
   }
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);
   const std::string outDir = vm["out"].as<std::string>();
   makeDirectories(outDir);
 
-  const std::vector<Case> cases = {{"no obstacle", "none", 1.0},
-                                   {"omega 0.1", ramp.str(), 0.1},
-                                   {"omega 1", ramp.str(), 1.0},
-                                   {"omega 10", ramp.str(), 10.0}};
+  std::vector<Case> cases = {{"no obstacle", "none", 1.0}};
+  for (double w : exp.omegas) cases.push_back({"omega " + formatNumber(w), obstacle, w});
   nlohmann::json study = {{"format", "amos-energy-study/1"},
                           {"experiment", "experiments.md sec. 6 (paper Table 1, Fig. 14), on the Simbody model"},
                           {"version", versionString()},
@@ -119,9 +146,9 @@ int energyStudyCommand(const std::vector<std::string>& args) {
                                           {"quiescent_current_a", ep.quiescent_current_a}}},
                           {"description", {{"file", model::defaultDescriptionPath()},
                                            {"fnv1a64", fileFingerprint(model::defaultDescriptionPath())}}},
-                          {"setup", {{"gait", "wave"}, {"c", control::gaitByName("wave")}, {"rho1", rho1},
+                          {"setup", {{"gait", "wave"}, {"c", control::gaitByName("wave")}, {"rho1", rho1}, {"rho1_source", rho1Source},
                                      {"control_rate_hz", rate}, {"noise", noise}, {"seeds", reps},
-                                     {"distance_m", 1.0}, {"time_limit_s", limit}, {"obstacle", ramp.str()},
+                                     {"distance_m", 1.0}, {"time_limit_s", limit}, {"obstacle", obstacle},
                                      {"reflex_ends_trial", false}, {"learning", false}, {"energy_resolution", "step"}}},
                           {"cases", nlohmann::json::array()}};
   std::ostringstream trialsCsv, casesCsv;
@@ -133,7 +160,8 @@ int energyStudyCommand(const std::vector<std::string>& args) {
 
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
-  human << std::fixed;
+  human << std::fixed << "energy-study: " << obstacle << ", rho1 " << std::setprecision(3) << rho1 << " ("
+        << rho1Source << "), " << reps << (reps == 1 ? " repetition" : " repetitions") << " per case" << std::endl;
   for (const Case& c : cases) {
     nlohmann::json cj = {{"case", c.name}, {"omega", c.omega}, {"rho1", rho1}, {"obstacle", c.obstacle},
                          {"trials", nlohmann::json::array()}};

@@ -190,6 +190,13 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
     if (!j.contains("quick")) throw std::runtime_error(path + ": has no \"quick\" block for --quick");
     readFields(j["quick"], c, path + ".quick");
   }
+  // A relative table path names a file beside the experiment file (as data/experiments/
+  // energy.json names ../learned_weights_11cm_wave.json), so it holds from any working
+  // directory and in an installed share/amos as in the source tree.
+  if (!c.weights_file.empty() && c.weights_file[0] != '/') {
+    const auto slash = path.find_last_of('/');
+    if (slash != std::string::npos) c.weights_file = path.substr(0, slash + 1) + c.weights_file;
+  }
   return c;
 }
 

@@ -171,6 +171,25 @@ TEST(Config, HashCoversEveryValueButNotTheWeightsPath) {
   EXPECT_EQ(ExperimentConfig::fromJson(a.toJson(), "m").hash(), a.hash());
 }
 
+TEST(Config, RelativeWeightsFileIsBesideTheExperimentFile) {
+  const std::string dir = tempPath("wdir");
+  std::filesystem::create_directories(dir + "/experiments");
+  const std::string p = dir + "/experiments/energy.json";
+  std::ofstream(p) << R"({"experiment": "energy", "weights_file": "../table.json"})";
+  EXPECT_EQ(loadExperiment(p, false).weights_file, dir + "/experiments/../table.json");
+  std::ofstream(p) << R"({"experiment": "energy", "weights_file": "/abs/table.json"})";
+  EXPECT_EQ(loadExperiment(p, false).weights_file, "/abs/table.json");
+  // The shipped experiment 6 names a table that exists and has the (11 cm, wave) cell.
+  const ExperimentConfig e = fileConfig("energy");
+  ASSERT_FALSE(e.weights_file.empty());
+  const WeightsTable t = loadWeights(e.weights_file);
+  const double rho1 = t.lookup(0.11, 0.03);
+  EXPECT_GT(rho1, 0.05);
+  EXPECT_LT(rho1, 2.0);
+  EXPECT_EQ(fileConfig("energy_carpet_sweep").weights_file, e.weights_file);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Weights, InterpolatesLinearlyInHAndCAndClampsOutside) {
   WeightsTable t;
   auto cell = [](double h, double c, double mean) {
