@@ -112,11 +112,16 @@ std::vector<double> EnergyObserver::logValues() const {
 void EnergyObserver::summarize(const model::SimRobot& robot, const TrialResult& result, nlohmann::json& j) const {
   const energetics::TrialSummary s = summary(robot.weight(), result.distance_m);
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  j["energy_Ws"] = num(s.energy_ws);
-  j["mean_current_A"] = num(s.mean_current_a);
-  j["mean_power_W"] = num(s.mean_power_w);
+  j["energy_ws"] = num(s.energy_ws);
+  j["mean_current_a"] = num(s.mean_current_a);
+  j["mean_power_w"] = num(s.mean_power_w);
   j["specific_resistance"] = num(s.specific_resistance);
   nlohmann::json e = energetics::toJson(s);
+  // Each fact once (docs/results.md): the trial's time, distance and speed, and the energy
+  // figures just written, live at the top level; "energetics" keeps what only it knows.
+  for (const char* k : {"duration_s", "distance_m", "speed_m_s", "energy_ws", "mean_current_a", "mean_power_w",
+                        "specific_resistance"})
+    e.erase(k);
   e["resolution"] = energyResolutionName(resolution_);
   e["integrator"] = energetics::busIntegratorName(opts_.integrator);
   e["physics_steps"] = physics_steps_;
@@ -131,8 +136,8 @@ void EnergyObserver::summarize(const model::SimRobot& robot, const TrialResult& 
 std::string energyHelp() {
   return "Energy (every trial): the 19 servos' supply current on the 5 V bus is integrated at every physics\n"
          "step (docs/energetics.md; parameters in data/servo_electrical.json, the board quiescent current\n"
-         "fitted with `amos calibrate-energy`). Summary: energy_Ws = P_t = integral of U*I dt, mean_current_A,\n"
-         "mean_power_W, specific_resistance = P_t/(m*g*distance_m) with m*g of the model, and 'energetics'\n"
+         "fitted with `amos calibrate-energy`). Summary: energy_ws = P_t = integral of U*I dt, mean_current_a,\n"
+         "mean_power_w, specific_resistance = P_t/(m*g*distance_m) with m*g of the model, and 'energetics'\n"
          "(what the ZAP 25 sensor would report, energy by joint group TC/CTr/FTi/BJ, by leg and by motor).\n"
          "Time series: supply_current_a (period mean), current_adc (ZAP 25 8-bit count at the period's end),\n"
          "sensor_current_a (decoded count), power_w, energy_ws (cumulative).\n"
@@ -144,8 +149,8 @@ void printEnergyLine(std::ostream& out, const nlohmann::json& j) {
   auto get = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan(""); };
   const auto flags = out.flags();
   const auto prec = out.precision();
-  out << std::fixed << std::setprecision(1) << "energy " << get("energy_Ws") << " W s, mean current "
-      << std::setprecision(3) << get("mean_current_A") << " A, mean power " << get("mean_power_W")
+  out << std::fixed << std::setprecision(1) << "energy " << get("energy_ws") << " W s, mean current "
+      << std::setprecision(3) << get("mean_current_a") << " A, mean power " << get("mean_power_w")
       << " W, specific resistance " << get("specific_resistance") << "\n";
   out.flags(flags);
   out.precision(prec);

@@ -60,9 +60,9 @@ class EnergyObserver : public TrialObserver {
   // supply_current_a, current_adc, sensor_current_a, power_w, energy_ws
   std::vector<std::string> logNames() const override;
   std::vector<double> logValues() const override;
-  // Adds energy_Ws, mean_current_A, mean_power_W, specific_resistance (m g from the
-  // robot, distance = the trial's forward progress) and "energetics" (the full summary:
-  // sensor-based figures, breakdowns, parameters used).
+  // Adds energy_ws, mean_current_a, mean_power_w, specific_resistance (m g from the
+  // robot, distance = the trial's forward progress) and "energetics" (the rest of the
+  // summary: sensor-based figures, breakdowns, parameters used; not repeating the top level).
   void summarize(const model::SimRobot& robot, const TrialResult& result, nlohmann::json& j) const override;
 
   // The building blocks, also for tests and other loops:

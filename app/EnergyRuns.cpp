@@ -74,12 +74,13 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
   out.max_bj_rad = controller.maxBj();
   const TrialResult& r = out.trial;
   nlohmann::json j = trialResultJson(r);
+  // The keys of amos trial's summary (no control_rate_hz beside control_period_s, m g only in
+  // "energetics": each fact once, docs/results.md).
   j.update({{"controller", "neural"},
             {"c", su.controller.c},
             {"bjc", su.controller.bjc_enabled ? "ico" : "off"},
             {"rho1", su.controller.rho1_initial},
             {"omega", su.controller.ico.omega},
-            {"control_rate_hz", 1.0 / su.controller.control_period_s},
             {"obstacle", so.obstacle},
             {"seed", so.seed},
             {"noise", so.noise < 0 ? desc.sensors.noise_amplitude : so.noise},
@@ -87,7 +88,6 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
             {"reflex_periods", out.reflex_periods},
             {"max_bj_deg", out.max_bj_rad * 180 / M_PI},
             {"mass_kg", desc.totalMass()},
-            {"mg_n", robot.weight()},
             {"step_s", robot.stepSize()},
             {"control_period_s", robot.controlPeriod()},
             {"description", descPath}});

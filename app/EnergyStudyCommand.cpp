@@ -128,7 +128,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   trialsCsv << "case,omega,seed,obstacle,outcome,time_s,distance_m,energy_ws,mean_current_a,mean_power_w,"
                "specific_resistance,sensor_specific_resistance,max_pitch_deg,max_bj_deg,reflex_periods,"
                "energy_TC_ws,energy_CTr_ws,energy_FTi_ws,energy_BJ_ws\n";
-  casesCsv << "case,omega,rho1,n,successes,P_t_mean_ws,P_t_sd_ws,epsilon_mean,epsilon_sd,time_mean_s,"
+  casesCsv << "case,omega,rho1,n,successes,energy_mean_ws,energy_sd_ws,epsilon_mean,epsilon_sd,time_mean_s,"
               "mean_power_w,sensor_epsilon_mean\n";
 
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
@@ -187,8 +187,8 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     cj["n"] = reps;
     cj["successes"] = successes;
-    cj["P_t_mean_ws"] = num(P.mean);
-    cj["P_t_sd_ws"] = num(P.sd);
+    cj["energy_mean_ws"] = num(P.mean);
+    cj["energy_sd_ws"] = num(P.sd);
     cj["epsilon_mean"] = num(E.mean);
     cj["epsilon_sd"] = num(E.sd);
     cj["time_mean_s"] = num(T.mean);
@@ -207,7 +207,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   for (const auto& cj : study["cases"]) {
     auto g = [&](const char* k) { return cj[k].is_number() ? cj[k].get<double>() : std::nan(""); };
     human << std::left << std::setw(14) << cj["case"].get<std::string>() << std::right << std::setprecision(1)
-              << std::setw(9) << g("P_t_mean_ws") << " +- " << std::setw(6) << g("P_t_sd_ws") << "     "
+              << std::setw(9) << g("energy_mean_ws") << " +- " << std::setw(6) << g("energy_sd_ws") << "     "
               << std::setprecision(2) << std::setw(6) << g("epsilon_mean") << " +- " << std::setw(5) << g("epsilon_sd")
               << "   (" << cj["successes"].get<int>() << "/" << cj["n"].get<int>() << ")\n";
   }

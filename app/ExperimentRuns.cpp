@@ -126,14 +126,14 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   for (const char* k : {"outcome", "reason", "time_s", "distance_m", "lateral_m", "speed_m_s", "max_pitch_deg",
                         "max_roll_deg", "control_steps", "reflex_periods", "max_bj_deg"})
     if (s.contains(k)) rec[k] = s[k];
-  rec["energy_ws"] = numOrNull(s, "energy_Ws");
-  rec["mean_current_a"] = numOrNull(s, "mean_current_A");
-  rec["mean_power_w"] = numOrNull(s, "mean_power_W");
+  rec["energy_ws"] = numOrNull(s, "energy_ws");
+  rec["mean_current_a"] = numOrNull(s, "mean_current_a");
+  rec["mean_power_w"] = numOrNull(s, "mean_power_w");
   rec["specific_resistance"] = numOrNull(s, "specific_resistance");
   if (s.contains("energetics")) {
     const json& e = s["energetics"];
-    if (e.contains("energy_by_group_ws")) rec["energy_by_group"] = e["energy_by_group_ws"];
-    if (e.contains("energy_by_leg_ws")) rec["energy_by_leg"] = e["energy_by_leg_ws"];
+    if (e.contains("energy_by_group_ws")) rec["energy_by_group_ws"] = e["energy_by_group_ws"];
+    if (e.contains("energy_by_leg_ws")) rec["energy_by_leg_ws"] = e["energy_by_leg_ws"];
   }
   if (run.keep_series) writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
   return rec;

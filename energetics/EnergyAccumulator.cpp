@@ -97,8 +97,14 @@ TrialSummary EnergyAccumulator::summary(double mg_n, double distance_m) const {
     attributed += e;
   }
   // Only SharedBus makes the total differ from the sum of the parts (its clamp); for
-  // current-only traces there are no parts.
-  s.bus_clamp_ws = attributed != 0 ? energy_ws_ - attributed : 0.0;
+  // current-only traces there are no parts. The clamp only ever adds (the bus current is
+  // max(0, sum of the parts)), so the difference is >= 0; the total and the parts are sums
+  // in different orders, and under the other policies their round-off (~1e-14 of the
+  // total) would print as e.g. -2.3e-11 W s. A difference below 1e-9 of the total is that
+  // round-off (and no clamp so small matters): 0.
+  const double clamp = attributed != 0 ? energy_ws_ - attributed : 0.0;
+  const double roundoff = 1e-9 * (std::abs(energy_ws_) + std::abs(attributed));
+  s.bus_clamp_ws = std::abs(clamp) <= roundoff ? 0.0 : clamp;
   return s;
 }
 

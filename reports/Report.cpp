@@ -24,6 +24,7 @@
 #include "reports/Gnuplot.h"
 #include "common/DataDir.h"
 #include "reports/Inputs.h"
+#include "reports/KeyFallback.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -197,43 +198,6 @@ std::vector<const Record*> sectionRecords(Section& s, std::vector<Section>& out,
   return recs;
 }
 
-// The value at a path of keys, or nullptr when a step is missing.
-const json* atPath(const json& j, const std::vector<std::string>& path) {
-  const json* p = &j;
-  for (const std::string& k : path) {
-    if (!p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p;
-}
-
-double firstNumber(const json& j, const std::vector<std::vector<std::string>>& paths) {
-  for (const auto& path : paths) {
-    const json* p = atPath(j, path);
-    if (p && p->is_number()) return p->get<double>();
-  }
-  return kNaN;
-}
-
-const json* firstObject(const json& j, const std::vector<std::vector<std::string>>& paths) {
-  for (const auto& path : paths) {
-    const json* p = atPath(j, path);
-    if (p && p->is_object()) return p;
-  }
-  return nullptr;
-}
-
-double energyOf(const json& j) {
-  return firstNumber(j, {{"energy_ws"}, {"energy_Ws"}, {"energetics", "energy_ws"}});
-}
-double epsilonOf(const json& j) { return firstNumber(j, {{"specific_resistance"}, {"energetics", "specific_resistance"}}); }
-const json* groupsOf(const json& j) {
-  return firstObject(j, {{"energy_by_group"}, {"energy_by_group_ws"}, {"energetics", "energy_by_group_ws"}});
-}
-const json* legsOf(const json& j) {
-  return firstObject(j, {{"energy_by_leg"}, {"energy_by_leg_ws"}, {"energetics", "energy_by_leg_ws"}});
-}
-
 // Energy conditions: "none" (no obstacle) or (obstacle, ω), in the order of the obstacle
 // name, then ω 0.1, 1, 10, ..., none last. The obstacle's name is shown only when the
 // records hold more than one obstacle (a sweep, e.g. of the carpet's run).
@@ -338,7 +302,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::map<Condition, std::vector<const Record*>> by;
   int noEnergy = 0;
   for (const Record* R : recs) {
-    if (std::isnan(energyOf(R->j))) {
+    if (std::isnan(energyWsOf(R->j))) {
       ++noEnergy;
       continue;
     }
@@ -364,8 +328,8 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     std::vector<double> e, eps;
     int ok = 0;
     for (const Record* R : rs) {
-      e.push_back(energyOf(R->j));
-      const double x = epsilonOf(R->j);
+      e.push_back(energyWsOf(R->j));
+      const double x = specificResistanceOf(R->j);
       if (std::isfinite(x)) eps.push_back(x);
       ok += R->outcome == "success";
     }
@@ -484,7 +448,7 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
     if (at != std::string::npos) run = std::atof(spec.c_str() + at + 4);
     const double w = std::isnan(R->param("omega")) ? 1.0 : R->param("omega");
     auto& v = by[{w, run}];
-    const double vals[3] = {energyOf(R->j), epsilonOf(R->j),
+    const double vals[3] = {energyWsOf(R->j), specificResistanceOf(R->j),
                             R->j.contains("time_s") && R->j["time_s"].is_number() ? R->j["time_s"].get<double>() : kNaN};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(vals[k])) v[k].push_back(vals[k]);
@@ -547,13 +511,13 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     std::map<Condition, std::vector<const json*>> by;
     nameConditionsIfSeveral(recordsOf(in, "energy", "trial"));
     for (const Record* R : recordsOf(in, "energy", "trial"))
-      if (groupsOf(R->j) && legsOf(R->j)) by[conditionOf(*R)].push_back(&R->j);
+      if (energyByGroupOf(R->j) && energyByLegOf(R->j)) by[conditionOf(*R)].push_back(&R->j);
     for (const auto& [c, js] : by) conds.push_back({c.label(), js});
     source = "the energy experiment's trials, mean over repetitions";
   }
   if (conds.empty()) {
     for (const TrialOutput& t : in.trials)
-      if (groupsOf(t.summary) && legsOf(t.summary)) conds.push_back({t.label, {&t.summary}});
+      if (energyByGroupOf(t.summary) && energyByLegOf(t.summary)) conds.push_back({t.label, {&t.summary}});
     source = "single trials";
   }
   if (conds.empty()) {
@@ -575,7 +539,7 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       for (std::size_t p = 0; p < parts.size(); ++p) {
         std::vector<double> v;
         for (const json* j : conds[c].js) {
-          const json* o = panel == 0 ? groupsOf(*j) : legsOf(*j);
+          const json* o = panel == 0 ? energyByGroupOf(*j) : energyByLegOf(*j);
           if (o->contains(parts[p]) && (*o)[parts[p]].is_number()) v.push_back((*o)[parts[p]].get<double>());
         }
         const Stat st = stat(v);

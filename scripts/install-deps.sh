@@ -6,12 +6,17 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
       libsimbody-dev libeigen3-dev libsundials-dev libboost-program-options-dev
-      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man)
+      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man python3-jsonschema)
+# python3-jsonschema: the tests validate every JSON file amos writes against docs/schemas/
+# (tests/schemas/check_outputs.py); Debian 12 has no C++ JSON Schema validator.
 # Not ffmpeg: `amos render` writes GIF with gnuplot alone; MP4 would need ffmpeg, 76 packages and
 # 151 MB on Debian 12 (--no-install-recommends), for a format GIF already covers (docs/reports.md).
 missing=()
 for p in "${pkgs[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue
+  # A jsonschema module installed otherwise (pip) serves the tests as well.
+  [ "$p" = python3-jsonschema ] && python3 -c 'import jsonschema' 2>/dev/null && continue
+  missing+=("$p")
 done
 ((${#missing[@]})) || exit 0
 

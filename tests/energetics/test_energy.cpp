@@ -69,6 +69,29 @@ TEST(Energy, BreakdownByGroupAndLegAddsUp) {
   EXPECT_NEAR(s.sensor_energy_ws, s.energy_ws, 1e-9);
 }
 
+TEST(Energy, BusClampIsNeverNegativeRoundOff) {
+  // The total and the per-motor parts are summed in different orders; without a clamp
+  // their round-off showed as bus_clamp_ws = -2.3e-11 (issue #17). It is exactly 0 here.
+  EnergyAccumulator acc(5.0);
+  for (int k = 0; k < 20000; ++k) {
+    StepRecord r;
+    r.dt_s = 1e-3 * (1 + 0.37 * std::sin(k));
+    for (int m = 0; m < kMotors; ++m) r.supply_current_a[m] = 0.1 + 0.07 * std::cos(k * (m + 1) * 0.13);
+    for (double a : r.supply_current_a) r.bus_current_a += a;
+    acc.add(r);
+  }
+  const TrialSummary s = acc.summary(56.9, 0.1);
+  EXPECT_EQ(s.bus_clamp_ws, 0.0);
+  // A real clamp (the bus total above the parts) is kept.
+  StepRecord r;
+  r.dt_s = 1;
+  r.supply_current_a[0] = 1;
+  r.bus_current_a = 1.5;
+  EnergyAccumulator clamped(5.0);
+  clamped.add(r);
+  EXPECT_NEAR(clamped.summary(56.9, 0.1).bus_clamp_ws, 2.5, 1e-12);
+}
+
 TEST(Energy, ModelTrialThroughBus) {
   // A whole trial: energy equals the sum of the step energies and the sensor path agrees
   // within quantisation.

@@ -5,7 +5,7 @@
 //
 // Toy process (seed fixed per test): experiment energy: omega in {0.1, 1, 10} x 3 repetitions
 // plus 3 without obstacle; energy_ws = 300 + 60 log10(omega) + U(-15, 15) (no obstacle: 200 +
-// U(-5, 5)), specific_resistance = energy_ws / 56.9, energy_by_group = fixed shares (TC 0.3,
+// U(-5, 5)), specific_resistance = energy_ws / 56.9, energy_by_group_ws = fixed shares (TC 0.3,
 // CTr 0.4, FTi 0.25, BJ 0.05) and by leg (0.95/6 each, BJ 0.05). Experiment heatmap: h in {2, 8,
 // 14} cm x {wave, fast-tripod} x {learned, learned-x5, off} x 4 repetitions, success with
 // probability max(0, 1 - h (6 + gait index) (2 when off)). Experiment weights: h in {2, 5, 8} cm
@@ -80,7 +80,10 @@ double sdOf(const std::vector<double>& v) {
 }
 
 // The toy process of the header comment; `experiments` selects which ones are written.
-Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7) {
+// `oldKeys`: the spellings records had before the naming convention (energy_by_group,
+// energy_by_leg without the unit suffix), which readers still accept.
+Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7,
+                        bool oldKeys = false) {
   Expected e;
   std::mt19937 rng(seed);
   auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
@@ -103,8 +106,8 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
              {"outcome", "success"},
              {"energy_ws", en},
              {"specific_resistance", en / 56.9},
-             {"energy_by_group", groups},
-             {"energy_by_leg", legs}});
+             {oldKeys ? "energy_by_group" : "energy_by_group_ws", groups},
+             {oldKeys ? "energy_by_leg" : "energy_by_leg_ws", legs}});
       }
     for (int rep = 0; rep < 3; ++rep) {
       const double en = 200 + U(-5, 5);
@@ -480,6 +483,26 @@ TEST(Report, MalformedFilesNameFileAndLine) {
   // Not a results directory at all.
   fs::create_directories(t.path / "nothing");
   EXPECT_THROW(makeReport(options({t.path / "nothing"}, t.path / "b6"), log), InputError);
+}
+
+TEST(Report, OldKeySpellingsGiveTheSameTables) {
+  // Results written before the naming convention (docs/results.md, "Key names") are read
+  // to the same numbers: the same toy results under old and new keys give identical tables.
+  TempDir t;
+  makeToyResults(t.path / "new", {"energy", "heatmap"}, 11, false);
+  makeToyResults(t.path / "old", {"energy", "heatmap"}, 11, true);
+  ASSERT_NE(readText(t.path / "new" / "records.jsonl"), readText(t.path / "old" / "records.jsonl"));
+  std::ostringstream log;
+  const ReportResult a = makeReport(options({t.path / "new"}, t.path / "a"), log);
+  const ReportResult b = makeReport(options({t.path / "old"}, t.path / "b"), log);
+  ASSERT_EQ(a.files, b.files);
+  int tables = 0;
+  for (const std::string& f : a.files)
+    if (f.rfind("tables/", 0) == 0) {
+      ++tables;
+      EXPECT_EQ(readText(t.path / "a" / f), readText(t.path / "b" / f)) << f;
+    }
+  EXPECT_GT(tables, 1);
 }
 
 TEST(Report, RerunGivesIdenticalFilesAndReplacesTheBundle) {
