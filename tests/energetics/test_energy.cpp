@@ -70,8 +70,8 @@ TEST(Energy, BreakdownByGroupAndLegAddsUp) {
 }
 
 TEST(Energy, BusClampIsNeverNegativeRoundOff) {
-  // The total and the per-motor parts are summed in different orders; without a clamp
-  // their round-off showed as bus_clamp_ws = -2.3e-11 (issue #17). It is exactly 0 here.
+  // The total and the per-motor parts are summed in different orders; their round-off (here
+  // +3e-13 W s, in issue #17 -2.3e-11) used to be reported as bus_clamp_ws. Now it is 0.
   EnergyAccumulator acc(5.0);
   for (int k = 0; k < 20000; ++k) {
     StepRecord r;
