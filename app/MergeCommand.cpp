@@ -16,6 +16,7 @@
 #include "app/FileSystem.h"
 #include "app/ResultsStore.h"
 #include "app/RunSupport.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 
@@ -118,7 +119,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
       all.push_back(&r);
     }
   for (const auto& [dirs, n] : again)
-    std::cerr << "amos merge: note: " << n << " records of " << dirs.first << " are also in " << dirs.second
+    std::cerr << "amos merge: note: " << amos::plural(n, "record") << " of " << dirs.first << (n == 1 ? " is" : " are") << " also in " << dirs.second
               << " (identical); each counted once\n";
   const std::string firstManifest = shards.front().dir + "/manifest.json";
   ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
@@ -136,8 +137,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   for (const RunSpec& r : runs)
     if (!owner.count(r.key)) missing.push_back(r.key);
   if (!missing.empty() && !vm.count("allow-incomplete"))
-    throw UsageError("merge: " + std::to_string(missing.size()) + " of " + std::to_string(runs.size()) +
-                     " runs are missing (first: " + missing.front() +
+    throw UsageError("merge: " + std::to_string(missing.size()) + " of " + amos::plural(runs.size(), "run") +
+                     (missing.size() == 1 ? " is" : " are") + " missing (first: " + missing.front() +
                      "); run the missing shards (or resume them), or pass --allow-incomplete");
 
   std::sort(all.begin(), all.end(), [&](const json* a, const json* b) {
@@ -190,8 +191,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   m["missing"] = missing.size();
   m.erase("sessions");
   writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
-  std::cout << "merged " << all.size() << " of " << runs.size() << " runs of " << cfg.experiment << " from "
-            << shards.size() << " directories into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
+  std::cout << "merged " << all.size() << " of " << amos::plural(runs.size(), "run") << " of " << cfg.experiment << " from "
+            << amos::plural(shards.size(), "directory", "directories") << " into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
   return 0;
 }
 

@@ -22,6 +22,7 @@
 #include "bridge/CurrentLogger.h"
 #include "bridge/SerialRobot.h"
 #include "control/MotorMapping.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 namespace {
@@ -97,8 +98,8 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
   if (logger) sum = logger->finish();
   if (failed) {
     std::cerr << "amos " << cmd << ": error: " << (r.stop == "disconnected" ? "the robot disconnected: " : "")
-              << r.message << " (after " << st.cycles << " cycles)";
-    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << sum.records << " records)";
+              << r.message << " (after " << amos::plural(st.cycles, "cycle") << ")";
+    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << amos::plural(sum.records, "record") << ")";
     std::cerr << "\n";
   }
   // Under --json, stdout is the one JSON document and the human lines go to stderr.

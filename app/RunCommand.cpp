@@ -25,6 +25,7 @@
 #include "app/RunStop.h"
 #include "app/RunSupport.h"
 #include "model/Obstacles.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 namespace {
@@ -274,15 +275,15 @@ int runCommand(const std::vector<std::string>& argsIn) {
     done.insert(k);
   }
   if (!existing.duplicates.empty())
-    std::cerr << "amos run: warning: " << recordsPath << " has " << existing.duplicates.size()
-              << " duplicate keys (first: " << existing.duplicates.front() << "); the first record of each counts\n";
+    std::cerr << "amos run: warning: " << recordsPath << " has " << amos::plural(existing.duplicates.size(), "duplicate key")
+              << " (first: " << existing.duplicates.front() << "); the first record of each counts\n";
   std::vector<RunSpec> pending;
   for (const RunSpec& r : slice)
     if (!done.count(r.key)) pending.push_back(r);
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::max<size_t>(pending.size(), 1))));
-  std::cerr << "amos run " << cfg.experiment << (vm.count("quick") ? " (quick)" : "") << ": " << slice.size() << " runs"
+  std::cerr << "amos run " << cfg.experiment << (vm.count("quick") ? " (quick)" : "") << ": " << amos::plural(slice.size(), "run")
             << (shardText.empty() ? "" : " in shard " + shardText + " of " + std::to_string(all.size())) << ", "
-            << done.size() << " already done, " << pending.size() << " to run on " << jobs << " jobs -> " << out << "\n";
+            << done.size() << " already done, " << pending.size() << " to run on " << amos::plural(jobs, "job") << " -> " << out << "\n";
 
   // --- workers. A signal (SIGINT, SIGTERM) or a failed append stops the run: no new run
   // starts, the main thread closes the writer (so no record is half written) and exits;
@@ -365,7 +366,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   manifest["records"] = have.size();
   writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
   for (const std::string& l : errorLines) std::cerr << "amos run: error: " << l << "\n";
-  std::cerr << "amos run " << cfg.experiment << ": " << have.size() << "/" << slice.size() << " runs recorded"
+  std::cerr << "amos run " << cfg.experiment << ": " << have.size() << "/" << amos::plural(slice.size(), "run") << " recorded"
             << (errors ? ", " + std::to_string(errors.load()) + " failed (re-run the same command to retry them)" : "")
             << "; tables in " << out << "/tables" << (cfg.experiment == "weights" ? ", weights in " + out + "/weights.json" : "")
             << "\n";

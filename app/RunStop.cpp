@@ -5,6 +5,7 @@
 
 #include "app/AtomicFile.h"
 #include "app/ResultsStore.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 namespace {
@@ -46,7 +47,7 @@ int stopRun(nlohmann::json& manifest, const std::string& manifest_path, const St
     // The manifest of the session's start stays (complete false): resuming still works.
     err << "amos run: error: " << e.what() << " (the manifest of this session's start is kept)\n";
   }
-  err << "amos run: stopped by " << why << ": " << stop.recorded << "/" << stop.total << " runs recorded in "
+  err << "amos run: stopped by " << why << ": " << stop.recorded << "/" << amos::plural(stop.total, "run") << " recorded in "
       << stop.out << " (runs in flight were dropped); resume with:\n  " << stop.resume << "\n";
   err.flush();
   return stop.signo ? 128 + stop.signo : 1;

@@ -195,12 +195,45 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
     rows.push_back({std::to_string(panel), std::to_string(part), num(a[0], "%.5f"), num(a[2], "%.5f"), num(b[0], "%.5f"),
                     num(b[2], "%.5f")});
   };
-  std::ostringstream body;
-  const int cols = inst.size() <= 4 ? 2 : 3;
+  // First every panel's segments, then one x and z range for all panels that holds every
+  // segment and foot (panels centred on the robot clipped legs, and their x ranges differed).
+  std::vector<std::string> titles;
+  std::string times;
+  double xlo = INFINITY, xhi = -INFINITY, zlo = -0.03, zhi = std::max(0.10, profile.height + 0.05);
+  auto extend = [&](double x, double z, double r) {
+    xlo = std::min(xlo, x - r), xhi = std::max(xhi, x + r), zlo = std::min(zlo, z - r), zhi = std::max(zhi, z + r);
+  };
+  for (std::size_t k = 0; k < inst.size(); ++k) {
+    const std::size_t r = inst[k].first;
+    const int panel = static_cast<int>(k);
+    const RobotShape shape = robotShapeAt(ts, r, g);
+    for (const Segment3& sg : shape.segments)
+      if (sg.part != kTrunkPlan) {
+        seg(panel, sg.part, sg.a, sg.b);
+        extend(sg.a[0], sg.a[2], 0), extend(sg.b[0], sg.b[2], 0);
+      }
+    for (const Foot& f : shape.feet) {
+      rows.push_back({std::to_string(panel), std::to_string(f.part + 3), num(f.c[0], "%.5f"), num(f.c[2], "%.5f"),
+                      num(g.foot_radius, "%.5f"), "0"});
+      extend(f.c[0], f.c[2], g.foot_radius);
+    }
+    const double t = ts.rows[r][0];
+    char title[160];
+    std::snprintf(title, sizeof title, "t = %.1f s%s%s", t, inst[k].second.empty() ? "" : ": ", inst[k].second.c_str());
+    titles.push_back(title);
+    times += (times.empty() ? "" : ", ") + num(t, "%.1f") + " s";
+  }
+  const double pad = 0.03;
+  xlo -= pad, xhi += pad, zhi += pad;
+  zlo = std::min(zlo - 0.01, -0.03);
+  const double xspan = xhi - xlo, zspan = zhi - zlo;
+  // Two panels a row at a double column's width; a panel's height follows from equal axes.
+  const int cols = inst.size() == 1 ? 1 : 2;
   const int nrows = (static_cast<int>(inst.size()) + cols - 1) / cols;
-  pic.width = 420 * cols;
-  pic.height = 250 * nrows + 50;
-  double zmax = std::max(0.26, profile.height + 0.2);
+  pic.width = 1050;
+  const double plotW = pic.width / cols - 120.0;
+  pic.height = static_cast<int>(nrows * (plotW * zspan / xspan + 100) + 60);
+  std::ostringstream body;
   body << "set size ratio -1\nunset key\nset xlabel \"x [m]\"\nset ylabel \"z [m]\"\nset xtics 0.2\nset ytics 0.1\n"
        << "set grid front\n";
   int obj = 1;
@@ -220,25 +253,11 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
           : "unknown";
   body << "set multiplot layout " << nrows << "," << cols << " title \"" << gpString("obstacle " + obstacle)
        << "; left legs dark, right legs light\" noenhanced font \",16\"\n";
-  std::string times;
+  body << "set xrange [" << num(xlo, "%.3f") << ":" << num(xhi, "%.3f") << "]\n"
+       << "set yrange [" << num(zlo, "%.3f") << ":" << num(zhi, "%.3f") << "]\n";
   for (std::size_t k = 0; k < inst.size(); ++k) {
-    const std::size_t r = inst[k].first;
     const int panel = static_cast<int>(k);
-    const RobotShape shape = robotShapeAt(ts, r, g);
-    for (const Segment3& sg : shape.segments)
-      if (sg.part != kTrunkPlan) seg(panel, sg.part, sg.a, sg.b);
-    for (const Foot& f : shape.feet)
-      rows.push_back({std::to_string(panel), std::to_string(f.part + 3), num(f.c[0], "%.5f"), num(f.c[2], "%.5f"),
-                      num(g.foot_radius, "%.5f"), "0"});
-    const Pose rear = poseAt(ts, r, "rear");
-    const double cx = rear.p[0] + 0.06;
-    const double t = ts.rows[r][0];
-    char title[160];
-    std::snprintf(title, sizeof title, "t = %.1f s%s%s", t, inst[k].second.empty() ? "" : ": ", inst[k].second.c_str());
-    times += (times.empty() ? "" : ", ") + num(t, "%.1f") + " s";
-    body << "set title \"" << gpString(title) << "\" noenhanced\n"
-         << "set xrange [" << num(cx - 0.34, "%.3f") << ":" << num(cx + 0.34, "%.3f") << "]\n"
-         << "set yrange [-0.03:" << num(zmax, "%.3f") << "]\n"
+    body << "set title \"" << gpString(titles[k]) << "\" noenhanced\n"
          << "plot \"climb.csv\" using ($1==" << panel
          << " && $2==0 ? $3 : NaN):4:($5-$3):($6-$4) with vectors nohead lw 3 lc rgb \"#9ab8d6\", \\\n"
          << "     \"\" using ($1==" << panel << " && $2==3 ? $3 : NaN):4:5 with circles fs solid 1.0 noborder lc rgb \"#9ab8d6\", \\\n"
@@ -248,7 +267,7 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
   }
   body << "unset multiplot\n";
   pic.csv = csvText({"panel", "part", "x1_m", "z1_m", "x2_m", "z2_m"}, rows);
-  pic.caption = "Side view of " + trial.label + " (obstacle " + obstacle + ") at t = " + times;
+  pic.caption = "Side view of one trial (n = 1; " + trial.label + ", obstacle " + obstacle + ") at t = " + times;
   pic.script_body = body.str();
   return pic;
 }

@@ -70,10 +70,19 @@ set tics nomirror out scale 0.6
 set key opaque box lc rgb "#cccccc" samplen 2.5 spacing 1.2
 set style fill solid 0.85 border lc rgb "#333333"
 set errorbars 1.5
-# The terminal of each format: SVG and PNG in pixels, PDF at 100 px per inch.
+# Sizes: W, H at the top of a figure's script are its layout in pixels at PX_PER_IN pixels per
+# inch of the printed figure (W = 1050: 7 in, a double column; 525: 3.5 in, one column); text of
+# 15 px is then 7.2 pt in print. SVG is drawn at W x H, PNG at DPI / PX_PER_IN times that with
+# fonts, lines and points scaled alike (DPI dots per inch at the printed size), PDF at the
+# printed size.
+PX_PER_IN = 150.0
+DPI = 300
+S = DPI / PX_PER_IN
 term(fmt, w, h) = fmt eq "svg" ? sprintf("set terminal svg size %d,%d dynamic enhanced font '%s,15' background rgb 'white'", w, h, FONT) : \
-                  fmt eq "png" ? sprintf("set terminal pngcairo size %d,%d enhanced font '%s,15' background rgb 'white'", w, h, FONT) : \
-                  sprintf("set terminal pdfcairo size %.2fin,%.2fin enhanced font '%s,11'", w / 100.0, h / 100.0, FONT)
+                  fmt eq "png" ? sprintf("set terminal pngcairo size %d,%d enhanced font '%s,15' fontscale %g linewidth %g pointscale %g background rgb 'white'", \
+                                         int(w * S + 0.5), int(h * S + 0.5), FONT, S, S, S) : \
+                  sprintf("set terminal pdfcairo size %.3fin,%.3fin enhanced font '%s,11' fontscale %g linewidth %g pointscale %g", \
+                          w / PX_PER_IN, h / PX_PER_IN, FONT, 100 / PX_PER_IN, 100 / PX_PER_IN, 100 / PX_PER_IN)
 )";
 }
 
@@ -85,7 +94,7 @@ std::string figureScript(const std::string& id, const std::string& title, const 
     << ".pdf)\n"
     << "# Data: " << data_files << "; shared look: style.gp. Made by amos report.\n"
     << "load \"style.gp\"\n"
-    << "W = " << w << "; H = " << h << "\n"
+    << "W = " << w << "; H = " << h << "  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.gp)\n"
     << "do for [fmt in \"svg png pdf\"] {\n"
     << "eval term(fmt, W, H)\n"
     << "set output \"" << id << ".\".fmt\n"

@@ -18,8 +18,16 @@ std::string csvText(const std::vector<std::string>& header, const std::vector<st
 // palette, grid, and term(fmt, w, h) used by every figure script.
 std::string styleScript();
 
+// Printed sizes: a figure's layout is in pixels at kPxPerInch per printed inch (SVG at that
+// size, PNG at kDpi / kPxPerInch times it, PDF at the printed size; style.gp). Every figure is
+// at most a double column wide.
+constexpr int kPxPerInch = 150;
+constexpr int kDpi = 300;
+constexpr int kDoubleColumnPx = 1050;  // 7 in
+constexpr int kSingleColumnPx = 525;   // 3.5 in
+
 // A figure script: header comment, `load "style.gp"`, then `body` once per format
-// (svg, png, pdf) with the terminal and output set. w, h in pixels (PDF: w/100 inches).
+// (svg, png, pdf) with the terminal and output set. w, h: layout pixels (above).
 std::string figureScript(const std::string& id, const std::string& title, const std::string& data_files, int w, int h,
                          const std::string& body);
 

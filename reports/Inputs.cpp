@@ -1,6 +1,7 @@
 #include "reports/Inputs.h"
 #include "reports/RunDedup.h"
 #include "common/ReadFile.h"
+#include "common/Plural.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -309,10 +310,13 @@ Inputs readInputs(const std::vector<std::string>& paths) {
       if (r.manifest.is_object() && r.manifest.contains("experiment"))
         what += " of experiment " + (r.manifest["experiment"].is_string() ? r.manifest["experiment"].get<std::string>()
                                                                           : r.manifest["experiment"].dump());
-      what += " (" + std::to_string(r.records.size()) + " records";
+      what += " (" + amos::plural(r.records.size(), "record");
       for (const auto& [e, n] : counts) what += ", " + e + ": " + std::to_string(n);
+      if (r.manifest.is_object() && r.manifest.contains("command") && r.manifest["command"].is_array())
+        for (const nlohmann::json& a : r.manifest["command"])
+          if (a == "--quick") what += ", a quick run (amos run --quick)";
       if (!r.weights.is_null()) what += ", weights.json";
-      if (!r.series.empty()) what += ", " + std::to_string(r.series.size()) + " kept series";
+      if (!r.series.empty()) what += ", " + amos::plural(r.series.size(), "kept series", "kept series");
       what += ")";
       in.recognised.push_back(p + ": " + what);
       for (const Series& s : r.series) {

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,7 @@
 #include "reports/Climb.h"
 #include "reports/Gnuplot.h"
 #include "common/DataDir.h"
+#include "common/Plural.h"
 #include "reports/Inputs.h"
 
 namespace amos::reports {
@@ -81,6 +84,97 @@ std::string mdCell(const std::string& s) {
 }
 
 // ---------------------------------------------------------------------------------------
+// No absolute path in a bundle (it is moved, shared, published): every text file written is
+// passed through PathNames, which writes the inputs relative to the results given and any
+// other absolute path by its file name.
+class PathNames {
+ public:
+  PathNames() = default;
+  explicit PathNames(const std::vector<std::string>& inputs) {
+    auto trim = [](std::string p) {
+      while (p.size() > 1 && p.back() == '/') p.pop_back();
+      return p;
+    };
+    // Inputs all given relative (and inside the working directory) are shown as given;
+    // otherwise every input relative to the closest directory holding all of them.
+    bool relative = true;
+    for (const std::string& i : inputs)
+      if (fs::path(i).is_absolute() || i.rfind("..", 0) == 0) relative = false;
+    std::vector<fs::path> abs;
+    for (const std::string& i : inputs) abs.push_back(fs::absolute(trim(i)).lexically_normal());
+    fs::path base;
+    for (const fs::path& a : abs) {
+      const fs::path parent = a.parent_path();
+      if (base.empty()) {
+        base = parent;
+        continue;
+      }
+      fs::path common;
+      for (auto x = base.begin(), y = parent.begin(); x != base.end() && y != parent.end() && *x == *y; ++x, ++y) common /= *x;
+      base = common;
+    }
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      const std::string given = trim(inputs[k]);
+      std::string shown = relative ? given : abs[k].lexically_relative(base).generic_string();
+      if (shown.empty() || shown == ".") shown = abs[k].filename().string();
+      add(abs[k].string(), shown);
+      std::error_code ec;
+      const fs::path canon = fs::weakly_canonical(abs[k], ec);
+      if (!ec) add(canon.string(), shown);
+      if (given != shown) add(given, shown);
+    }
+    std::sort(subs_.begin(), subs_.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  }
+  std::string text(const std::string& in) const {
+    std::string s = in;
+    for (const auto& [from, to] : subs_) {
+      for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos;) {
+        const std::size_t end = pos + from.size();
+        // whole path components only: "/a/res" is not a prefix of "/a/results"
+        if ((end < s.size() && !isEnd(s[end])) || (pos > 0 && !isStart(s[pos - 1]))) {
+          pos = end;
+          continue;
+        }
+        s.replace(pos, from.size(), to);
+        pos += to.size();
+      }
+    }
+    return fileNamesOnly(s);
+  }
+
+ private:
+  void add(const std::string& from, const std::string& to) {
+    if (!from.empty() && from != "/") subs_.push_back({from, to});
+  }
+  static bool pathChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '~' || c == '+'; }
+  static bool isStart(char c) { return !pathChar(c) && c != '/'; }
+  static bool isEnd(char c) { return !pathChar(c); }
+  // Any other absolute path ("/x/y...", at least two components, after a space, quote,
+  // bracket, '=', ',', ':', ';' (an HTML entity) or at the start) becomes its last component.
+  static std::string fileNamesOnly(const std::string& s) {
+    std::string o;
+    for (std::size_t i = 0; i < s.size();) {
+      const bool boundary = i == 0 || std::string(" \t\n\"'(`=,:;[>").find(s[i - 1]) != std::string::npos;
+      if (s[i] == '/' && boundary && i + 1 < s.size() && pathChar(s[i + 1])) {
+        std::size_t j = i, slashes = 0, last = i;
+        while (j < s.size() && (pathChar(s[j]) || s[j] == '/')) {
+          if (s[j] == '/') ++slashes, last = j;
+          ++j;
+        }
+        if (slashes >= 2 && last + 1 < j) {
+          o += s.substr(last + 1, j - last - 1);
+          i = j;
+          continue;
+        }
+      }
+      o += s[i++];
+    }
+    return o;
+  }
+  std::vector<std::pair<std::string, std::string>> subs_;
+};
+
+// ---------------------------------------------------------------------------------------
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
@@ -127,8 +221,8 @@ struct Section {
 
 class Bundle {
  public:
-  Bundle(fs::path root, std::string gnuplot, const std::atomic<bool>* stop)
-      : root_(std::move(root)), gnuplot_(std::move(gnuplot)), stop_(stop) {
+  Bundle(fs::path root, std::string gnuplot, const std::atomic<bool>* stop, PathNames names)
+      : root_(std::move(root)), gnuplot_(std::move(gnuplot)), stop_(stop), names_(std::move(names)) {
     fs::create_directories(root_ / "figures");
     fs::create_directories(root_ / "tables");
     write("figures/style.gp", styleScript());
@@ -138,7 +232,7 @@ class Bundle {
     const fs::path p = root_ / rel;
     fs::create_directories(p.parent_path());
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
+    out << names_.text(text);
     out.close();
     if (!out) throw std::runtime_error(p.string() + ": cannot write: " + std::strerror(errno));
   }
@@ -172,6 +266,7 @@ class Bundle {
   fs::path root_;
   std::string gnuplot_;
   const std::atomic<bool>* stop_;
+  PathNames names_;
   std::map<std::string, std::string> data_;
 };
 
@@ -328,6 +423,36 @@ std::vector<std::string> orderedGaits(const std::set<std::string>& present) {
   return out;
 }
 
+// How many runs stand behind each point, bar or cell, from the data: "n = 5 trials per cell",
+// "n = 1–5 trials per cell" when they differ.
+std::string nText(const std::vector<int>& ns, const std::string& unit, const std::string& per) {
+  if (ns.empty()) return "n = 0 " + unit + "s";
+  const int lo = *std::min_element(ns.begin(), ns.end()), hi = *std::max_element(ns.begin(), ns.end());
+  return "n = " + (lo == hi ? amos::plural(lo, unit) : std::to_string(lo) + "–" + std::to_string(hi) + " " + unit + "s") +
+         " per " + per;
+}
+
+// Whether the results of an experiment come from `amos run --quick` (the experiment file's
+// small version, not the study's protocol): the manifest's recorded command says so.
+bool quickRun(const Inputs& in, const std::string& experiment) {
+  for (const ResultsDir& r : in.results) {
+    bool holds = false;
+    for (const Record& R : r.records) holds = holds || R.experiment == experiment;
+    if (!holds || !r.manifest.is_object()) continue;
+    if (r.manifest.contains("quick") && r.manifest["quick"] == true) return true;
+    if (r.manifest.contains("command") && r.manifest["command"].is_array())
+      for (const json& a : r.manifest["command"])
+        if (a == "--quick") return true;
+  }
+  return false;
+}
+
+// The sentence each experiment's section opens its remarks with: quick or not, and n.
+std::string runsRemark(const Inputs& in, const std::string& experiment, const std::string& n) {
+  return quickRun(in, experiment) ? "Quick run (amos run " + experiment + " --quick, not the study's protocol): " + n + "."
+                                  : "Runs: " + n + ".";
+}
+
 // ---------------------------------------------------------------------------------------
 // Table 1 and Fig. 14 (experiment "energy").
 void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
@@ -437,7 +562,14 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                          "Δ is the first ω's mean minus the second's; n/a where a side has fewer than two trials. Every trial "
                          "counts, also those that did not reach the goal (the successes column of the first table).");
   }
-  if (noEnergy) t1.remarks.push_back(std::to_string(noEnergy) + " energy record(s) without energy_ws were left out.");
+  {
+    std::vector<int> ns;
+    for (const auto& r : csv) ns.push_back(std::stoi(r[1]));
+    t1.remarks.insert(t1.remarks.begin(), runsRemark(in, "energy", nText(ns, "trial", "condition")));
+  }
+  if (noEnergy)
+    t1.remarks.push_back(amos::plural(noEnergy, "energy record") + " without energy_ws " + (noEnergy == 1 ? "was" : "were") +
+                         " left out.");
   out.push_back(t1);
 
   if (fcsv.empty()) {
@@ -445,15 +577,24 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     out.push_back(f14);
     return;
   }
+  std::vector<int> nBars;
+  for (const auto& r : fcsv) nBars.push_back(std::stoi(r[2]));
+  const std::string n14 = nText(nBars, "trial", "bar");
   std::ostringstream s;
-  s << "set title \"Specific resistance per ω (energy experiment)\"\n"
+  // One column wide; the key below the plot (it covered a bar inside), the y range up to the
+  // highest error bar with room for the n labels above the bars.
+  double top = std::isfinite(ref) ? ref : 23.6;
+  top = std::max(top, 23.6);
+  for (const auto& r : fcsv) top = std::max(top, std::atof(r[3].c_str()) + (r[4] == "NaN" ? 0.0 : std::atof(r[4].c_str())));
+  s << "set title \"Specific resistance per ω\\n{/*0.85 " << gpString(n14) << "}\"\n"
     << "set ylabel \"specific resistance ε (P_t / m g d)\"\nset xlabel \"ω (factor on the learned ρ_1)\"\n"
     << "set xtics (" << tics << ")" << (Condition::named ? " rotate by -45 noenhanced" : "") << "\nset xrange [-0.6:"
-    << fx - 0.4 << "]\nset yrange [0:*]\nset boxwidth 0.55\n"
-    << "set key outside below horizontal\n"
+    << fx - 0.4 << "]\nset yrange [0:" << num(top * 1.15, "%.4g") << "]\nset boxwidth 0.55\n"
+    << "set key outside below vertical Left reverse\n"
     << "PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)\n";
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
   s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n"
+    << "     \"\" using 2:($4 + ($5==$5 ? $5 : 0)):(sprintf(\"n = %d\", $3)) with labels offset 0,0.7 font \",13\" notitle, \\\n"
     << "     PAPER with lines lt 8 dt 3 lw 2 title \"real robot, no obstacle: 23.6\"";
   if (std::isfinite(ref))
     s << ", \\\n     REF with lines lt 7 dt 2 lw 2 title sprintf(\"model, no obstacle: %.3g"
@@ -461,11 +602,12 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   s << "\n";
   f14.figures.push_back(b.figure("fig14", "Fig. 14: specific resistance per omega", "",
                                  {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd", "obstacle"}, fcsv)}},
-                                 std::max(900, 55 * fx), Condition::named ? 750 : 600,
-                                 s.str()));
-  f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions; the dashed line is the model walking "
-                 "1 m with no obstacle" + std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
+                                 fx > 6 ? kDoubleColumnPx : kSingleColumnPx, Condition::named ? 820 : 720, s.str()));
+  f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions (" + n14 +
+                 ", written above each bar); the dashed line is the model walking 1 m with no obstacle" +
+                 std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
                  ", the dotted line the real robot's 23.6 (the paper).";
+  f14.remarks.push_back(runsRemark(in, "energy", n14));
   out.push_back(f14);
 }
 
@@ -505,8 +647,11 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
   const std::string data = csvText({"omega", "run_cm", "n", "energy_mean_ws", "energy_sd_ws", "epsilon_mean",
                                     "epsilon_sd", "time_mean_s", "time_sd_s"},
                                    csv);
+  std::vector<int> nPoints;
+  for (const auto& r : csv) nPoints.push_back(std::stoi(r[2]));
+  const std::string nSweep = nText(nPoints, "trial", "point");
   std::ostringstream g;
-  g << "set multiplot layout 1,3 title \"Experiment 6 against the carpet's run L (11 cm obstacle)\"\n"
+  g << "set multiplot layout 1,3 title \"Experiment 6 against the carpet's run L (11 cm obstacle; " << nSweep << ")\"\n"
     << "set xlabel \"carpet run L [cm]\"\nset logscale y\nset key top right\n";
   // Log scale: weak leaning on a short drape costs an order of magnitude more.
   const char* panels[3][3] = {{"P_t [W s]", "4", "5"}, {"specific resistance ε", "6", "7"}, {"time to 1 m [s]", "8", "9"}};
@@ -524,13 +669,14 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
   }
   g << "unset multiplot\n";
   s.figures.push_back(b.figure("energy_sweep", "Experiment 6 against the carpet's run L", "",
-                               {{"energy_sweep.csv", data}}, 1500, 550, g.str()));
+                               {{"energy_sweep.csv", data}}, kDoubleColumnPx, 520, g.str()));
   b.write("tables/energy_sweep.csv", data);
   s.tables.push_back(t);
   s.files = {{"CSV", "tables/energy_sweep.csv"}};
   s.sentence = "Energy P_t, specific resistance ε and time of the 1 m trial per ω (the factor on ρ1) against the horizontal "
                "run L of the carpet's drape in front of the 11 cm box (L = 0: a carpet-covered step), mean ± SD over the "
                "repetitions; the paper gives no L (docs/model.md, docs/energetics.md).";
+  s.remarks.push_back(runsRemark(in, "energy", nSweep));
   out.push_back(s);
 }
 
@@ -587,8 +733,11 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     }
     tab.rows.push_back(trow);
   }
+  std::vector<int> nConds;
+  for (const Cond& c : conds) nConds.push_back(static_cast<int>(c.js.size()));
+  const std::string nBreak = nText(nConds, "trial", "bar");
   std::ostringstream g;
-  g << "set multiplot layout 1,2 title \"Where the energy goes (" << gpString(source) << ")\" font \",16\"\n"
+  g << "set multiplot layout 1,2 title \"Where the energy goes (" << gpString(source) << "; " << nBreak << ")\" font \",16\"\n"
     << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset boxwidth " << num(w * 0.92) << "\nset key top right\n"
     << "set title \"per joint group\"\nset xlabel \"joint group\"\n" << gaitTics(groups, "xtics") << "set xrange [-0.6:"
     << groups.size() - 0.4 << "]\nplot ";
@@ -606,7 +755,8 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                {{"energy_breakdown.csv", csvText({"panel", "part", "part_index", "condition", "condition_index",
                                                                   "x", "n", "energy_mean_ws", "energy_sd_ws"},
                                                                  rows)}},
-                               1300, 560, g.str()));
+                               kDoubleColumnPx, 600, g.str()));
+  s.remarks.push_back(source == "single trials" ? "Runs: " + nBreak + "." : runsRemark(in, "energy", nBreak));
   s.sentence = "Energy each joint group (TC, CTr, FTi, BJ) and each leg drew from the 5 V bus, from " + source +
                ", mean with SD bars (a figure the paper does not have).";
   s.tables.push_back(tab);
@@ -672,22 +822,31 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     }
   }
   const int np = static_cast<int>(configs.size());
-  const int H = 60 + np * (140 + 50 * static_cast<int>(gaits.size()));
-  const int W = std::max(900, 260 + 62 * static_cast<int>(hs.size()));
+  const int H = 90 + np * (150 + 48 * static_cast<int>(gaits.size()));
+  const int W = kDoubleColumnPx;
+  // n of each cell: in the panel titles; when the cells differ, also in every cell.
+  std::vector<int> nCells;
+  for (const auto& r : rows) nCells.push_back(std::stoi(r[6]));
+  const bool sameN = std::adjacent_find(nCells.begin(), nCells.end(), std::not_equal_to<int>()) == nCells.end();
+  const std::string nHeat = nText(nCells, "trial", "cell");
+  const std::string cellLabel = sameN ? "sprintf(\"%.2f\", $9)" : "sprintf(\"%.2f\\n{/*0.8 n=%d}\", $9, $7)";
   std::ostringstream g;
-  g << "set cbrange [0:1]\nset cblabel \"success rate\"\nset cbtics 0.2\n"
-    << "set colorbox user origin screen 0.90, screen 0.12 size screen 0.022, screen 0.76\n"
-    << "set lmargin at screen 0.16\nset rmargin at screen 0.86\nunset key\nunset grid\nset border 15\nset tics scale 0\n"
+  // The colour bar stands once, right of the panels, with its label beside it (inside the
+  // canvas: the label of a user-placed colour box falls off the right edge otherwise).
+  g << "set cbrange [0:1]\nset cblabel \"success rate\" offset -0.5,0\nset cbtics 0.2\n"
+    << "set colorbox user origin screen 0.85, screen 0.10 size screen 0.022, screen 0.74\n"
+    << "set lmargin at screen 0.17\nset rmargin at screen 0.82\nunset key\nunset grid\nset border 15\nset tics scale 0\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"gait\"\n" << gaitTics(gaits, "ytics") << "set xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) g << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   g << ")\nset xrange [-0.5:" << hs.size() - 0.5 << "]\nset yrange [-0.5:" << gaits.size() - 0.5 << "]\n"
-    << "set multiplot layout " << np << ",1 title \"Success rate (the goal reached without the reflex within the time limit)\" font \",16\"\n";
+    << "set multiplot layout " << np << ",1 title \"Success rate (goal reached without the reflex in time; " << nHeat
+    << ")\" font \",16\"\n";
   for (int p = 0; p < np; ++p) {
     const char letter = static_cast<char>('A' + p);
     g << "set title \"" << letter << ": " << gpString(configTitle(configs[p])) << "\"\n"
       << "plot \"fig12.csv\" using ($2==" << p << " ? $4 : NaN):6:(0.5):(0.5):9 with boxxyerror fs solid 1.0 noborder fc palette, \\\n"
-      << "     \"\" using ($2==" << p << " && $9<0.55 ? $4 : NaN):6:(sprintf(\"%.2f\", $9)) with labels tc rgb \"white\" font \",12\", \\\n"
-      << "     \"\" using ($2==" << p << " && $9>=0.55 ? $4 : NaN):6:(sprintf(\"%.2f\", $9)) with labels tc rgb \"black\" font \",12\"\n";
+      << "     \"\" using ($2==" << p << " && $9<0.55 ? $4 : NaN):6:(" << cellLabel << ") with labels tc rgb \"white\" font \",13\", \\\n"
+      << "     \"\" using ($2==" << p << " && $9>=0.55 ? $4 : NaN):6:(" << cellLabel << ") with labels tc rgb \"black\" font \",13\"\n";
   }
   g << "unset multiplot\n";
   s.figures.push_back(b.figure("fig12", "Fig. 12 A-C: success-rate heatmaps", "",
@@ -698,6 +857,7 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   s.sentence = "Success rate per obstacle height and gait (one panel per configuration, one colour scale): a trial "
                "succeeds when the robot gets over the obstacle without the reflex and reaches the goal in time; cells "
                "without trials are blank.";
+  s.remarks.push_back(runsRemark(in, "heatmap", nHeat));
   s.tables.push_back(tab);
   out.push_back(s);
 }
@@ -790,9 +950,18 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       tab.rows.push_back({gaits[ig], heightCm(k.second), p.n ? std::to_string(p.n) : "–", num(p.frac * 100, "%.0f") + " %",
                           pm({2, p.mean, p.sd}, "%.4f") + (mark ? " (not converged)" : ""), pm({2, p.tmean, p.tsd}, "%.0f")});
     }
+  // n per point: the converged runs the mean is over (all runs of a ringed pair).
+  std::vector<int> nPairs;
+  for (const auto& [k, p] : pairs) {
+    const int used = p.fromTable ? p.n : static_cast<int>(p.rho_conv.empty() ? p.rho_all.size() : p.rho_conv.size());
+    nPairs.push_back(used);
+  }
+  const std::string n9 = nText(nPairs, "run", "point");
   std::ostringstream g;
-  g << "set title \"Learned weight ρ_1^* (mean ± SD per pair)\"\n"
-    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key outside right top\nset xrange [0:*]\n"
+  // The key below the plot in rows (at the right it took half of a column-wide figure).
+  g << "set title \"Learned weight ρ_1^* (mean ± SD per pair; " << gpString(n9) << ")\"\n"
+    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key outside below center horizontal maxrows 2 width -2\n"
+    << "set xrange [0:*]\nset yrange [0:*]\n"
     << "plot ";
   g << gaitClauses("fig9.csv", 2, 3, 6, 7, "yerrorlines", gaits);
   g << ", \\\n     \"\" using ($8==1 ? $3 : NaN):6 with points pt 6 ps 3.2 lw 2 lc rgb \"#000000\" title \"not converged (< 50 % of runs)\"\n";
@@ -800,12 +969,15 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                 {{"fig9.csv", csvText({"gait", "gait_index", "h_cm", "n", "converged_fraction", "rho1_mean",
                                                        "rho1_sd", "not_converged"},
                                                       rows9)}},
-                                900, 620, g.str()));
+                                kDoubleColumnPx, 700, g.str()));
   f9.sentence = "The learned weight ρ1* against obstacle height, one curve per gait, mean ± SD over the converged runs "
                 "of each (height, gait) pair (from " + source + "); ringed points: fewer than half of the pair's runs "
                 "converged (their mean is over all runs).";
   f9.tables.push_back(tab);
-  if (marked) f9.remarks.push_back(std::to_string(marked) + " pair(s) did not converge in at least half of their runs.");
+  f9.remarks.push_back(runsRemark(in, "weights", n9));
+  if (marked)
+    f9.remarks.push_back(amos::plural(marked, "pair") + " did not converge in at least half of " + (marked == 1 ? "its" : "their") +
+                         " runs.");
   out.push_back(f9);
 
   // Fig. 10: the paper's heights, else every height.
@@ -836,9 +1008,14 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     out.push_back(f10);
     return;
   }
+  std::vector<int> nBars;
+  for (const auto& r : rows10)
+    if (r[6] != "NaN") nBars.push_back(std::stoi(r[5]));
+  const std::string n10 = nText(nBars, "converged run", "bar");
   std::ostringstream h;
-  h << "set title \"Time until ρ_1 stopped changing (mean ± SD over the converged runs)\"\n"
-    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\nset key outside right top\n"
+  h << "set title \"Time until ρ_1 stopped changing (mean ± SD; " << gpString(n10) << ")\"\n"
+    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\n"
+    << "set key outside below center horizontal maxrows 2\n"
     << "set boxwidth " << num(w * 0.92) << "\nset xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) h << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   h << ")\nset xrange [-0.6:" << hs.size() - 0.4 << "]\nplot ";
@@ -848,7 +1025,8 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                  {{"fig10.csv", csvText({"h_cm", "h_index", "gait", "gait_index", "x", "n_converged",
                                                          "time_mean_s", "time_sd_s"},
                                                         rows10)}},
-                                 1000, 600, h.str()));
+                                 kDoubleColumnPx, 650, h.str()));
+  f10.remarks.insert(f10.remarks.begin(), runsRemark(in, "weights", n10));
   f10.sentence = "Simulated time until ρ1 last changed (the run then waits for the convergence window), mean ± SD over "
                  "the converged runs, for the selected heights per gait.";
   out.push_back(f10);
@@ -892,17 +1070,26 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     if (sp != std::string::npos) lab = gpString(lab.substr(0, sp)) + "\\n" + gpString(lab.substr(sp + 1));
     tics += (i ? ", " : "") + std::string("\"") + lab + "\" " + std::to_string(i);
   }
+  std::vector<int> nBars;
+  for (const auto& o : order) nBars.push_back(n[o]);
+  const std::string n11 = nText(nBars, "run", "bar");
+  double top = 0;
+  for (const auto& r : rows) top = std::max(top, std::atof(r[5].c_str()) + (r[6] == "NaN" ? 0.0 : std::atof(r[6].c_str())));
   std::ostringstream g;
-  g << "set title \"Learned weight on complex obstacles (mean ± SD over the runs)\"\n"
-    << "set ylabel \"ρ_1^*\"\nunset xlabel\nset yrange [0:*]\nset boxwidth 0.6\nunset key\n"
+  g << "set title \"Learned weight on complex obstacles (mean ± SD; " << gpString(n11) << ")\"\n"
+    << "set ylabel \"ρ_1^*\"\nunset xlabel\nset yrange [0:" << num(top > 0 ? top * 1.18 : 1.0, "%.4g")
+    << "]\nset boxwidth 0.6\nunset key\n"
     << "set xtics (" << tics << ") noenhanced\nset xrange [-0.6:" << order.size() - 0.4 << "]\n"
-    << "plot \"fig11.csv\" using 1:6:($7==$7 ? $7 : 0) with boxerrorbars lt 3\n";
+    << "plot \"fig11.csv\" using 1:6:($7==$7 ? $7 : 0) with boxerrorbars lt 3, \\\n"
+    << "     \"\" using 1:($6 + ($7==$7 ? $7 : 0)):(sprintf(\"n = %d\", $4)) with labels offset 0,0.7 font \",13\"\n";
   // Obstacle specs hold commas: fig11.csv writes them with ';' instead.
   s.figures.push_back(b.figure("fig11", "Fig. 11: rho1* per complex obstacle", "",
                                {{"fig11.csv", csvText({"index", "obstacle", "spec", "n", "converged", "rho1_mean", "rho1_sd"},
                                                       rows)}},
-                               1000, 600, g.str()));
-  s.sentence = "The learned weight ρ1* on each complex obstacle (the specs are in the table), mean ± SD over its runs.";
+                               kDoubleColumnPx, 620, g.str()));
+  s.sentence = "The learned weight ρ1* on each complex obstacle (the specs are in the table), mean ± SD over its runs (" + n11 +
+               ", written above each bar).";
+  s.remarks.push_back(runsRemark(in, "complex", n11));
   s.tables.push_back(tab);
   out.push_back(s);
 }
@@ -1000,21 +1187,29 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   for (const Phase& p : phases)
     g << "set object " << obj++ << " rect from " << num(p.a, "%.6g") << ", graph 0 to " << num(p.b, "%.6g")
       << ", graph 1 fc rgb \"" << p.colour << "\" fs solid 1.0 noborder behind\n";
+  // The title names the run by what it was (obstacle, gait, seed), never by its directory.
+  std::string what;
+  if (pick->summary.is_object()) {
+    const json& sm = pick->summary;
+    if (sm.contains("obstacle") && sm["obstacle"].is_string()) what = "obstacle " + sm["obstacle"].get<std::string>();
+    if (sm.contains("gait") && sm["gait"].is_string()) what += (what.empty() ? "" : ", ") + sm["gait"].get<std::string>();
+    if (sm.contains("seed") && sm["seed"].is_number_integer()) what += (what.empty() ? "seed " : ", seed ") + sm["seed"].dump();
+  }
   g << "set xrange [" << num(t0, "%.6g") << ":" << num(tEnd, "%.6g") << "]\nset key outside right top vertical\n"
-    << "set lmargin at screen 0.12\nset rmargin at screen 0.80\n"
-    << "set multiplot layout 5,1 title \"Learning run: " << gpString(pick->summary.is_object() && pick->summary.contains("obstacle")
-                                                                     ? pick->summary["obstacle"].dump() : pick->label)
+    << "set lmargin at screen 0.12\nset rmargin at screen 0.78\n"
+    << "set multiplot layout 5,1 title \"One learning run (n = 1)" << (what.empty() ? "" : ": " + gpString(what))
     << "\" noenhanced font \",16\"\nset format x \"\"\nunset xlabel\n";
   int lab = 100;
   for (const Phase& p : phases) {
-    // A narrow phase (e.g. a short phase I) gets its label beside it, inside the plot,
-    // instead of centred over it, where it would run into the axis.
+    // The phase names stand in a strip above the first panel, not over the data; a narrow
+    // phase (e.g. a short phase I) gets its name beside its start or end.
     const double span = tEnd - t0, pad = 0.01 * span;
     const bool narrow = p.b - p.a < 0.15 * span, early = p.a - t0 < 0.5 * span;
     const double x = !narrow ? 0.5 * (p.a + p.b) : early ? p.a + pad : p.b - pad;
-    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(x, "%.6g") << ", graph 0.85 "
-      << (!narrow ? "center" : early ? "left" : "right") << " font \",12\"\n";
+    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(x, "%.6g") << ", graph 1 offset 0,0.75 "
+      << (!narrow ? "center" : early ? "left" : "right") << " font \",13\"\n";
   }
+  g << "set tmargin 2.2\n";
   // y tics: about four per panel (gnuplot's automatic ones crowd the short panels).
   auto tics = [&](std::initializer_list<int> cs) {
     double lo = INFINITY, hi = -INFINITY;
@@ -1029,7 +1224,7 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     return "set ytics " + num(step, "%.3g") + "\n";
   };
   g << tics({1, 2}) << "set ylabel \"ρ_1\"\nplot \"fig8.csv\" using 1:2 with lines lt 1 title \"ρ_1 right\", \"\" using 1:3 with lines lt 2 title \"ρ_1 left\"\n";
-  g << "unset label\n";
+  g << "unset label\nset tmargin 0.6\n";
   g << tics({3, 4}) << "set ylabel \"x_1 (predictive)\"\nplot \"fig8.csv\" using 1:4 with lines lt 1 lw 1.2 title \"x_1 right\", \"\" using 1:5 with lines lt 2 lw 1.2 title \"x_1 left\"\n";
   g << tics({5, 6}) << "set ylabel \"x_0 (reflex)\"\nplot \"fig8.csv\" using 1:6 with lines lt 1 lw 1.2 title \"x_0 right\", \"\" using 1:7 with lines lt 2 lw 1.2 title \"x_0 left\"\n";
   g << tics({7}) << "set ylabel \"BJ output\"\nplot \"fig8.csv\" using 1:8 with lines lt 3 lw 1.2 title \"BJ motor output\"\n";
@@ -1038,9 +1233,12 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   g << "unset multiplot\n";
   s.figures.push_back(b.figure("fig8", "Fig. 8: learning run time series", "",
                                {{"fig8.csv", csvText(cols, rows)}, {"fig8_phases.csv", csvText({"phase", "start_s", "end_s"}, prow)}},
-                               1100, 1150, g.str()));
+                               kDoubleColumnPx, 1150, g.str()));
   std::string ph;
   for (const Phase& p : phases) ph += (ph.empty() ? "" : "; ") + p.name + " " + num(p.a, "%.0f") + "–" + num(p.b, "%.0f") + " s";
+  s.remarks.push_back("Runs: n = 1 learning run (" + pick->label + ")" +
+                      (pick->label != pick->dir && quickRun(in, "convergence") ? ", from a quick run (amos run convergence --quick)" : "") +
+                      ".");
   s.sentence = "The learning run " + pick->label + " over time: ICO weight ρ1, predictive input x1, reflex input x0, the "
                "backbone joint's motor output and the raw ultrasonic signals, with the phases shaded (" + ph +
                "; boundaries from the data: the first and the last change of ρ1).";
@@ -1111,8 +1309,8 @@ void climbSection(const Inputs& in, const ReportOptions& o, Bundle& b, std::vect
   for (const auto& n : pic.notices) s.remarks.push_back("Note: " + n + ".");
   s.figures.push_back(b.figure("climb", "The robot climbing, side view", "", {{"climb.csv", pic.csv}}, pic.width, pic.height,
                                pic.script_body));
-  s.sentence = pic.caption + ": each leg segment drawn from its body's origin along its axis (lengths from " + desc +
-               "), the trunk's two segments as outlines, over the obstacle's side profile at the lane centre — the "
+  s.sentence = pic.caption + ": each leg segment drawn from its body's origin along its axis (lengths from the robot description " +
+               fs::path(desc).filename().string() + "), the trunk's two segments as outlines, over the obstacle's side profile at the lane centre — the "
                "approach, the leaning, the front legs on top and the flexion over the edge.";
   // The animation is an extra: if it cannot be made (a gnuplot without the gif terminal, a
   // series too short), the section keeps its picture and says why.
@@ -1161,12 +1359,16 @@ void validationSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   for (const auto& [k, label, unit] : std::vector<std::tuple<const char*, const char*, const char*>>{
            {"rmse_a", "RMSE", " A"}, {"bias_a", "bias", " A"}, {"correlation", "r", ""}, {"energy_diff_pct", "energy", " %"}})
     if (std::isfinite(m(k))) errs += (errs.empty() ? ": " : ", ") + std::string(label) + " " + num(m(k), "%.3g") + unit;
-  g << "set title \"Supply current, measured (ZAP 25) and predicted (model)" << gpString(errs) << "\" noenhanced\n"
+  const std::string nVal = "n = " + amos::plural(rows.size(), "sample") + " of one log";
+  g << "set title \"Supply current, measured (ZAP 25) and predicted (model)" << gpString(errs) << "\\n" << gpString(nVal)
+    << "\" noenhanced\n"
     << "set xlabel \"time [s]\"\nset ylabel \"current [A]\"\nset key top right\n"
     << "plot \"validation.csv\" using 1:2 with lines lt 1 lw 1.5 title \"measured\", \"\" using 1:3 with lines lt 2 lw 1.5 title \"predicted\"\n";
   s.figures.push_back(b.figure("validation", "Measured vs predicted current", "",
-                               {{"validation.csv", csvText({"t_s", "measured_a", "predicted_a"}, rows)}}, 1100, 560, g.str()));
-  s.sentence = "The robot log " + (j.contains("log") && j["log"].is_string() ? j["log"].get<std::string>() : v.dir) +
+                               {{"validation.csv", csvText({"t_s", "measured_a", "predicted_a"}, rows)}}, kDoubleColumnPx, 560, g.str()));
+  s.remarks.push_back("Runs: " + nVal + ".");
+  s.sentence = "The robot log " +
+               (j.contains("log") && j["log"].is_string() ? fs::path(j["log"].get<std::string>()).filename().string() : v.dir) +
                ": the supply current the robot measured against the model's prediction for the same commands (method " +
                (j.contains("method") && j["method"].is_string() ? j["method"].get<std::string>() : "?") +
                "), with the error figures overall and per gait phase.";
@@ -1373,7 +1575,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
   const fs::path tmp(buf.data());
   ReportResult res;
   try {
-    Bundle b(tmp, o.gnuplot, o.stop);
+    Bundle b(tmp, o.gnuplot, o.stop, PathNames(o.inputs));
     std::vector<Section> secs;
     energySections(in, b, secs);
     energySweepSection(in, b, secs);

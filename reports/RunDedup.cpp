@@ -1,4 +1,5 @@
 #include "reports/RunDedup.h"
+#include "common/Plural.h"
 
 #include <algorithm>
 #include <map>
@@ -40,10 +41,10 @@ void dedupRuns(Inputs& in) {
     }
     r.records = std::move(kept);
     if (repeatedHere)
-      in.notes.push_back(r.path + "/records.jsonl: " + std::to_string(repeatedHere) +
-                         " records repeat a run key of the same file; the first of each counts");
+      in.notes.push_back(r.path + "/records.jsonl: " + amos::plural(repeatedHere, "record") +
+                         (repeatedHere == 1 ? " repeats" : " repeat") + " a run key of the same file; the first of each counts");
     for (const auto& [file, n] : again)
-      in.notes.push_back(r.path + ": " + std::to_string(n) + " records are also in " + file +
+      in.notes.push_back(r.path + ": " + amos::plural(n, "record") + (n == 1 ? " is" : " are") + " also in " + file +
                          " (identical: a merged directory and its shard?); each run counted once");
     std::vector<Series> series;
     for (Series& s : r.series)

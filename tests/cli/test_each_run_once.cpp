@@ -48,10 +48,13 @@ TEST(EachRunOnce, MergeAndReportCountARunOnceWhateverTheyAreGiven) {
   const nlohmann::json bm = nlohmann::json::parse(readFile(d + "/b/manifest.json"));
   std::string notices;
   for (const auto& n : bm["notices"]) notices += n.get<std::string>() + "\n";
-  EXPECT_NE(notices.find(d + "/shard-0: 1 records are also in " + d + "/merged/records.jsonl"), std::string::npos) << notices;
-  EXPECT_NE(notices.find(d + "/shard-1: 1 records are also in " + d + "/merged/records.jsonl"), std::string::npos) << notices;
-  EXPECT_NE(notices.find(d + "/merged: the same directory as " + d + "/merged; read once"), std::string::npos) << notices;
-  EXPECT_NE(r.err.find("amos report: notice: " + d + "/shard-0: 1 records are also in"), std::string::npos) << r.err;
+  // The bundle names the inputs relative to the directory holding them (no absolute path in a
+  // bundle); stderr names them as given.
+  EXPECT_NE(notices.find("shard-0: 1 record is also in merged/records.jsonl"), std::string::npos) << notices;
+  EXPECT_NE(notices.find("shard-1: 1 record is also in merged/records.jsonl"), std::string::npos) << notices;
+  EXPECT_NE(notices.find("merged: the same directory as merged; read once"), std::string::npos) << notices;
+  EXPECT_EQ(notices.find(d + "/"), std::string::npos) << notices;
+  EXPECT_NE(r.err.find("amos report: notice: " + d + "/shard-0: 1 record is also in"), std::string::npos) << r.err;
   // The same bundle as from the merged directory alone, but for the notices and inputs.
   const RunResult alone = runAmos({"report", d + "/merged", "--out", d + "/b1"}, 120.0);
   ASSERT_EQ(alone.exit_code, 0) << alone.err;

@@ -9,7 +9,7 @@ if(TARGET amos)
 endif()
 
 # The statistics of the tables, in-process (no gnuplot).
-add_executable(test_report_stats test_welch.cpp)
+add_executable(test_report_stats test_welch.cpp test_plural.cpp)
 target_link_libraries(test_report_stats PRIVATE amos_reports GTest::gtest_main)
 gtest_discover_tests(test_report_stats DISCOVERY_TIMEOUT 30)
 

@@ -80,7 +80,8 @@ double sdOf(const std::vector<double>& v) {
 }
 
 // The toy process of the header comment; `experiments` selects which ones are written.
-Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7) {
+Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7,
+                        const json& manifestExtra = json::object()) {
   Expected e;
   std::mt19937 rng(seed);
   auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
@@ -170,7 +171,7 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
              {"rho1", 0.3 + U(-0.05, 0.05)}});
   }
   writeText(dir / "records.jsonl", rec.str());
-  writeText(dir / "manifest.json", json({{"experiment", "toy"},
+  json manifest = json({{"experiment", "toy"},
                                          {"version", "amos toy"},
                                          {"commit", "toy"},
                                          {"configuration", {{"seed", seed}}},
@@ -178,8 +179,9 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
                                          {"shard", nullptr},
                                          {"started", "2000-01-01T00:00:00Z"},
                                          {"finished", "2000-01-01T00:01:00Z"},
-                                         {"machine", {{"hostname", "test"}, {"cores", 1}}}})
-                                       .dump(2));
+                                         {"machine", {{"hostname", "test"}, {"cores", 1}}}});
+  manifest.update(manifestExtra);
+  writeText(dir / "manifest.json", manifest.dump(2));
   return e;
 }
 
@@ -281,6 +283,139 @@ TEST(Report, EveryFileFromEveryKindOfInput) {
   fs::remove(t.path / "bundle" / "figures" / "fig12.png");
   EXPECT_EQ(run("cd " + (t.path / "bundle" / "figures").string() + " && gnuplot fig12.gp"), 0);
   EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / "fig12.png"));
+}
+
+// Width and height of a PNG from its IHDR chunk (bytes 16-23, big-endian), 0 when not a PNG.
+std::pair<unsigned, unsigned> pngSize(const fs::path& p) {
+  const std::string d = readText(p);
+  if (d.size() < 24 || d.compare(1, 3, "PNG") != 0 || d.compare(12, 4, "IHDR") != 0) return {0, 0};
+  auto be = [&](std::size_t i) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(d[i])) << 24) | (static_cast<unsigned>(static_cast<unsigned char>(d[i + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(d[i + 2])) << 8) | static_cast<unsigned>(static_cast<unsigned char>(d[i + 3]));
+  };
+  return {be(16), be(20)};
+}
+
+// Every figure's PNG holds at least 300 dpi at its printed size (W/150 by H/150 inches, the
+// layout in its script; docs/reports.md), and no figure is wider than a double column (7 in).
+TEST(Report, FigurePngsHold300DpiAtThePrintedSize) {
+  TempDir t;
+  makeToyResults(t.path / "results", {"energy", "heatmap", "weights", "complex"});
+  makeToyValidation(t.path / "validation");
+  const fs::path& real = realRuns();
+  std::ostringstream log;
+  makeReport(options({t.path / "results", real / "trial", real / "learn", t.path / "validation"}, t.path / "bundle"), log);
+  const std::string style = readText(t.path / "bundle" / "figures" / "style.gp");
+  EXPECT_NE(style.find("PX_PER_IN = 150.0"), std::string::npos);
+  EXPECT_NE(style.find("DPI = 300"), std::string::npos);
+  for (const std::string& id : kAllFigures) {
+    const std::string gp = readText(t.path / "bundle" / "figures" / (id + ".gp"));
+    const auto at = gp.find("\nW = ");
+    ASSERT_NE(at, std::string::npos) << id;
+    int w = 0, h = 0;
+    ASSERT_EQ(std::sscanf(gp.c_str() + at, "\nW = %d; H = %d", &w, &h), 2) << id;
+    const double inW = w / 150.0, inH = h / 150.0;
+    EXPECT_LE(inW, 7.0 + 1e-9) << id << ": wider than a double column";
+    const auto [pw, ph] = pngSize(t.path / "bundle" / "figures" / (id + ".png"));
+    EXPECT_GE(pw / inW, 300.0 - 1e-9) << id << ": " << pw << " px over " << inW << " in";
+    EXPECT_GE(ph / inH, 300.0 - 0.5 / inH) << id << ": " << ph << " px over " << inH << " in";  // rounding to whole pixels
+  }
+}
+
+// No file of a bundle holds an absolute path: not of the (temporary) results, nor of the
+// data directory or the source tree, nor anything under /tmp; a manifest's own absolute
+// paths (the description, --out) are shown relative or by their file names.
+TEST(Report, NoAbsolutePathInAnyFileOfTheBundle) {
+  TempDir t;
+  const fs::path results = fs::absolute(t.path / "results");
+  makeToyResults(results, {"energy", "heatmap", "weights", "complex"}, 7,
+                 {{"command", {"amos", "run", "energy", "--out", results.string()}},
+                  {"data", {{"description", {{"path", std::string(AMOS_DATA_DIR) + "/amos2.json"}}}}}});
+  makeToyValidation(t.path / "validation");
+  const fs::path real = fs::absolute(realRuns());
+  std::ostringstream log;
+  makeReport(options({results, real / "trial", real / "learn", fs::absolute(t.path / "validation")}, t.path / "bundle"), log);
+  const std::string data = fs::weakly_canonical(AMOS_DATA_DIR).string();
+  const std::vector<std::string> banned = {fs::absolute(t.path).string(), real.string(), data,
+                                           fs::path(data).parent_path().string() + "/", "/tmp/"};
+  int files = 0;
+  for (const auto& f : fs::recursive_directory_iterator(t.path / "bundle")) {
+    if (!f.is_regular_file()) continue;
+    ++files;
+    const std::string text = readText(f.path());
+    for (const std::string& b : banned) EXPECT_EQ(text.find(b), std::string::npos) << f.path() << " holds " << b;
+  }
+  EXPECT_GT(files, 40);
+  // The inputs are named relative to the directory holding them.
+  const std::string index = readText(t.path / "bundle" / "index.html");
+  EXPECT_NE(index.find("<li>" + t.path.filename().string() + "/results: results directory"), std::string::npos);
+  EXPECT_NE(index.find("amos2.json"), std::string::npos);  // the manifest's description, by its name
+  // Every figure script still runs from the bundle's figures/ (its data paths are relative).
+  for (const std::string& id : {"fig8", "fig14", "climb"}) {
+    fs::remove(t.path / "bundle" / "figures" / (id + ".png"));
+    EXPECT_EQ(run("cd " + (t.path / "bundle" / "figures").string() + " && gnuplot " + id + ".gp"), 0) << id;
+    EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / (id + ".png"))) << id;
+  }
+}
+
+// Each experiment's section says whether its numbers come from `amos run --quick` and how
+// many runs stand behind each point, bar or cell (from the data); so does every figure.
+TEST(Report, QuickRunsAndNPerCellAreStated) {
+  TempDir t;
+  makeToyResults(t.path / "quick", {"energy", "heatmap"}, 7, {{"command", {"amos", "run", "energy", "--quick", "--out", "quick"}}});
+  makeToyResults(t.path / "full", {"weights", "complex"}, 8, {{"command", {"amos", "run", "weights", "--out", "full"}}});
+  std::ostringstream log;
+  makeReport(options({t.path / "quick", t.path / "full"}, t.path / "bundle"), log);
+  const std::string index = readText(t.path / "bundle" / "index.html"), md = readText(t.path / "bundle" / "README.md");
+  for (const std::string& page : {index, md}) {
+    EXPECT_NE(page.find("Quick run (amos run energy --quick, not the study's protocol): n = 3 trials per condition."),
+              std::string::npos);
+    EXPECT_NE(page.find("Quick run (amos run heatmap --quick, not the study's protocol): n = 4 trials per cell."),
+              std::string::npos);
+    EXPECT_NE(page.find("Quick run (amos run energy --quick, not the study's protocol): n = 3 trials per bar."),
+              std::string::npos);  // Fig. 14
+    EXPECT_NE(page.find("Runs: n = 4 runs per bar."), std::string::npos);  // Fig. 11, not quick
+    EXPECT_EQ(page.find("amos run weights --quick"), std::string::npos);
+    EXPECT_EQ(page.find("amos run complex --quick"), std::string::npos);
+  }
+  EXPECT_NE(index.find("a quick run (amos run --quick)"), std::string::npos);  // the input list
+  // n in the figures themselves.
+  auto gp = [&](const std::string& id) { return readText(t.path / "bundle" / "figures" / (id + ".gp")); };
+  EXPECT_NE(gp("fig12").find("n = 4 trials per cell"), std::string::npos);
+  EXPECT_NE(gp("fig14").find("n = 3 trials per bar"), std::string::npos);
+  EXPECT_NE(gp("fig14").find("sprintf(\"n = %d\", $3)"), std::string::npos);  // above each bar
+  EXPECT_NE(gp("fig11").find("n = 4 runs per bar"), std::string::npos);
+  EXPECT_NE(gp("fig9").find(" runs per point"), std::string::npos);
+  EXPECT_NE(gp("fig10").find(" converged run"), std::string::npos);
+  EXPECT_NE(gp("energy_breakdown").find("n = 3 trials per bar"), std::string::npos);
+  // Cells with different n carry their own n.
+  TempDir u;
+  makeToyResults(u.path / "r", {"heatmap"});
+  std::ofstream(u.path / "r" / "records.jsonl", std::ios::app)
+      << json({{"key", "learned/2/wave/rep=9"}, {"experiment", "heatmap"}, {"kind", "trial"},
+               {"params", {{"h_m", 0.02}, {"c", 0.03}, {"gait", "wave"}, {"config", "learned"}, {"rep", 9}}},
+               {"outcome", "success"}}).dump()
+      << "\n";
+  makeReport(options({u.path / "r"}, u.path / "bundle"), log);
+  const std::string g12 = readText(u.path / "bundle" / "figures" / "fig12.gp");
+  EXPECT_NE(g12.find("n = 4–5 trials per cell"), std::string::npos);
+  EXPECT_NE(g12.find("n=%d"), std::string::npos);
+}
+
+// Counts read right: "1 record", never "1 records" (common/Plural.h), in the bundle too.
+TEST(Report, OneRecordIsSingular) {
+  TempDir t;
+  writeText(t.path / "r" / "records.jsonl",
+            json({{"key", "k"}, {"experiment", "heatmap"}, {"kind", "trial"},
+                  {"params", {{"h_m", 0.02}, {"gait", "wave"}, {"config", "learned"}}}, {"outcome", "success"}}).dump() + "\n");
+  writeText(t.path / "r" / "manifest.json", "{\"experiment\": \"heatmap\"}\n");
+  std::ostringstream log;
+  makeReport(options({t.path / "r"}, t.path / "bundle"), log);
+  const std::string index = readText(t.path / "bundle" / "index.html");
+  EXPECT_NE(index.find("(1 record, heatmap: 1)"), std::string::npos);
+  EXPECT_NE(index.find("n = 1 trial per cell"), std::string::npos);
+  for (const char* bad : {"1 records", "1 runs", "1 trials", " 1 jobs", "1 pairs"})
+    EXPECT_EQ(index.find(std::string(" ") + bad), std::string::npos) << bad;
 }
 
 TEST(Report, TablesHoldTheAggregatedNumbers) {
