@@ -12,6 +12,7 @@
 #include "app/Bench.h"
 #include "app/Cli.h"
 #include "model/Obstacles.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 namespace {
@@ -112,7 +113,7 @@ int benchCommand(const std::vector<std::string>& args) {
     ao.max_step_s = maxStep;
     const std::vector<GateResult> gates = runAccuracyGates(desc, ao);
     j["accuracy"] = nlohmann::json::array();
-    human << "accuracy gates (h vs h/2, " << seeds << " seeds each):\n";
+    human << "accuracy gates (h vs h/2, " << amos::plural(seeds, "seed") << " each):\n";
     for (const GateResult& g : gates) {
       j["accuracy"].push_back(g.toJson());
       human << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.metric

@@ -12,6 +12,7 @@
 #include "reports/Gnuplot.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 
@@ -136,7 +137,7 @@ int renderCommand(const std::vector<std::string>& args) {
   for (std::size_t k = 0; k < anim.phases.size(); ++k)
     if (k == 0 || anim.phases[k] != anim.phases[k - 1])
       phases += (phases.empty() ? "" : ", ") + anim.phases[k] + " from " + reports::num(anim.times[k], "%.2f") + " s";
-  std::cout << "wrote " << out << ": " << anim.frames << " frames at " << reports::num(ao.fps) << " fps (speed x"
+  std::cout << "wrote " << out << ": " << amos::plural(anim.frames, "frame") << " at " << reports::num(ao.fps) << " fps (speed x"
             << reports::num(ao.speed) << "); phases: " << phases << "\n";
   return 0;
 }

@@ -8,6 +8,7 @@
 #include "model/Description.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 
@@ -69,7 +70,7 @@ int reportCommand(const std::vector<std::string>& args) {
   }
   std::cout << "wrote " << ro.out << ": " << r.made.size() << " sections (";
   for (std::size_t i = 0; i < r.made.size(); ++i) std::cout << (i ? ", " : "") << r.made[i];
-  std::cout << "), " << r.files.size() << " files, " << r.notices.size() << " notices\n";
+  std::cout << "), " << amos::plural(r.files.size(), "file") << ", " << amos::plural(r.notices.size(), "notice") << "\n";
   return 0;
 }
 

@@ -104,7 +104,7 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
   }
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = json ? std::cerr : std::cout;
-  human << std::fixed << std::setprecision(3) << cmd << ": " << st.cycles << " cycles at " << rate << " Hz, "
+  human << std::fixed << std::setprecision(3) << cmd << ": " << amos::plural(st.cycles, "cycle") << " at " << rate << " Hz, "
             << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
             << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
             << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";

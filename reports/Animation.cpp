@@ -8,6 +8,7 @@
 
 #include "reports/ClimbPhases.h"
 #include "reports/Gnuplot.h"
+#include "common/Plural.h"
 
 namespace amos::reports {
 namespace {
@@ -120,7 +121,7 @@ Animation makeAnimation(const TrialOutput& trial, const CsvTable& ts, const Robo
   };
 
   std::ostringstream s;
-  s << "# " << output << ": amos render of " << trial.label << " (obstacle " << obstacle << "), " << A.frames << " frames at "
+  s << "# " << output << ": amos render of " << trial.label << " (obstacle " << obstacle << "), " << amos::plural(A.frames, "frame") << " at "
     << num(o.fps) << " fps, speed x" << num(o.speed) << ", simulated " << fmt("%.3f", plan.t0) << " - " << fmt("%.3f", plan.t1)
     << " s.\n# Re-run alone: gnuplot THIS_FILE (the frames are the data blocks $R below).\n";
   if (f == AnimationFormat::kGif)

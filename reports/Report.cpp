@@ -844,9 +844,19 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   for (int p = 0; p < np; ++p) {
     const char letter = static_cast<char>('A' + p);
     g << "set title \"" << letter << ": " << gpString(configTitle(configs[p])) << "\"\n"
-      << "plot \"fig12.csv\" using ($2==" << p << " ? $4 : NaN):6:(0.5):(0.5):9 with boxxyerror fs solid 1.0 noborder fc palette, \\\n"
-      << "     \"\" using ($2==" << p << " && $9<0.55 ? $4 : NaN):6:(" << cellLabel << ") with labels tc rgb \"white\" font \",13\", \\\n"
-      << "     \"\" using ($2==" << p << " && $9>=0.55 ? $4 : NaN):6:(" << cellLabel << ") with labels tc rgb \"black\" font \",13\"\n";
+      << "plot \"fig12.csv\" using ($2==" << p << " ? $4 : NaN):6:(0.5):(0.5):9 with boxxyerror fs solid 1.0 noborder fc palette";
+    // A label clause only where it has cells: gnuplot 5.4 crashes on `with labels` without a
+    // single valid point in a one-line file.
+    bool dark = false, light = false;
+    for (const auto& r : rows)
+      if (r[1] == std::to_string(p)) (std::atof(r[8].c_str()) < 0.55 ? dark : light) = true;
+    if (dark)
+      g << ", \\\n     \"\" using ($2==" << p << " && $9<0.55 ? $4 : NaN):6:(" << cellLabel
+        << ") with labels tc rgb \"white\" font \",13\"";
+    if (light)
+      g << ", \\\n     \"\" using ($2==" << p << " && $9>=0.55 ? $4 : NaN):6:(" << cellLabel
+        << ") with labels tc rgb \"black\" font \",13\"";
+    g << "\n";
   }
   g << "unset multiplot\n";
   s.figures.push_back(b.figure("fig12", "Fig. 12 A-C: success-rate heatmaps", "",
@@ -1261,7 +1271,7 @@ void climbAnimation(const TrialOutput& trial, const CsvTable& ts, const RobotGeo
   s.animations.push_back({"The trial as an animation", "figures/climb_animation.gif"});
   s.files.push_back({"animation (GIF)", "figures/climb_animation.gif"});
   s.files.push_back({"its gnuplot script", "figures/climb_animation.gp"});
-  s.remarks.push_back("The animation (figures/climb_animation.gif, " + std::to_string(a.frames) + " frames at 10 fps, " +
+  s.remarks.push_back("The animation (figures/climb_animation.gif, " + amos::plural(a.frames, "frame") + " at 10 fps, " +
                       num(ao.speed) + "x the simulated time) shows the same trial from the side and from above, with the "
                       "simulated time and the phase of the climb (approach, lean, climb, over) in each frame; "
                       "amos render makes it in other sizes, spans and speeds, or as MP4.");

@@ -351,7 +351,7 @@ TEST(Report, NoAbsolutePathInAnyFileOfTheBundle) {
   EXPECT_NE(index.find("<li>" + t.path.filename().string() + "/results: results directory"), std::string::npos);
   EXPECT_NE(index.find("amos2.json"), std::string::npos);  // the manifest's description, by its name
   // Every figure script still runs from the bundle's figures/ (its data paths are relative).
-  for (const std::string& id : {"fig8", "fig14", "climb"}) {
+  for (const std::string id : {"fig8", "fig14", "climb"}) {
     fs::remove(t.path / "bundle" / "figures" / (id + ".png"));
     EXPECT_EQ(run("cd " + (t.path / "bundle" / "figures").string() + " && gnuplot " + id + ".gp"), 0) << id;
     EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / (id + ".png"))) << id;
