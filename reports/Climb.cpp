@@ -223,6 +223,8 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
     titles.push_back(title);
     times += (times.empty() ? "" : ", ") + num(t, "%.1f") + " s";
   }
+  // The obstacle's face (and a few cm of its top) in view even when the robot stopped short.
+  if (profile.known && profile.height > 0) extend(profile.face_x + 0.06, profile.height, 0);
   const double pad = 0.03;
   xlo -= pad, xhi += pad, zhi += pad;
   zlo = std::min(zlo - 0.01, -0.03);

@@ -590,12 +590,15 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << "set ylabel \"specific resistance ε (P_t / m g d)\"\nset xlabel \"ω (factor on the learned ρ_1)\"\n"
     << "set xtics (" << tics << ")" << (Condition::named ? " rotate by -45 noenhanced" : "") << "\nset xrange [-0.6:"
     << fx - 0.4 << "]\nset yrange [0:" << num(top * 1.15, "%.4g") << "]\nset boxwidth 0.55\n"
-    << "set key outside below vertical Left reverse\n"
+    << "set key outside below center vertical Left reverse width -1\nset rmargin " << (Condition::named ? 8 : 3) << "\n"
     << "PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)\n";
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
-  s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n"
-    << "     \"\" using 2:($4 + ($5==$5 ? $5 : 0)):(sprintf(\"n = %d\", $3)) with labels offset 0,0.7 font \",13\" notitle, \\\n"
-    << "     PAPER with lines lt 8 dt 3 lw 2 title \"real robot, no obstacle: 23.6\"";
+  // Each bar's n above it when the bars differ or are few; else the title's n says it.
+  const bool sameN = std::adjacent_find(nBars.begin(), nBars.end(), std::not_equal_to<int>()) == nBars.end();
+  s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n";
+  if (!sameN || fx <= 6)
+    s << "     \"\" using 2:($4 + ($5==$5 ? $5 : 0)):(sprintf(\"n = %d\", $3)) with labels offset 0,0.7 font \",13\" notitle, \\\n";
+  s << "     PAPER with lines lt 8 dt 3 lw 2 title \"real robot, no obstacle: 23.6\"";
   if (std::isfinite(ref))
     s << ", \\\n     REF with lines lt 7 dt 2 lw 2 title sprintf(\"model, no obstacle: %.3g"
       << (std::isfinite(refSd) ? " ± " + num(refSd, "%.2g") : std::string("")) << "\", REF)";
@@ -604,7 +607,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                  {{"fig14.csv", csvText({"omega", "x", "n", "epsilon_mean", "epsilon_sd", "obstacle"}, fcsv)}},
                                  fx > 6 ? kDoubleColumnPx : kSingleColumnPx, Condition::named ? 820 : 720, s.str()));
   f14.sentence = "Specific resistance ε per ω, mean with SD bars over the repetitions (" + n14 +
-                 ", written above each bar); the dashed line is the model walking 1 m with no obstacle" +
+                 std::string((!sameN || fx <= 6) ? ", written above each bar" : "") + "); the dashed line is the model walking 1 m with no obstacle" +
                  std::string(std::isfinite(ref) ? "" : " (absent from these results)") +
                  ", the dotted line the real robot's 23.6 (the paper).";
   f14.remarks.push_back(runsRemark(in, "energy", n14));
@@ -652,7 +655,7 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
   const std::string nSweep = nText(nPoints, "trial", "point");
   std::ostringstream g;
   g << "set multiplot layout 1,3 title \"Experiment 6 against the carpet's run L (11 cm obstacle; " << nSweep << ")\"\n"
-    << "set xlabel \"carpet run L [cm]\"\nset logscale y\nset key top right\n";
+    << "set xlabel \"carpet run L [cm]\"\nset xtics 10\nset logscale y\nset key top right\n";
   // Log scale: weak leaning on a short drape costs an order of magnitude more.
   const char* panels[3][3] = {{"P_t [W s]", "4", "5"}, {"specific resistance ε", "6", "7"}, {"time to 1 m [s]", "8", "9"}};
   for (int k = 0; k < 3; ++k) {
@@ -737,7 +740,7 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   for (const Cond& c : conds) nConds.push_back(static_cast<int>(c.js.size()));
   const std::string nBreak = nText(nConds, "trial", "bar");
   std::ostringstream g;
-  g << "set multiplot layout 1,2 title \"Where the energy goes (" << gpString(source) << "; " << nBreak << ")\" font \",16\"\n"
+  g << "set multiplot layout 1,2 title \"Where the energy goes (mean ± SD; " << nBreak << ")\" font \",16\"\n"
     << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset boxwidth " << num(w * 0.92) << "\nset key top right\n"
     << "set title \"per joint group\"\nset xlabel \"joint group\"\n" << gaitTics(groups, "xtics") << "set xrange [-0.6:"
     << groups.size() - 0.4 << "]\nplot ";
@@ -835,7 +838,7 @@ void heatmapSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   // canvas: the label of a user-placed colour box falls off the right edge otherwise).
   g << "set cbrange [0:1]\nset cblabel \"success rate\" offset -0.5,0\nset cbtics 0.2\n"
     << "set colorbox user origin screen 0.85, screen 0.10 size screen 0.022, screen 0.74\n"
-    << "set lmargin at screen 0.17\nset rmargin at screen 0.82\nunset key\nunset grid\nset border 15\nset tics scale 0\n"
+    << "set lmargin at screen 0.19\nset rmargin at screen 0.82\nunset key\nunset grid\nset border 15\nset tics scale 0\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"gait\"\n" << gaitTics(gaits, "ytics") << "set xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) g << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   g << ")\nset xrange [-0.5:" << hs.size() - 0.5 << "]\nset yrange [-0.5:" << gaits.size() - 0.5 << "]\n"
@@ -968,9 +971,10 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   }
   const std::string n9 = nText(nPairs, "run", "point");
   std::ostringstream g;
-  // The key below the plot in rows (at the right it took half of a column-wide figure).
+  // The key inside, top left, where the low heights leave room (at the right it took half of
+  // the figure; below it ran into the x label).
   g << "set title \"Learned weight ρ_1^* (mean ± SD per pair; " << gpString(n9) << ")\"\n"
-    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key outside below center horizontal maxrows 2 width -2\n"
+    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"ρ_1^*\"\nset key inside top left vertical Left reverse\n"
     << "set xrange [0:*]\nset yrange [0:*]\n"
     << "plot ";
   g << gaitClauses("fig9.csv", 2, 3, 6, 7, "yerrorlines", gaits);
@@ -1025,7 +1029,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::ostringstream h;
   h << "set title \"Time until ρ_1 stopped changing (mean ± SD; " << gpString(n10) << ")\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\n"
-    << "set key outside below center horizontal maxrows 2\n"
+    << "set key outside top center horizontal maxrows 2\n"  // below, it ran into the x label
     << "set boxwidth " << num(w * 0.92) << "\nset xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) h << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   h << ")\nset xrange [-0.6:" << hs.size() - 0.4 << "]\nplot ";
@@ -1088,7 +1092,7 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   std::ostringstream g;
   g << "set title \"Learned weight on complex obstacles (mean ± SD; " << gpString(n11) << ")\"\n"
     << "set ylabel \"ρ_1^*\"\nunset xlabel\nset yrange [0:" << num(top > 0 ? top * 1.18 : 1.0, "%.4g")
-    << "]\nset boxwidth 0.6\nunset key\n"
+    << "]\nset boxwidth 0.6\nunset key\nset bmargin 4  # the two-line obstacle names\n"
     << "set xtics (" << tics << ") noenhanced\nset xrange [-0.6:" << order.size() - 0.4 << "]\n"
     << "plot \"fig11.csv\" using 1:6:($7==$7 ? $7 : 0) with boxerrorbars lt 3, \\\n"
     << "     \"\" using 1:($6 + ($7==$7 ? $7 : 0)):(sprintf(\"n = %d\", $4)) with labels offset 0,0.7 font \",13\"\n";
@@ -1212,14 +1216,15 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   int lab = 100;
   for (const Phase& p : phases) {
     // The phase names stand in a strip above the first panel, not over the data; a narrow
-    // phase (e.g. a short phase I) gets its name beside its start or end.
+    // phase (e.g. a short phase I or III) gets its name beside its start or end, one line
+    // higher, so that it cannot run into the name of the wide phase next to it.
     const double span = tEnd - t0, pad = 0.01 * span;
     const bool narrow = p.b - p.a < 0.15 * span, early = p.a - t0 < 0.5 * span;
     const double x = !narrow ? 0.5 * (p.a + p.b) : early ? p.a + pad : p.b - pad;
-    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(x, "%.6g") << ", graph 1 offset 0,0.75 "
+    g << "set label " << lab++ << " \"" << gpString(p.name) << "\" at " << num(x, "%.6g") << ", graph 1 offset 0," << (narrow ? "1.9 " : "0.7 ")
       << (!narrow ? "center" : early ? "left" : "right") << " font \",13\"\n";
   }
-  g << "set tmargin 2.2\n";
+  g << "set tmargin 3.3\n";
   // y tics: about four per panel (gnuplot's automatic ones crowd the short panels).
   auto tics = [&](std::initializer_list<int> cs) {
     double lo = INFINITY, hi = -INFINITY;
@@ -1237,7 +1242,7 @@ void learningSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   g << "unset label\nset tmargin 0.6\n";
   g << tics({3, 4}) << "set ylabel \"x_1 (predictive)\"\nplot \"fig8.csv\" using 1:4 with lines lt 1 lw 1.2 title \"x_1 right\", \"\" using 1:5 with lines lt 2 lw 1.2 title \"x_1 left\"\n";
   g << tics({5, 6}) << "set ylabel \"x_0 (reflex)\"\nplot \"fig8.csv\" using 1:6 with lines lt 1 lw 1.2 title \"x_0 right\", \"\" using 1:7 with lines lt 2 lw 1.2 title \"x_0 left\"\n";
-  g << tics({7}) << "set ylabel \"BJ output\"\nplot \"fig8.csv\" using 1:8 with lines lt 3 lw 1.2 title \"BJ motor output\"\n";
+  g << tics({7}) << "set ylabel \"BJ output\"\nplot \"fig8.csv\" using 1:8 with lines lt 3 lw 1.2 title \"BJ output\"\n";
   g << "set format x \"%g\"\nset xlabel \"time [s]\"\n";
   g << tics({8, 9}) << "set ylabel \"US (raw)\"\nplot \"fig8.csv\" using 1:9 with lines lt 1 lw 1 title \"US right\", \"\" using 1:10 with lines lt 2 lw 1 title \"US left\"\n";
   g << "unset multiplot\n";
@@ -1372,7 +1377,7 @@ void validationSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   const std::string nVal = "n = " + amos::plural(rows.size(), "sample") + " of one log";
   g << "set title \"Supply current, measured (ZAP 25) and predicted (model)" << gpString(errs) << "\\n" << gpString(nVal)
     << "\" noenhanced\n"
-    << "set xlabel \"time [s]\"\nset ylabel \"current [A]\"\nset key top right\n"
+    << "set xlabel \"time [s]\"\nset ylabel \"current [A]\"\nset key outside top center horizontal\n"
     << "plot \"validation.csv\" using 1:2 with lines lt 1 lw 1.5 title \"measured\", \"\" using 1:3 with lines lt 2 lw 1.5 title \"predicted\"\n";
   s.figures.push_back(b.figure("validation", "Measured vs predicted current", "",
                                {{"validation.csv", csvText({"t_s", "measured_a", "predicted_a"}, rows)}}, kDoubleColumnPx, 560, g.str()));
