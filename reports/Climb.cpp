@@ -253,7 +253,7 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
       trial.summary.is_object() && trial.summary.contains("obstacle") && trial.summary["obstacle"].is_string()
           ? trial.summary["obstacle"].get<std::string>()
           : "unknown";
-  body << "set multiplot layout " << nrows << "," << cols << " title \"" << gpString("obstacle " + obstacle)
+  body << "set multiplot layout " << nrows << "," << cols << " title \"" << gpString("One trial (n = 1), obstacle " + obstacle)
        << "; left legs dark, right legs light\" noenhanced font \",16\"\n";
   body << "set xrange [" << num(xlo, "%.3f") << ":" << num(xhi, "%.3f") << "]\n"
        << "set yrange [" << num(zlo, "%.3f") << ":" << num(zhi, "%.3f") << "]\n";

@@ -36,7 +36,7 @@ TEST(EachRunOnce, MergeAndReportCountARunOnceWhateverTheyAreGiven) {
   // A merged directory with one of its shards (as RESULTS/* lists the Slurm layout).
   m = runAmos({"merge", d + "/again", d + "/merged", d + "/shard-0", d + "/shard-1"}, 60.0);
   ASSERT_EQ(m.exit_code, 0) << m.err;
-  EXPECT_NE(m.err.find("amos merge: note: 1 records of " + d + "/shard-0 are also in " + d + "/merged (identical)"),
+  EXPECT_NE(m.err.find("amos merge: note: 1 record of " + d + "/shard-0 is also in " + d + "/merged (identical)"),
             std::string::npos)
       << m.err;
   EXPECT_EQ(readFile(d + "/again/records.jsonl"), readFile(d + "/merged/records.jsonl"));
