@@ -590,7 +590,7 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << "set ylabel \"specific resistance ε (P_t / m g d)\"\nset xlabel \"ω (factor on the learned ρ_1)\"\n"
     << "set xtics (" << tics << ")" << (Condition::named ? " rotate by -45 noenhanced" : "") << "\nset xrange [-0.6:"
     << fx - 0.4 << "]\nset yrange [0:" << num(top * 1.15, "%.4g") << "]\nset boxwidth 0.55\n"
-    << "set key outside below center vertical Left reverse width -1\nset rmargin " << (Condition::named ? 8 : 3) << "\n"
+    << "set key outside below center vertical Left reverse width -1\nset rmargin " << (Condition::named ? 12 : 3) << "\n"
     << "PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)\n";
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
   // Each bar's n above it when the bars differ or are few; else the title's n says it.
