@@ -22,6 +22,7 @@
 #include "bridge/CurrentLogger.h"
 #include "bridge/SerialRobot.h"
 #include "control/MotorMapping.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 namespace {
@@ -97,13 +98,13 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
   if (logger) sum = logger->finish();
   if (failed) {
     std::cerr << "amos " << cmd << ": error: " << (r.stop == "disconnected" ? "the robot disconnected: " : "")
-              << r.message << " (after " << st.cycles << " cycles)";
-    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << sum.records << " records)";
+              << r.message << " (after " << amos::plural(st.cycles, "cycle") << ")";
+    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << amos::plural(sum.records, "record") << ")";
     std::cerr << "\n";
   }
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = json ? std::cerr : std::cout;
-  human << std::fixed << std::setprecision(3) << cmd << ": " << st.cycles << " cycles at " << rate << " Hz, "
+  human << std::fixed << std::setprecision(3) << cmd << ": " << amos::plural(st.cycles, "cycle") << " at " << rate << " Hz, "
             << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
             << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
             << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";
