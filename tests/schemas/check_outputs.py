@@ -170,8 +170,11 @@ def group_run(c):
     # The manifests of the results committed under results/ (their records may hold old spellings).
     repo = os.path.dirname(os.path.dirname(c.schema_dir))
     for d, _, files in sorted(os.walk(os.path.join(repo, "results"))):
-        if "manifest.json" in files:
-            c.check_file("manifest", os.path.join(d, "manifest.json"))
+        if "manifest.json" in files:  # a results directory's, or a committed report bundle's
+            path = os.path.join(d, "manifest.json")
+            with open(path) as f:
+                bundle = json.load(f).get("format", "").startswith("amos-report-")
+            c.check_file("report-manifest" if bundle else "manifest", path)
 
 
 def group_studies(c):
