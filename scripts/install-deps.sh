@@ -15,6 +15,7 @@ missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue
   # A jsonschema module installed otherwise (pip) serves the tests as well.
+  # (tests/schemas/CMakeLists.txt takes the first of python3 on PATH and /usr/bin/python3 that has it.)
   [ "$p" = python3-jsonschema ] && python3 -c 'import jsonschema' 2>/dev/null && continue
   missing+=("$p")
 done
