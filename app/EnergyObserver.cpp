@@ -123,7 +123,7 @@ void EnergyObserver::summarize(const model::SimRobot& robot, const TrialResult& 
                         "specific_resistance"})
     e.erase(k);
   e["resolution"] = energyResolutionName(resolution_);
-  e["integrator"] = energetics::busIntegratorName(opts_.integrator);
+  e["integrator"] = energetics::busIntegratorName(bus_.integratorUsed());  // what ran, not what was asked
   e["physics_steps"] = physics_steps_;
   e["control_periods"] = periods_;
   e["max_line_residual_nm"] = max_line_residual_nm_;

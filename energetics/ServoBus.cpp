@@ -100,6 +100,12 @@ struct ServoBus::Impl {
     if (ctx) SUNContext_Free(&ctx);
   }
 
+  BusIntegrator used() const {
+    return opts.integrator == BusIntegrator::Exact && (params.regen != RegenPolicy::SharedBus || std::isfinite(common_tau))
+               ? BusIntegrator::Exact
+               : BusIntegrator::Cvode;
+  }
+
   double tauOf(int m) const {
     const ServoConstants& c = servos[m].constants();
     return c.inductance_h / c.resistance_ohm;
@@ -244,9 +250,7 @@ struct ServoBus::Impl {
       }
     }
 
-    const bool exact = opts.integrator == BusIntegrator::Exact &&
-                       (params.regen != RegenPolicy::SharedBus || std::isfinite(common_tau));
-    if (exact) integrateExact(dt);
+    if (used() == BusIntegrator::Exact) integrateExact(dt);
     else r.solver_steps = integrateCvode(dt);
 
     sunrealtype* x = N_VGetArrayPointer(y);
@@ -314,6 +318,7 @@ void ServoBus::setMotorCurrents(const std::array<double, kMotors>& i_a) { impl_-
 double ServoBus::time() const { return impl_->t; }
 std::array<double, kMotors> ServoBus::motorCurrents() const { return impl_->current; }
 const ElectricalParams& ServoBus::params() const { return impl_->params; }
+BusIntegrator ServoBus::integratorUsed() const { return impl_->used(); }
 const ServoElectricalModel& ServoBus::servo(int motor) const { return impl_->servos.at(motor); }
 const CurrentSensor& ServoBus::sensor() const { return impl_->sensor; }
 

@@ -97,6 +97,9 @@ class ServoBus {
   double time() const;
   std::array<double, kMotors> motorCurrents() const;
   const ElectricalParams& params() const;
+  // The integrator the steps use: Exact unless CVODE was asked for, or SharedBus meets
+  // servos with different L/R (the clamped bus integral then has no closed form here).
+  BusIntegrator integratorUsed() const;
   const ServoElectricalModel& servo(int motor) const;
   const CurrentSensor& sensor() const;
 

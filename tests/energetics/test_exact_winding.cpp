@@ -103,3 +103,13 @@ TEST(ExactWinding, IntegratorNamesRoundTrip) {
   EXPECT_EQ(busIntegratorFromName(busIntegratorName(BusIntegrator::Cvode)), BusIntegrator::Cvode);
   EXPECT_THROW(busIntegratorFromName("rk4"), std::invalid_argument);
 }
+
+TEST(ExactWinding, TheBusSaysWhichIntegratorRan) {
+  // The trial summary's "integrator" is this, so it names what ran, not what was asked.
+  for (RegenPolicy policy : {RegenPolicy::Dissipate, RegenPolicy::SharedBus, RegenPolicy::Recover}) {
+    ElectricalParams p = params();
+    p.regen = policy;
+    EXPECT_EQ(busWith(p, BusIntegrator::Exact).integratorUsed(), BusIntegrator::Exact) << regenPolicyName(policy);
+    EXPECT_EQ(busWith(p, BusIntegrator::Cvode).integratorUsed(), BusIntegrator::Cvode) << regenPolicyName(policy);
+  }
+}
