@@ -28,6 +28,7 @@
 #include "app/BridgeApp.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
+#include "common/Plural.h"
 #include "app/OwnedLink.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialPort.h"
@@ -288,7 +289,7 @@ int emulateCommand(const std::vector<std::string>& args) {
             << "; injected: noise bytes " << st.noise_bytes_injected << ", dropped answer bytes " << st.answer_bytes_dropped
             << ", delayed " << st.answers_delayed << ", silenced " << st.answers_silenced << ", lost host bytes "
             << st.rx_bytes_dropped << "; model " << s.steps << " periods, trunk at x = " << s.pose.x << " m"
-            << (robot.overruns() ? ", model re-anchored " + std::to_string(robot.overruns()) + " times" : "") << "\n";
+            << (robot.overruns() ? ", model re-anchored " + amos::plural(robot.overruns(), "time") : "") << "\n";
   if (!error.empty()) {
     std::cerr << "amos emulate: error: " << error << "\n";
     return 1;

@@ -4,6 +4,7 @@
 // plus walking 1 m without obstacle; repetitions with different sensor-noise seeds. Writes
 // energy_study.json, energy_study_cases.csv, energy_study_trials.csv. (`amos run energy` is
 // the same experiment as a resumable, parallel grid.)
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -79,7 +80,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
       ("control-rate", po::value<double>()->default_value(exp.control_rate_hz), "control rate [Hz] (27: the real robot's, as the calibration)")
       ("time-limit", po::value<double>()->default_value(exp.time_limit_s), "simulated seconds per trial")
       ("electrical", po::value<std::string>(), "servo electrical parameters (default: data/servo_electrical.json)")
-      ("out", po::value<std::string>()->default_value("results/energy_study"), "output directory")
+      ("out", po::value<std::string>()->default_value("results/energy_study"), "output directory (relative to the working directory)")
       ("json", "print the study as one JSON object on the last stdout line");
   po::variables_map vm;
   if (!parseOptions("energy-study", "[options]", o, args, vm,
@@ -127,9 +128,22 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     } catch (const std::runtime_error& e) {
       throw UsageError(std::string("energy-study: --weights: ") + e.what());
     }
-    rho1 = t.lookup(obstacleH, control::gaitByName("wave"));
+    const double c = control::gaitByName("wave");
+    rho1 = t.lookup(obstacleH, c);
     std::ostringstream os;
-    os << wp << " at h = " << obstacleH << " m, c = " << control::gaitByName("wave");
+    os << wp << " at h = " << obstacleH << " m, c = " << c;
+    // The lookup clamps to the nearest cell: say so when the table holds nothing near here.
+    double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;
+    for (const WeightsCell& cell : t.cells) {
+      hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
+      cLo = std::min(cLo, cell.c), cHi = std::max(cHi, cell.c);
+    }
+    const double tol = 1e-9;
+    if (obstacleH < hLo - tol || obstacleH > hHi + tol || c < cLo - tol || c > cHi + tol) {
+      os << " (outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi
+         << ": the nearest cell's value)";
+      std::cerr << "amos energy-study: warning: " << os.str() << "; give --rho1 or a table that covers it\n";
+    }
     rho1Source = os.str();
   }
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();

@@ -3,6 +3,7 @@
 #include "common/ReadFile.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -195,7 +196,8 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
   // directory and in an installed share/amos as in the source tree.
   if (!c.weights_file.empty() && c.weights_file[0] != '/') {
     const auto slash = path.find_last_of('/');
-    if (slash != std::string::npos) c.weights_file = path.substr(0, slash + 1) + c.weights_file;
+    if (slash != std::string::npos)
+      c.weights_file = std::filesystem::path(path.substr(0, slash + 1) + c.weights_file).lexically_normal().string();
   }
   return c;
 }

@@ -68,7 +68,7 @@ int reportCommand(const std::vector<std::string>& args) {
               << "\n";
     return 128 + StopSignals::signal();
   }
-  std::cout << "wrote " << ro.out << ": " << r.made.size() << " sections (";
+  std::cout << "wrote " << ro.out << ": " << amos::plural(r.made.size(), "section") << " (";
   for (std::size_t i = 0; i < r.made.size(); ++i) std::cout << (i ? ", " : "") << r.made[i];
   std::cout << "), " << amos::plural(r.files.size(), "file") << ", " << amos::plural(r.notices.size(), "notice") << "\n";
   return 0;

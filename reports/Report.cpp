@@ -845,7 +845,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   Section f10{"fig10", "Fig. 10: convergence time", "", "", {}, {}, {}, {}, {}, {}};
   struct Pair {
     std::vector<double> rho_conv, rho_all, time_conv;
-    int n = 0, conv = 0;
+    int n = 0, conv = 0, nMean = 0;  // runs, converged runs, runs the table's mean is over
     double mean = kNaN, sd = kNaN, frac = kNaN, tmean = kNaN, tsd = kNaN;
     bool fromTable = false;
   };
@@ -899,7 +899,13 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
         Pair& p = pairs[{g, std::round(c["h_m"].get<double>() * 1e5) / 1e5}];
         auto get = [&](const char* k) { return c.contains(k) && c[k].is_number() ? c[k].get<double>() : kNaN; };
         p.fromTable = true;
-        p.n = static_cast<int>(get("n"));
+        // (counts written by other tools may be missing: 0, not a NaN cast to int)
+        auto count = [&](const char* k) { const double v = get(k); return std::isfinite(v) && v >= 0 && v < 1e9 ? static_cast<int>(v) : 0; };
+        p.n = count("n");
+        p.conv = count("n_converged");
+        // The table's mean is over the converged runs ("basis": "converged"), else over all.
+        const bool overAll = c.contains("basis") && c["basis"] == "all";
+        p.nMean = overAll || p.conv == 0 ? p.n : p.conv;
         p.mean = get("mean"), p.sd = get("sd"), p.frac = get("converged_fraction");
         p.tmean = get("convergence_time_mean_s"), p.tsd = get("convergence_time_sd_s");
         gaitSet.insert(g);
@@ -930,7 +936,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   // n per point: the converged runs the mean is over (all runs of a ringed pair).
   std::vector<int> nPairs;
   for (const auto& [k, p] : pairs) {
-    const int used = p.fromTable ? p.n : static_cast<int>(p.rho_conv.empty() ? p.rho_all.size() : p.rho_conv.size());
+    const int used = p.fromTable ? p.nMean : static_cast<int>(p.rho_conv.empty() ? p.rho_all.size() : p.rho_conv.size());
     nPairs.push_back(used);
   }
   const std::string n9 = nText(nPairs, "run", "point");
@@ -950,7 +956,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                 kDoubleColumnPx, 700, g.str()));
   f9.sentence = "The learned weight ρ1* against obstacle height, one curve per gait, mean ± SD over the converged runs "
                 "of each (height, gait) pair (from " + source + "); ringed points: fewer than half of the pair's runs "
-                "converged (their mean is over all runs).";
+                "converged (the mean is still over the converged ones; over all runs only where none converged).";
   f9.tables.push_back(tab);
   f9.remarks.push_back(runsRemark(in, "weights", n9));
   if (marked)
@@ -979,7 +985,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       any = any || std::isfinite(p.tmean);
       rows10.push_back({heightCm(hs[ih]), std::to_string(ih), gaits[ig], std::to_string(ig),
                         num(static_cast<double>(ih) + (static_cast<double>(ig) - (ng - 1) / 2) * w),
-                        std::to_string(p.fromTable ? p.n : static_cast<int>(p.time_conv.size())), num(p.tmean), num(p.tsd)});
+                        std::to_string(p.fromTable ? p.conv : static_cast<int>(p.time_conv.size())), num(p.tmean), num(p.tsd)});
     }
   if (!any) {
     f10.notice = "no converged learning run among the weights results (no convergence time to show)";

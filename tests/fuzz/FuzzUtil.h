@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <fstream>
+#include <optional>
 #include <string>
 
 namespace amos::fuzz {
@@ -40,5 +42,21 @@ inline const std::string& writeScratch(const std::uint8_t* data, std::size_t siz
       std::abort();                                                                   \
     }                                                                                 \
   } while (0)
+
+// Runs `load`, which reads outside input. A refusal must be an E whose message starts with
+// `name` (the file, so the user knows what was refused; the readers add field or line):
+// returns the value, or std::nullopt when it was refused; any other refusal is a crash.
+template <class E = std::runtime_error, class Load>
+auto loadOrRefused(const std::string& name, Load&& load) -> std::optional<decltype(load())> {
+  try {
+    return load();
+  } catch (const E& e) {
+    if (std::string(e.what()).rfind(name, 0) != 0) {
+      std::fprintf(stderr, "refusal does not start with '%s': %s\n", name.c_str(), e.what());
+      std::abort();
+    }
+    return std::nullopt;
+  }
+}
 
 }  // namespace amos::fuzz

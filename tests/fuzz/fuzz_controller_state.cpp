@@ -30,13 +30,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const control::ControllerConfig cfg;
   const std::string& path = fuzz::writeScratch(data, size, ".json");
-  control::ControllerState s;
-  try {
-    s = control::loadState(path, cfg);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file
-    return 0;
-  }
+  const auto loaded = fuzz::loadOrRefused(path, [&] { return control::loadState(path, cfg); });
+  if (!loaded) return 0;
+  control::ControllerState s = *loaded;
   SensorFrame in;
   in.current_a = 0.0;
   for (int k = 0; k < 3; ++k) {

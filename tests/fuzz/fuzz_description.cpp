@@ -10,13 +10,9 @@ using namespace amos;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".json");
-  model::Description d;
-  try {
-    d = model::loadDescription(path);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file
-    return 0;
-  }
+  const auto loaded = fuzz::loadOrRefused(path, [&] { return model::loadDescription(path); });
+  if (!loaded) return 0;
+  const model::Description& d = *loaded;
   AMOS_FUZZ_CHECK(std::isfinite(d.totalMass()) && d.totalMass() > 0);
   for (int m = 0; m < kMotors; ++m) {
     const auto r = d.range(m);

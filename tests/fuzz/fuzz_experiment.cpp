@@ -13,12 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string& path = fuzz::writeScratch(data, size, ".json");
   for (bool quick : {false, true}) {
     app::ExperimentConfig cfg;
-    try {
-      cfg = app::loadExperiment(path, quick);
-    } catch (const std::runtime_error& e) {
-      AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file (and field)
-      continue;
-    }
+    const auto loaded = fuzz::loadOrRefused(path, [&] { return app::loadExperiment(path, quick); });  // and field
+    if (!loaded) continue;
+    cfg = *loaded;
     try {
       app::validate(cfg);
     } catch (const std::invalid_argument& e) {

@@ -12,20 +12,14 @@ using nlohmann::json;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".json");
   json m;
-  try {
-    m = app::readManifest(path);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ":", 0) == 0);  // names the file
-    return 0;
-  }
+  auto read = fuzz::loadOrRefused(path + ":", [&] { return app::readManifest(path); });
+  if (!read) return 0;
+  m = std::move(*read);
   AMOS_FUZZ_CHECK(m.is_object() && m["experiment"].is_string() && m["config"].is_object());
-  app::ExperimentConfig cfg;
-  try {
-    cfg = app::ExperimentConfig::fromJson(m["config"], path + ": config");
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ": config", 0) == 0);
-    return 0;
-  }
+  const auto parsed =
+      fuzz::loadOrRefused(path + ": config", [&] { return app::ExperimentConfig::fromJson(m["config"], path + ": config"); });
+  if (!parsed) return 0;
+  app::ExperimentConfig cfg = *parsed;
   try {
     app::validate(cfg);
   } catch (const std::invalid_argument&) {

@@ -47,13 +47,9 @@ const std::vector<app::ExperimentConfig>& configs() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".jsonl");
-  app::RecordsFile rf;
-  try {
-    rf = app::readRecords(path, false);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ":", 0) == 0);  // names the file (and line)
-    return 0;
-  }
+  const auto loaded = fuzz::loadOrRefused(path + ":", [&] { return app::readRecords(path, false); });  // and line
+  if (!loaded) return 0;
+  const app::RecordsFile& rf = *loaded;
   AMOS_FUZZ_CHECK(rf.had_partial_line == (size > 0 && data[size - 1] != '\n'));
   for (const json& r : rf.records) {
     AMOS_FUZZ_CHECK(r.is_object() && r["key"].is_string() && !r["key"].get<std::string>().empty());

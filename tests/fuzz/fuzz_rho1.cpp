@@ -8,11 +8,7 @@ using namespace amos;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".json");
-  try {
-    const control::Rho1 r = control::loadRho1(path);
-    AMOS_FUZZ_CHECK(std::isfinite(r.right) && std::isfinite(r.left));
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file
-  }
+  if (const auto r = fuzz::loadOrRefused(path, [&] { return control::loadRho1(path); }))
+    AMOS_FUZZ_CHECK(std::isfinite(r->right) && std::isfinite(r->left));
   return 0;
 }

@@ -17,12 +17,9 @@ const bridge::SerialConfig& serialConfig() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".csv");
   app::RobotLog log;
-  try {
-    log = app::readRobotLog(path, serialConfig());
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ":", 0) == 0);  // names the file (and line)
-    return 0;
-  }
+  auto loaded = fuzz::loadOrRefused(path + ":", [&] { return app::readRobotLog(path, serialConfig()); });  // and line
+  if (!loaded) return 0;
+  log = std::move(*loaded);
   const std::size_t n = log.t.size();
   AMOS_FUZZ_CHECK(n >= 2 && log.cycle.size() == n && log.fresh.size() == n && log.raw.size() == n &&
                   log.current.size() == n && log.cmd.size() == n && (log.q.empty() || log.q.size() == n));

@@ -12,13 +12,9 @@ using namespace amos::bridge;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  SerialConfig cfg;
-  try {
-    cfg = parseSerialConfig(text, "fuzz.json");
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind("fuzz.json", 0) == 0);  // names the file
-    return 0;
-  }
+  const auto parsed = amos::fuzz::loadOrRefused("fuzz.json", [&] { return parseSerialConfig(text, "fuzz.json"); });
+  if (!parsed) return 0;
+  const SerialConfig& cfg = *parsed;
   const Codec codec(cfg);
   for (double v : {-1.0, -0.3, 0.0, 0.5, 1.0}) {
     amos::MotorFrame m;

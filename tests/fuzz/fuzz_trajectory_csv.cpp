@@ -8,15 +8,13 @@ using namespace amos;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const energetics::ElectricalParams params;
   const std::string& path = fuzz::writeScratch(data, size, ".csv");
-  try {
-    const energetics::RecordedTrajectory tr = energetics::readTrajectoryCsv(path, params);
-    const std::size_t n = tr.time_s.size();
-    AMOS_FUZZ_CHECK(n > 0);
-    for (const auto* v : {&tr.duty, &tr.torque_nm, &tr.omega_rad_s, &tr.command, &tr.joint_rad})
-      AMOS_FUZZ_CHECK(v->empty() || v->size() == n);
-    AMOS_FUZZ_CHECK(tr.measured_current_a.empty() || tr.measured_current_a.size() == n);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file
-  }
+  const auto loaded = fuzz::loadOrRefused(path, [&] { return energetics::readTrajectoryCsv(path, params); });
+  if (!loaded) return 0;
+  const energetics::RecordedTrajectory& tr = *loaded;
+  const std::size_t n = tr.time_s.size();
+  AMOS_FUZZ_CHECK(n > 0);
+  for (const auto* v : {&tr.duty, &tr.torque_nm, &tr.omega_rad_s, &tr.command, &tr.joint_rad})
+    AMOS_FUZZ_CHECK(v->empty() || v->size() == n);
+  AMOS_FUZZ_CHECK(tr.measured_current_a.empty() || tr.measured_current_a.size() == n);
   return 0;
 }

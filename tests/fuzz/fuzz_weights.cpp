@@ -10,13 +10,9 @@ using namespace amos;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".json");
-  app::WeightsTable t;
-  try {
-    t = app::loadWeights(path);
-  } catch (const std::runtime_error& e) {
-    AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path, 0) == 0);  // names the file (and field)
-    return 0;
-  }
+  const auto loaded = fuzz::loadOrRefused(path, [&] { return app::loadWeights(path); });  // and field
+  if (!loaded) return 0;
+  const app::WeightsTable& t = *loaded;
   AMOS_FUZZ_CHECK(!t.cells.empty());
   std::vector<double> hs = {-1, 0, 0.02, 0.08, 0.5, 1, 10}, cs = {1e-9, 0.03, 0.1, 0.19, 5};
   for (const app::WeightsCell& c : t.cells) hs.push_back(c.h_m), cs.push_back(c.c);

@@ -176,7 +176,7 @@ TEST(Config, RelativeWeightsFileIsBesideTheExperimentFile) {
   std::filesystem::create_directories(dir + "/experiments");
   const std::string p = dir + "/experiments/energy.json";
   std::ofstream(p) << R"({"experiment": "energy", "weights_file": "../table.json"})";
-  EXPECT_EQ(loadExperiment(p, false).weights_file, dir + "/experiments/../table.json");
+  EXPECT_EQ(loadExperiment(p, false).weights_file, dir + "/table.json");
   std::ofstream(p) << R"({"experiment": "energy", "weights_file": "/abs/table.json"})";
   EXPECT_EQ(loadExperiment(p, false).weights_file, "/abs/table.json");
   // The shipped experiment 6 names a table that exists and has the (11 cm, wave) cell.
