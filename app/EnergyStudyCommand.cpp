@@ -4,7 +4,6 @@
 // plus walking 1 m without obstacle; repetitions with different sensor-noise seeds. Writes
 // energy_study.json, energy_study_cases.csv, energy_study_trials.csv. (`amos run energy` is
 // the same experiment as a resumable, parallel grid.)
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include "app/FileSystem.h"
 #include "app/ResultsStore.h"
 #include "app/Weights.h"
+#include "common/Plural.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "model/Obstacles.h"
@@ -133,15 +133,8 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     std::ostringstream os;
     os << wp << " at h = " << obstacleH << " m, c = " << c;
     // The lookup clamps to the nearest cell: say so when the table holds nothing near here.
-    double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;
-    for (const WeightsCell& cell : t.cells) {
-      hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
-      cLo = std::min(cLo, cell.c), cHi = std::max(cHi, cell.c);
-    }
-    const double tol = 1e-9;
-    if (obstacleH < hLo - tol || obstacleH > hHi + tol || c < cLo - tol || c > cHi + tol) {
-      os << " (outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi
-         << ": the nearest cell's value)";
+    if (const std::string outside = t.outsideCells(obstacleH, c); !outside.empty()) {
+      os << " (" << outside << ": the nearest cell's value)";
       std::cerr << "amos energy-study: warning: " << os.str() << "; give --rho1 or a table that covers it\n";
     }
     rho1Source = os.str();
@@ -175,7 +168,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   human << std::fixed << "energy-study: " << obstacle << ", rho1 " << std::setprecision(3) << rho1 << " ("
-        << rho1Source << "), " << reps << (reps == 1 ? " repetition" : " repetitions") << " per case" << std::endl;
+        << rho1Source << "), " << amos::plural(reps, "repetition") << " per case" << std::endl;
   for (const Case& c : cases) {
     nlohmann::json cj = {{"case", c.name}, {"omega", c.omega}, {"rho1", rho1}, {"obstacle", c.obstacle},
                          {"trials", nlohmann::json::array()}};

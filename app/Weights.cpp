@@ -133,6 +133,19 @@ WeightsTable loadWeights(const std::string& path) {
 
 void saveWeights(const std::string& path, const WeightsTable& t) { writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
 
+std::string WeightsTable::outsideCells(double h_m, double c) const {
+  double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;
+  for (const WeightsCell& cell : cells) {
+    hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
+    cLo = std::min(cLo, cell.c), cHi = std::max(cHi, cell.c);
+  }
+  const double tol = 1e-9;
+  if (h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol) return "";
+  std::ostringstream os;
+  os << "outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi;
+  return os.str();
+}
+
 std::string defaultWeightsPath() { return model::dataDir() + "/learned_weights.json"; }
 
 double obstacleHeight(const std::string& spec) {

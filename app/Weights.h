@@ -34,6 +34,9 @@ struct WeightsTable {
   // range), then linear in h between the two rows around h (clamped). Throws
   // std::runtime_error if the table has no cells.
   double lookup(double h_m, double c) const;
+  // "" when (h, c) lies within the stored cells' ranges of h and c; else why lookup() falls
+  // back to the nearest cell ("outside the table's cells, h 0.11..0.11 m, c 0.03..0.03").
+  std::string outsideCells(double h_m, double c) const;
 
   nlohmann::json toJson() const;
   static WeightsTable fromJson(const nlohmann::json& j, const std::string& source);

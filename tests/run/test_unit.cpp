@@ -190,6 +190,19 @@ TEST(Config, RelativeWeightsFileIsBesideTheExperimentFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Weights, SaysWhenALookupLiesOutsideTheCells) {
+  WeightsTable t;
+  for (double h : {0.05, 0.11}) {
+    WeightsCell c;
+    c.h_m = h, c.c = 0.03, c.mean = 0.2;
+    t.cells.push_back(c);
+  }
+  EXPECT_EQ(t.outsideCells(0.11, 0.03), "");
+  EXPECT_EQ(t.outsideCells(0.08, 0.03), "");
+  EXPECT_EQ(t.outsideCells(0.15, 0.03), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.03");
+  EXPECT_NE(t.outsideCells(0.08, 0.18), "");
+}
+
 TEST(Weights, InterpolatesLinearlyInHAndCAndClampsOutside) {
   WeightsTable t;
   auto cell = [](double h, double c, double mean) {
