@@ -140,4 +140,9 @@ void stripPdfDates(const std::string& path) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+std::string gpZeroIfNaN(int col) {
+  const std::string c = std::to_string(col);
+  return "(strcol(" + c + ") eq \"NaN\" ? 0 : $" + c + ")";
+}
+
 }  // namespace amos::reports

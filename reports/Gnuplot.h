@@ -42,4 +42,9 @@ void stripPdfDates(const std::string& path);
 // Escaping for a gnuplot double-quoted string / an enhanced-text label.
 std::string gpString(const std::string& s);
 
+// A `using` expression for column `col` that is 0 where the CSV says NaN (the SD of one run).
+// Tested on the text, not numerically: gnuplot 5.4 crashes on `$7==$7` over a one-row file
+// whose column 7 is NaN when a labels plot follows.
+std::string gpZeroIfNaN(int col);
+
 }  // namespace amos::reports

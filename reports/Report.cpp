@@ -373,7 +373,7 @@ std::string gaitClauses(const std::string& csv, int pick, int x, int y, int sd, 
   std::ostringstream g;
   for (std::size_t ig = 0; ig < gaits.size(); ++ig)
     g << (ig ? ", \\\n     " : "") << "\"" << csv << "\" using ($" << pick << "==" << ig << " ? $" << x << " : NaN):" << y
-      << ":($" << sd << "==$" << sd << " ? $" << sd << " : 0) with " << style << " lt " << (ig % 6) + 1 << " title \""
+      << ":" << gpZeroIfNaN(sd) << " with " << style << " lt " << (ig % 6) + 1 << " title \""
       << gpString(gaits[ig]) << "\"";
   return g.str();
 }
@@ -559,9 +559,9 @@ void energySections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   if (std::isfinite(ref)) s << "REF = " << num(ref) << "  # no-obstacle ε (table1.csv, omega = none)\n";
   // Each bar's n above it when the bars differ or are few; else the title's n says it.
   const bool sameN = std::adjacent_find(nBars.begin(), nBars.end(), std::not_equal_to<int>()) == nBars.end();
-  s << "plot \"fig14.csv\" using 2:4:($5==$5 ? $5 : 0) with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n";
+  s << "plot \"fig14.csv\" using 2:4:" << gpZeroIfNaN(5) << " with boxerrorbars lt 1 fs solid 0.7 title \"obstacle, mean ± SD\", \\\n";
   if (!sameN || fx <= 6)
-    s << "     \"\" using 2:($4 + ($5==$5 ? $5 : 0)):(sprintf(\"n = %d\", $3)) with labels offset 0,0.7 font \",13\" notitle, \\\n";
+    s << "     \"\" using 2:($4 + " << gpZeroIfNaN(5) << "):(sprintf(\"n = %d\", $3)) with labels offset 0,0.7 font \",13\" notitle, \\\n";
   s << "     PAPER with lines lt 8 dt 3 lw 2 title \"real robot, no obstacle: 23.6\"";
   if (std::isfinite(ref))
     s << ", \\\n     REF with lines lt 7 dt 2 lw 2 title sprintf(\"model, no obstacle: %.3g"
@@ -710,13 +710,13 @@ void breakdownSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << groups.size() - 0.4 << "]\nplot ";
   for (std::size_t c = 0; c < conds.size(); ++c)
     g << (c ? ", \\\n     " : "") << "\"energy_breakdown.csv\" using (strcol(1) eq \"group\" && $5==" << c
-      << " ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt " << (c % 8) + 1 << " title \"" << gpString(conds[c].label)
+      << " ? $6 : NaN):8:" << gpZeroIfNaN(9) << " with boxerrorbars lt " << (c % 8) + 1 << " title \"" << gpString(conds[c].label)
       << "\" noenhanced";
   g << "\nset title \"per leg (BJ: the backbone joint)\"\nset xlabel \"leg\"\n" << gaitTics(legs, "xtics") << "set xrange [-0.6:"
     << legs.size() - 0.4 << "]\nunset key\nplot ";
   for (std::size_t c = 0; c < conds.size(); ++c)
     g << (c ? ", \\\n     " : "") << "\"energy_breakdown.csv\" using (strcol(1) eq \"leg\" && $5==" << c
-      << " ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt " << (c % 8) + 1 << " notitle";
+      << " ? $6 : NaN):8:" << gpZeroIfNaN(9) << " with boxerrorbars lt " << (c % 8) + 1 << " notitle";
   g << "\nunset multiplot\n";
   s.figures.push_back(b.figure("energy_breakdown", "Energy per joint group and per leg", "",
                                {{"energy_breakdown.csv", csvText({"panel", "part", "part_index", "condition", "condition_index",
@@ -1064,8 +1064,8 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     << "set ylabel \"ρ_1^*\"\nunset xlabel\nset yrange [0:" << num(top > 0 ? top * 1.18 : 1.0, "%.4g")
     << "]\nset boxwidth 0.6\nunset key\nset bmargin 4  # the two-line obstacle names\n"
     << "set xtics (" << tics << ") noenhanced\nset xrange [-0.6:" << order.size() - 0.4 << "]\n"
-    << "plot \"fig11.csv\" using 1:6:($7==$7 ? $7 : 0) with boxerrorbars lt 3, \\\n"
-    << "     \"\" using 1:($6 + ($7==$7 ? $7 : 0)):(sprintf(\"n = %d\", $4)) with labels offset 0,0.7 font \",13\"\n";
+    << "plot \"fig11.csv\" using 1:6:" << gpZeroIfNaN(7) << " with boxerrorbars lt 3, \\\n"
+    << "     \"\" using 1:($6 + " << gpZeroIfNaN(7) << "):(sprintf(\"n = %d\", $4)) with labels offset 0,0.7 font \",13\"\n";
   // Obstacle specs hold commas: fig11.csv writes them with ';' instead.
   s.figures.push_back(b.figure("fig11", "Fig. 11: rho1* per complex obstacle", "",
                                {{"fig11.csv", csvText({"index", "obstacle", "spec", "n", "converged", "rho1_mean", "rho1_sd"},

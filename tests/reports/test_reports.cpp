@@ -421,6 +421,32 @@ TEST(Report, OneRecordIsSingular) {
     EXPECT_EQ(index.find(std::string(" ") + bad), std::string::npos) << bad;
 }
 
+// One run of one complex obstacle, and experiment 6 with one trial per bar: every SD is NaN
+// and every figure is a single bar, which once crashed gnuplot 5.4 (a segfault, no message).
+TEST(Report, SingleBarFiguresWithoutSdRender) {
+  TempDir t;
+  std::ostringstream rec;
+  rec << json({{"key", "obstacle=step8/c=0.03/rep=0"}, {"experiment", "complex"}, {"kind", "learn"},
+               {"params", {{"obstacle", "step:h=0.08,d=0.75"}, {"mu", 0.1}, {"rep", 0}}}, {"outcome", "not-converged"},
+               {"converged", false}, {"rho1", 0.0}}).dump() << "\n";
+  writeText(t.path / "c" / "records.jsonl", rec.str());
+  writeText(t.path / "c" / "manifest.json", "{\"experiment\": \"complex\"}\n");
+  std::ostringstream e;
+  for (const char* om : {"0.1", "none"})
+    e << json({{"key", std::string("obstacle=") + (std::string(om) == "none" ? "none" : "ramp11") + "/c=0.03/omega=" +
+                           (std::string(om) == "none" ? "1" : om) + "/rep=0"},
+               {"experiment", "energy"}, {"kind", "trial"},
+               {"params", {{"obstacle", std::string(om) == "none" ? "none" : "ramp:h=0.11,length=0.3,d=0.5"},
+                           {"omega", std::string(om) == "none" ? 1.0 : 0.1}, {"config", "omega"}, {"h_m", 0.11}, {"rep", 0}}},
+               {"outcome", "success"}, {"energy_ws", 300.0}, {"specific_resistance", 5.0},
+               {"energy_by_group_ws", {{"TC", 100.0}, {"CTr", 100.0}, {"FTi", 90.0}, {"BJ", 10.0}}}}).dump() << "\n";
+  writeText(t.path / "e" / "records.jsonl", e.str());
+  writeText(t.path / "e" / "manifest.json", "{\"experiment\": \"energy\"}\n");
+  std::ostringstream log;
+  ASSERT_NO_THROW(makeReport(options({t.path / "c", t.path / "e"}, t.path / "bundle"), log));
+  for (const char* f : {"fig11", "fig14"}) EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / (std::string(f) + ".png"))) << f;
+}
+
 TEST(Report, TablesHoldTheAggregatedNumbers) {
   TempDir t;
   const Expected e = makeToyResults(t.path / "results", {"energy", "heatmap", "weights"});
