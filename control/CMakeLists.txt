@@ -3,6 +3,7 @@ add_library(amos_control
   Bjc.cpp
   Controller.cpp
   Cpg.cpp
+  CpgRhythm.cpp
   CpgPostprocessing.cpp
   ElevatorReflex.cpp
   IcoLearning.cpp

@@ -329,6 +329,9 @@ Inputs readInputs(const std::vector<std::string>& paths) {
     } else if (isFile(dir / "validation.json")) {
       in.validations.push_back({p, readJsonFile((dir / "validation.json").string())});
       in.recognised.push_back(p + ": validation (amos validate --out)");
+    } else if (isFile(dir / "cpg_rhythm.json")) {
+      in.cpgs.push_back({p, readJsonFile((dir / "cpg_rhythm.json").string())});
+      in.recognised.push_back(p + ": CPG rhythm against c (amos cpg --out)");
     } else if (isFile(dir / "learning.csv")) {
       in.learns.push_back({p, p, readJsonIfExists(dir / "summary.json")});
       in.recognised.push_back(p + ": learning run (amos learn --out)");
@@ -337,7 +340,7 @@ Inputs readInputs(const std::vector<std::string>& paths) {
       in.recognised.push_back(p + ": single trial (amos trial --out)");
     } else {
       throw InputError(p + ": not a results directory: none of manifest.json, records.jsonl (amos run), validation.json "
-                           "(amos validate), learning.csv (amos learn), summary.json/timeseries.csv (amos trial)");
+                           "(amos validate), cpg_rhythm.json (amos cpg), learning.csv (amos learn), summary.json/timeseries.csv (amos trial)");
     }
   }
   dedupRuns(in);
@@ -347,6 +350,9 @@ Inputs readInputs(const std::vector<std::string>& paths) {
     if (!l.summary.is_null() && !l.summary.is_object()) throw InputError(l.dir + "/summary.json:1: expected a JSON object");
   for (const auto& v : in.validations)
     if (!v.summary.is_object()) throw InputError(v.dir + "/validation.json:1: expected a JSON object");
+  for (const auto& g : in.cpgs)
+    if (!g.doc.is_object() || !g.doc.contains("rows") || !g.doc["rows"].is_array() || g.doc["rows"].empty())
+      throw InputError(g.dir + "/cpg_rhythm.json:1: expected an object with a non-empty \"rows\" array (amos cpg)");
   return in;
 }
 

@@ -82,8 +82,14 @@ struct ValidationOutput {  // amos validate --out DIR
   nlohmann::json summary;
 };
 
+struct CpgOutput {  // amos cpg --out DIR: the CPG's rhythm against c (Fig. 6B)
+  std::string dir;
+  nlohmann::json doc;  // cpg_rhythm.json
+};
+
 struct Inputs {
   std::vector<ResultsDir> results;
+  std::vector<CpgOutput> cpgs;
   std::vector<TrialOutput> trials;
   std::vector<LearnOutput> learns;
   std::vector<ValidationOutput> validations;

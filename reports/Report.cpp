@@ -1361,6 +1361,66 @@ void validationSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   out.push_back(s);
 }
 
+// Fig. 6B: the CPG's frequency against c (amos cpg), at the 10 Hz and 27 Hz loops, the six
+// gaits marked and tabulated.
+void cpgSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
+  Section s{"fig6b", "Fig. 6B: CPG frequency against c", "", "", {}, {}, {}, {}, {}, {}};
+  if (in.cpgs.empty()) {
+    s.notice = "no CPG rhythm (amos cpg --out) among the inputs";
+    out.push_back(s);
+    return;
+  }
+  const CpgOutput& g = in.cpgs.front();
+  const std::string file = g.dir + "/cpg_rhythm.json";
+  std::vector<std::vector<std::string>> rows;
+  std::map<std::string, std::vector<std::string>> at;  // num(c) -> its CSV row
+  for (std::size_t i = 0; i < g.doc["rows"].size(); ++i) {
+    const json& r = g.doc["rows"][i];
+    auto bad = [&](const std::string& what) { return InputError(file + ": rows[" + std::to_string(i) + "]: " + what); };
+    if (!r.is_object()) throw bad("expected an object");
+    for (const char* k : {"c", "period_steps", "period_sd_steps"})
+      if (!r.contains(k) || !r[k].is_number()) throw bad(std::string("\"") + k + "\" must be a number");
+    if (!r.contains("frequency_hz") || !r["frequency_hz"].is_array() || r["frequency_hz"].size() != 2 ||
+        !r["frequency_hz"][0].is_number() || !r["frequency_hz"][1].is_number())
+      throw bad("\"frequency_hz\" must be two numbers (at 10 and 27 Hz)");
+    rows.push_back({num(r["c"].get<double>()), num(r["frequency_hz"][0].get<double>(), "%.6g"),
+                    num(r["frequency_hz"][1].get<double>(), "%.6g"), num(r["period_steps"].get<double>(), "%.6g")});
+    at[num(r["c"].get<double>())] = rows.back();
+  }
+  Table tab{{"gait", "c", "period [control steps]", "f at 10 Hz [Hz]", "f at 27 Hz [Hz]"}, {}};
+  std::vector<std::vector<std::string>> marks;
+  for (std::size_t k = 0; k < gaitNames().size(); ++k) {
+    const auto it = at.find(num(gaitC(static_cast<int>(k))));
+    if (it == at.end()) continue;
+    const auto& r = it->second;
+    tab.rows.push_back({gaitNames()[k], r[0], num(std::stod(r[3]), "%.2f"), num(std::stod(r[1]), "%.3f"), num(std::stod(r[2]), "%.3f")});
+    marks.push_back({r[0], r[1], r[2], gaitNames()[k]});
+  }
+  const int cycles = g.doc.value("cycles", 0);
+  const std::string nText = "n = " + amos::plural(rows.size(), "value") + " of c, each the mean of " +
+                            amos::plural(static_cast<std::size_t>(cycles), "period") + " (deterministic, no noise)";
+  std::ostringstream p;
+  p << "set title \"CPG frequency against c, from the controller alone\\n" << gpString(nText) << "\" noenhanced\n"
+    << "set xlabel \"c\"\nset ylabel \"CPG frequency [Hz]\"\nset xrange [0:0.2]\nset yrange [0:*]\n"
+    << "set key top left\n"
+    << "plot \"fig6b.csv\" using 1:3 with lines lt 2 lw 2 title \"27 Hz loop (real robot)\", \\\n"
+    << "     \"\" using 1:2 with lines lt 1 lw 2 title \"10 Hz loop (original simulation)\""
+    << (marks.empty() ? "" : ", \\\n     \"fig6b_gaits.csv\" using 1:3 with points pt 7 ps 1.2 lt 2 notitle, \\\n"
+                             "     \"\" using 1:2 with points pt 7 ps 1.2 lt 1 notitle, \\\n"
+                             "     \"\" using 1:3:4 with labels left offset 0.6,-0.4 font \",12\" notitle")
+    << "\n";
+  std::vector<std::pair<std::string, std::string>> data = {
+      {"fig6b.csv", csvText({"c", "frequency_loop10_hz", "frequency_loop27_hz", "period_steps"}, rows)}};
+  if (!marks.empty()) data.push_back({"fig6b_gaits.csv", csvText({"c", "frequency_loop10_hz", "frequency_loop27_hz", "gait"}, marks)});
+  s.figures.push_back(b.figure("fig6b", "Fig. 6B: CPG frequency against c", "", data, kDoubleColumnPx, 620, p.str()));
+  s.sentence = "The SO(2) oscillator's frequency against its parameter c, measured on the controller alone (amos cpg, "
+               "from " + g.dir + "): the same c gives a 2.7× faster rhythm on the real robot's 27 Hz loop than in the "
+               "original 10 Hz simulation.";
+  s.remarks.push_back("Runs: " + nText + ".");
+  s.tables.push_back(tab);
+  out.push_back(s);
+}
+
 // ---------------------------------------------------------------------------------------
 // Provenance: the manifests of the results the bundle was made from.
 struct Provenance {
@@ -1571,8 +1631,9 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
     complexSection(in, b, secs);
     climbSection(in, o, b, secs);
     validationSection(in, b, secs);
+    cpgSection(in, b, secs);
     // Page order: as the paper's experiments, energy last.
-    const std::vector<std::string> order = {"fig8", "fig9", "fig10", "fig11", "fig12", "climb", "table1", "fig14",
+    const std::vector<std::string> order = {"fig6b", "fig8", "fig9", "fig10", "fig11", "fig12", "climb", "table1", "fig14",
                                             "energy-sweep", "energy-breakdown", "validation"};
     std::vector<Section> sorted;
     for (const auto& id : order)

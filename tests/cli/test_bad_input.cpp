@@ -500,6 +500,14 @@ const std::vector<BadInput>& cases() {
       {"EnergyStudyOutUnderRegularFile", {"energy-study", "--time-limit", "1", "--reps", "1", "--out", "{tmp}/afile/x"}, 1, "afile"},
       {"EnergyStudyJsonWithValue", {"energy-study", "--json=1"}, 2, "--json"},
       // ---- amos calibrate-energy (an --out under the case's directory is added)
+      // ---- amos cpg (Fig. 6B)
+      {"CpgNoOut", {"cpg"}, 2, "--out"},
+      {"CpgCStepZero", {"cpg", "--out", "{case}/c", "--c-step", "0"}, 2, "--c-step"},
+      {"CpgCStepAboveMaxC", {"cpg", "--out", "{case}/c", "--c-step", "0.3"}, 2, "--c-step"},
+      {"CpgSettleNegative", {"cpg", "--out", "{case}/c", "--settle-steps", "-1"}, 2, "--settle-steps"},
+      {"CpgCyclesOne", {"cpg", "--out", "{case}/c", "--cycles", "1"}, 2, "--cycles"},
+      {"CpgCyclesText", {"cpg", "--out", "{case}/c", "--cycles", "many"}, 2, "--cycles"},
+      {"CpgOutIsRegularFile", {"cpg", "--out", "{tmp}/afile", "--json"}, 1, "afile"},
       {"CalibrateTargetZero", {"calibrate-energy", "--target", "0"}, 2, "--target"},
       {"CalibrateTargetNaN", {"calibrate-energy", "--target", "nan"}, 2, "--target"},
       {"CalibrateControlRateZero", {"calibrate-energy", "--control-rate", "0"}, 2, "--control-rate"},

@@ -6,7 +6,8 @@ add_executable(amos_control_tests
   test_bjc.cpp
   test_replay.cpp
   test_units.cpp
-  test_state.cpp)
+  test_state.cpp
+  test_cpg_rhythm.cpp)
 target_link_libraries(amos_control_tests PRIVATE amos_control GTest::gtest_main)
 target_compile_definitions(amos_control_tests PRIVATE
   AMOS_CONTROL_TEST_DATA="${AMOS_TEST_DATA_DIR}/control")

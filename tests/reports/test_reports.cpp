@@ -245,11 +245,12 @@ const fs::path& realRuns() {
     EXPECT_EQ(run(exe + " learn --obstacle step:h=0.08,d=0.05 --max-time 25 --convergence-time 10 --out " +
                   (dir.path / "learn").string() + " > " + (dir.path / "learn.log").string() + " 2>&1"),
               0);
+    EXPECT_EQ(run(exe + " cpg --c-step 0.01 --out " + (dir.path / "cpg").string() + " > /dev/null 2>&1"), 0);
   }
   return dir.path;
 }
 
-const std::vector<std::string> kAllFigures = {"fig8", "fig9", "fig10", "fig11", "fig12", "fig14", "energy_breakdown", "climb",
+const std::vector<std::string> kAllFigures = {"fig6b", "fig8", "fig9", "fig10", "fig11", "fig12", "fig14", "energy_breakdown", "climb",
                                               "validation"};
 
 }  // namespace
@@ -261,7 +262,7 @@ TEST(Report, EveryFileFromEveryKindOfInput) {
   const fs::path& real = realRuns();
   std::ostringstream log;
   const ReportResult r = makeReport(
-      options({t.path / "results", real / "trial", real / "learn", t.path / "validation"}, t.path / "bundle"), log);
+      options({t.path / "results", real / "trial", real / "learn", real / "cpg", t.path / "validation"}, t.path / "bundle"), log);
   EXPECT_TRUE(r.notices.empty()) << log.str();
   for (const char* f : {"index.html", "README.md", "manifest.json", "tables/table1.csv", "tables/table1.md",
                                "tables/table1.tex", "figures/style.gp"})
@@ -307,7 +308,7 @@ TEST(Report, FigurePngsHold300DpiAtThePrintedSize) {
   makeToyValidation(t.path / "validation");
   const fs::path& real = realRuns();
   std::ostringstream log;
-  makeReport(options({t.path / "results", real / "trial", real / "learn", t.path / "validation"}, t.path / "bundle"), log);
+  makeReport(options({t.path / "results", real / "trial", real / "learn", real / "cpg", t.path / "validation"}, t.path / "bundle"), log);
   const std::string style = readText(t.path / "bundle" / "figures" / "style.gp");
   EXPECT_NE(style.find("PX_PER_IN = 150.0"), std::string::npos);
   EXPECT_NE(style.find("DPI = 300"), std::string::npos);
@@ -337,7 +338,7 @@ TEST(Report, NoAbsolutePathInAnyFileOfTheBundle) {
   makeToyValidation(t.path / "validation");
   const fs::path real = fs::absolute(realRuns());
   std::ostringstream log;
-  makeReport(options({results, real / "trial", real / "learn", fs::absolute(t.path / "validation")}, t.path / "bundle"), log);
+  makeReport(options({results, real / "trial", real / "learn", real / "cpg", fs::absolute(t.path / "validation")}, t.path / "bundle"), log);
   const std::string data = fs::weakly_canonical(AMOS_DATA_DIR).string();
   const std::vector<std::string> banned = {fs::absolute(t.path).string(), real.string(), data,
                                            fs::path(data).parent_path().string() + "/", "/tmp/"};
@@ -671,7 +672,7 @@ TEST(Report, RerunGivesIdenticalFilesAndReplacesTheBundle) {
   makeToyResults(t.path / "results", {"energy", "heatmap", "weights", "complex"});
   makeToyValidation(t.path / "validation");
   const fs::path& real = realRuns();
-  const std::vector<fs::path> in = {t.path / "results", real / "trial", real / "learn", t.path / "validation"};
+  const std::vector<fs::path> in = {t.path / "results", real / "trial", real / "learn", real / "cpg", t.path / "validation"};
   std::ostringstream log;
   const ReportResult a = makeReport(options(in, t.path / "a"), log);
   const ReportResult b = makeReport(options(in, t.path / "b"), log);
@@ -714,6 +715,45 @@ TEST(ReportCommand, RealRunsThroughTheBinary) {
   EXPECT_EQ(run(exe + " report --out " + out + " > /dev/null 2>&1"), 2);                  // no results
   EXPECT_EQ(run(exe + " report " + (t.path / "nope").string() + " --out " + out + " > /dev/null 2>&1"), 1);
   EXPECT_TRUE(fs::exists(t.path / "bundle" / "index.html"));  // the old bundle survives a failed run
+}
+
+// amos cpg writes the rhythm; amos report draws Fig. 6B from it with the six gaits marked.
+TEST(ReportCommand, CpgRhythmGivesFig6BWithTheSixGaits) {
+  TempDir t;
+  const std::string exe = AMOS_EXE;
+  const std::string cpg = (t.path / "cpg").string(), out = (t.path / "bundle").string();
+  ASSERT_EQ(run(exe + " cpg --c-step 0.03 --out " + cpg + " > /dev/null 2>&1"), 0);
+  const json doc = json::parse(readText(t.path / "cpg" / "cpg_rhythm.json"));
+  ASSERT_EQ(doc["rows"].size(), 6u);  // 0.03 ... 0.18: the six gaits
+  for (const json& r : doc["rows"]) {
+    EXPECT_NEAR(r["frequency_hz"][1].get<double>(), 2.7 * r["frequency_hz"][0].get<double>(), 1e-12);
+    EXPECT_NEAR(r["frequency_hz"][0].get<double>(), 10.0 / r["period_steps"].get<double>(), 1e-12);
+  }
+  ASSERT_EQ(run(exe + " report " + cpg + " --out " + out + " > /dev/null 2>&1"), 0);
+  EXPECT_TRUE(fs::exists(t.path / "bundle" / "figures" / "fig6b.png"));
+  const auto gaits = readCsvText(t.path / "bundle" / "figures" / "fig6b_gaits.csv");
+  ASSERT_EQ(gaits.size(), 7u);  // header + six gaits
+  EXPECT_EQ(gaits[1][3], "wave");
+  EXPECT_EQ(gaits[6][3], "fast-tripod");
+  const std::string index = readText(t.path / "bundle" / "index.html");
+  EXPECT_NE(index.find("n = 6 values of c, each the mean of 20 periods"), std::string::npos);
+}
+
+TEST(Report, MalformedCpgRhythmNamesFileAndRow) {
+  TempDir t;
+  writeText(t.path / "cpg" / "cpg_rhythm.json",
+            R"({"rows": [{"c": 0.03, "period_steps": 87.5, "period_sd_steps": 0, "frequency_hz": [0.11, 0.31]},
+                         {"c": 0.06, "period_steps": 60, "period_sd_steps": 0}]})");
+  std::ostringstream log;
+  try {
+    makeReport(options({t.path / "cpg"}, t.path / "bundle"), log);
+    FAIL() << "accepted a row without frequency_hz";
+  } catch (const amos::reports::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cpg_rhythm.json: rows[1]: \"frequency_hz\""), std::string::npos) << e.what();
+  }
+  writeText(t.path / "cpg" / "cpg_rhythm.json", R"({"rows": []})");
+  EXPECT_THROW(makeReport(options({t.path / "cpg"}, t.path / "bundle"), log), amos::reports::InputError);
+  EXPECT_FALSE(fs::exists(t.path / "bundle"));
 }
 
 TEST(ClimbProfile, ArenaTerracesAheadAndBehindAsTheModelBuildsThem) {

@@ -184,6 +184,10 @@ def group_studies(c):
     c.check_stdout("energy-study", out, "amos energy-study --json")
     c.check_file("energy-study", "study/energy_study.json")
     c.check_csvs("study")
+    out = c.run("cpg", ["cpg", "--c-step", "0.03", "--out", "cpg", "--json"])
+    c.check_stdout("cpg-rhythm", out, "amos cpg --json")
+    c.check_file("cpg-rhythm", "cpg/cpg_rhythm.json")
+    c.check_csvs("cpg")
 
 
 def group_calibrate(c):

@@ -70,3 +70,14 @@ for r in rows:
 write("replay_inputs.csv", hdr, inputs)
 cols, out = subset(h, rows, ["step"] + motors, lambda k: k % 10 == 0 or k == 999)
 write("replay_commands.csv", cols, out)
+
+# 5) The CPG's rhythm (Fig. 6B): the two rows around every upward zero crossing of cpg0
+#    after row 300 (the start-up transient), for each c; the test interpolates between them.
+out = []
+for c in ["0.03", "0.06", "0.09", "0.12", "0.15", "0.18"]:
+    h, rows = read(f"loco_c{c}.csv")
+    i = h.index("cpg0")
+    for k in range(301, len(rows)):
+        if float(rows[k - 1][i]) < 0 <= float(rows[k][i]):
+            out += [[c, rows[k - 1][0], rows[k - 1][i]], [c, rows[k][0], rows[k][i]]]
+write("cpg_crossings.csv", ["c", "step", "cpg0"], out)
