@@ -1,0 +1,6 @@
+# The obstacle kinds as model/, reports/ and app/ see them, against the reference written
+# before world/ existed (characterisation of the move).
+add_executable(test_obstacle_reference test_obstacle_reference.cpp)
+target_link_libraries(test_obstacle_reference PRIVATE amos_app_inputs amos_reports GTest::gtest_main)
+target_compile_definitions(test_obstacle_reference PRIVATE AMOS_TEST_DATA_DIR="${AMOS_TEST_DATA_DIR}")
+gtest_discover_tests(test_obstacle_reference DISCOVERY_TIMEOUT 30)
