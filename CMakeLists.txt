@@ -47,6 +47,7 @@ add_custom_target(amos_git_commit
 # alone); by default everything is built.
 set(AMOS_MODULES "control;energetics;model;bridge;reports;app" CACHE STRING "Modules to build")
 add_subdirectory(common)
+add_subdirectory(world)
 add_subdirectory(robot)
 foreach(m control energetics model bridge reports app)
   if(m IN_LIST AMOS_MODULES)

@@ -9,8 +9,8 @@
 
 #include "app/EnergyRuns.h"
 #include "app/Learning.h"
-#include "control/Cpg.h"
 #include "energetics/ServoElectrical.h"
+#include "world/Gaits.h"
 
 namespace amos::app {
 namespace {
@@ -79,9 +79,9 @@ EnergyRunSetup trialSetup(double c, const std::string& obstacle, double rho1, st
 
 std::vector<Case> cases(const model::Description& desc) {
   std::vector<Case> out;
-  for (const char* gait : {"wave", "tetrapod", "caterpillar", "intermixed", "slow-tripod", "fast-tripod"}) {
-    const double c = control::gaitByName(gait);
-    out.push_back({std::string("walk ") + gait, "distance in 60 s [m]", 1.0, false, [c](std::uint64_t seed, double h) {
+  for (const world::Gait& gait : world::gaits()) {
+    const double c = gait.c;
+    out.push_back({"walk " + gait.name, "distance in 60 s [m]", 1.0, false, [c](std::uint64_t seed, double h) {
                      EnergyRunSetup s = trialSetup(c, "none", 0.0, seed, h);
                      s.distance_m = 0;
                      s.time_limit_s = 60;

@@ -35,6 +35,7 @@
 #include "energetics/ServoBus.h"
 #include "model/Obstacles.h"
 #include "model/SimRobot.h"
+#include "world/Obstacles.h"
 
 namespace amos::app {
 namespace {
@@ -213,7 +214,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   if (!parseOptions("emulate", "[options]", o, args, vm,
                     "\nPrints the pty slave's path as its first stdout line and serves until SIGINT/SIGTERM\n"
                     "(or the disconnect fault). Statistics go to stderr at the end.\n" +
-                        faultHelp() + "\n" + model::obstacleHelp()))
+                        faultHelp() + "\n" + world::obstacleHelp()))
     return 0;
   const std::string pacing = vm["pacing"].as<std::string>();
   if (pacing != "realtime" && pacing != "lockstep")

@@ -14,6 +14,7 @@
 #include "app/Weights.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
+#include "world/Gaits.h"
 
 namespace amos::app {
 namespace {
@@ -309,8 +310,7 @@ double gaitC(const std::string& g) {
   char* end = nullptr;
   const double v = std::strtod(g.c_str(), &end);
   if (g.empty() || end != g.c_str() + g.size())
-    throw std::invalid_argument("'" + g + "' is neither a gait (wave, tetrapod, caterpillar, intermixed, slow-tripod, "
-                                "fast-tripod) nor a number c");
+    throw std::invalid_argument("'" + g + "' is neither a gait (" + world::gaitNames(", ") + ") nor a number c");
   return control::validateC(v);
 }
 

@@ -15,6 +15,8 @@
 #include "app/OwnerLock.h"
 #include "control/StateIO.h"
 #include "model/Obstacles.h"
+#include "world/Gaits.h"
+#include "world/Obstacles.h"
 
 namespace amos::app {
 
@@ -25,7 +27,7 @@ int learnCommand(const std::vector<std::string>& args) {
   po::options_description o("learn options");
   o.add_options()
       ("obstacle", po::value<std::string>(), "obstacle SPEC (amos trial --help); default step:h=0.08,d=0.75, with --autonomous arena:h=0.08,d=0.75")
-      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
+      ("gait", po::value<std::string>(), (world::gaitNames("|") + " (default wave)").c_str())
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (paper: 0.01 experiments 1-2, 0.1 experiment 3)")
       ("rho1", po::value<double>(), "initial rho1 (default 0)")
@@ -40,7 +42,7 @@ int learnCommand(const std::vector<std::string>& args) {
       ("out", po::value<std::string>(), "directory for summary.json, learning.csv and rho1.json")
       ("json", "print the summary as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
-  if (!parseOptions("learn", "[options]", o, args, vm, "\n" + model::obstacleHelp())) return 0;
+  if (!parseOptions("learn", "[options]", o, args, vm, "\n" + world::obstacleHelp())) return 0;
 
   LearnSpec spec;
   spec.cfg = controllerConfigFromOptions(vm, "learn");

@@ -22,6 +22,8 @@
 #include "app/TrialProgress.h"
 #include "app/Weights.h"
 #include "model/Obstacles.h"
+#include "world/Gaits.h"
+#include "world/Obstacles.h"
 
 namespace amos::app {
 namespace {
@@ -45,7 +47,7 @@ int trialCommand(const std::vector<std::string>& args) {
   po::options_description o("trial options");
   o.add_options()
       ("controller", po::value<std::string>()->default_value("neural"), "neural (the study's controller) or open-loop (sinusoidal tripod)")
-      ("gait", po::value<std::string>(), "wave|tetrapod|caterpillar|intermixed|slow-tripod|fast-tripod (default wave)")
+      ("gait", po::value<std::string>(), (world::gaitNames("|") + " (default wave)").c_str())
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("obstacle", po::value<std::string>()->default_value("none"), "obstacle SPEC, see below")
       ("bjc", po::value<std::string>()->default_value("ico"), "ico: backbone joint control with the ICO weight rho1; off: BJ held at its normal angle")
@@ -68,7 +70,7 @@ int trialCommand(const std::vector<std::string>& args) {
       ("out", po::value<std::string>(), "directory for summary.json and timeseries.csv")
       ("json", "print the summary as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
-  if (!parseOptions("trial", "[options]", o, args, vm, "\n" + model::obstacleHelp() + "\n" + energyHelp())) return 0;
+  if (!parseOptions("trial", "[options]", o, args, vm, "\n" + world::obstacleHelp() + "\n" + energyHelp())) return 0;
 
   const std::string controllerName = vm["controller"].as<std::string>();
   if (controllerName != "open-loop" && controllerName != "neural")

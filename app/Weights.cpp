@@ -12,6 +12,7 @@
 
 #include "app/AtomicFile.h"
 #include "model/Description.h"
+#include "world/Obstacles.h"
 
 namespace amos::app {
 namespace {
@@ -148,31 +149,7 @@ std::string WeightsTable::outsideCells(double h_m, double c) const {
 
 std::string defaultWeightsPath() { return model::dataDir() + "/learned_weights.json"; }
 
-double obstacleHeight(const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
-  if (kind == "none" || kind.empty()) return 0;
-  std::map<std::string, double> kv;
-  if (colon != std::string::npos) {
-    std::stringstream ss(spec.substr(colon + 1));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos) continue;
-      try {
-        kv[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
-      } catch (const std::exception&) {
-        // lists (stairs lengths) and bad numbers: not a height; makeTerrain reports them
-      }
-    }
-  }
-  if (kind == "hetero") {
-    if (!kv.count("left") && !kv.count("right")) throw std::invalid_argument("obstacle '" + spec + "' has no height");
-    return std::max(kv.count("left") ? kv["left"] : 0.0, kv.count("right") ? kv["right"] : 0.0);
-  }
-  if (!kv.count("h")) throw std::invalid_argument("obstacle '" + spec + "' has no height h");
-  return kv["h"];
-}
+double obstacleHeight(const std::string& spec) { return world::lookupHeight(spec); }
 
 std::string fnv1aHex(const std::string& bytes) {
   std::uint64_t h = 14695981039346656037ull;

@@ -49,8 +49,8 @@ void saveWeights(const std::string& path, const WeightsTable& t);  // atomically
 // data/learned_weights.json (in model::dataDir(), so AMOS_DATA_DIR moves it too).
 std::string defaultWeightsPath();
 
-// The obstacle height an obstacle spec presents to the robot [m]: step, pen, arena (one level), slanted,
-// valley (outer), stairs (one step), ramp: h; hetero: the higher half; none: 0.
+// The obstacle height of a spec for the table's lookup [m]: world::lookupHeight (the kind's
+// height keys in world/'s table: hetero the higher half, the others h, none 0).
 // Throws std::invalid_argument for a spec without a height.
 double obstacleHeight(const std::string& spec);
 

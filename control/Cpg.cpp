@@ -1,7 +1,8 @@
 #include "control/Cpg.h"
 
 #include <stdexcept>
-#include <utility>
+
+#include "world/Gaits.h"
 
 namespace amos::control {
 
@@ -13,11 +14,7 @@ double validateC(double c) {
 }
 
 double gaitByName(const std::string& name) {
-  static const std::pair<const char*, double> gaits[] = {
-      {"wave", 0.03},       {"tetrapod", 0.06},    {"caterpillar", 0.09},
-      {"intermixed", 0.12}, {"slow-tripod", 0.15}, {"fast-tripod", 0.18}};
-  for (const auto& g : gaits)
-    if (name == g.first) return g.second;
+  if (const world::Gait* g = world::findGait(name)) return g->c;
   throw std::invalid_argument("unknown gait name '" + name + "'");
 }
 

@@ -13,8 +13,8 @@ constexpr double kMaxC = 0.19;  // motor bandwidth limit (paper)
 // Throws std::invalid_argument naming the value unless 0 < c <= 0.19.
 double validateC(double c);
 
-// Named gaits of the study: wave 0.03, tetrapod 0.06, caterpillar 0.09, intermixed 0.12,
-// slow-tripod 0.15, fast-tripod 0.18. Unknown names throw std::invalid_argument.
+// The c of a named gait of the study (world/Gaits.h: wave 0.03 ... fast-tripod 0.18).
+// Unknown names throw std::invalid_argument.
 double gaitByName(const std::string& name);
 
 struct Cpg {

@@ -4,4 +4,4 @@
 add_library(amos_reports Inputs.cpp KeyFallback.cpp RunDedup.cpp Gnuplot.cpp Program.cpp RobotPose.cpp Climb.cpp ClimbPhases.cpp
             Animation.cpp AnimationFile.cpp Report.cpp Welch.cpp)
 target_include_directories(amos_reports PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_reports PUBLIC nlohmann_json::nlohmann_json PRIVATE Boost::headers amos_common)
+target_link_libraries(amos_reports PUBLIC amos_world nlohmann_json::nlohmann_json PRIVATE Boost::headers amos_common)

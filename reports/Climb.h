@@ -8,27 +8,18 @@
 
 #include "reports/Inputs.h"
 #include "reports/RobotPose.h"
+#include "world/Obstacles.h"
 
 namespace amos::reports {
 
-// Side profile (x forward, z up) of an obstacle spec as in docs/model.md, at the lane centre,
-// and its plan (x forward, y left): the footprints seen from above.
-struct ProfilePolygon {
-  std::vector<std::pair<double, double>> pts;
-  bool secondary = false;  // drawn lighter: the other half (hetero) or the sides (valley)
-  std::string label;
-};
-struct ObstacleProfile {
-  std::string kind;
-  bool known = true;       // false: kind not drawn (a notice says so)
-  double face_x = 0;       // where the climb starts (the face, or the foot of a ramp)
-  double height = 0;       // the top the front legs should reach
-  std::vector<ProfilePolygon> polygons;  // side profile
-  std::vector<ProfilePolygon> plan;      // top view; secondary: slopes (drape, ramp, valley sides)
-};
-// front_x: the robot's front face at the start (half the trunk length). Throws
-// std::invalid_argument on a malformed spec.
-ObstacleProfile obstacleProfile(const std::string& spec, double front_x);
+// Side profile (x forward, z up) of an obstacle spec at the lane centre and its plan (x
+// forward, y left), from world/'s table of obstacle kinds: obstacleProfile(spec, front_x),
+// front_x the robot's front face at the start (half the trunk length); known = false for a
+// kind the table does not have (a notice says so); throws std::invalid_argument on a spec
+// the model refuses.
+using world::ObstacleProfile;
+using world::ProfilePolygon;
+using world::obstacleProfile;
 
 struct ClimbPicture {
   std::string csv;          // the segments drawn

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "reports/Program.h"
+#include "world/Gaits.h"
 
 namespace amos::reports {
 
@@ -52,7 +53,7 @@ set datafile separator ","
 set datafile columnheaders   # every CSV here starts with a header line
 FONT = "DejaVu Sans"
 # Okabe-Ito colours (colour-blind safe); gaits use linetypes 1-6 in the order of c
-# (wave, tetrapod, caterpillar, intermixed, slow-tripod, fast-tripod), with distinct markers.
+# ()" + world::gaitNames(", ") + R"(), with distinct markers.
 set linetype 1 lc rgb "#0072B2" lw 2 pt 7 ps 1.3 dt solid
 set linetype 2 lc rgb "#E69F00" lw 2 pt 5 ps 1.3 dt solid
 set linetype 3 lc rgb "#009E73" lw 2 pt 9 ps 1.5 dt solid

@@ -2,6 +2,7 @@
 #include "reports/RunDedup.h"
 #include "common/ReadFile.h"
 #include "common/Plural.h"
+#include "world/Gaits.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -180,7 +181,11 @@ double Record::num(const std::string& name) const {
 }
 
 const std::vector<std::string>& gaitNames() {
-  static const std::vector<std::string> n = {"wave", "tetrapod", "caterpillar", "intermixed", "slow-tripod", "fast-tripod"};
+  static const std::vector<std::string> n = [] {
+    std::vector<std::string> v;
+    for (const world::Gait& g : world::gaits()) v.push_back(g.name);
+    return v;
+  }();
   return n;
 }
 int gaitIndex(const std::string& name) {
@@ -188,15 +193,13 @@ int gaitIndex(const std::string& name) {
   const auto it = std::find(n.begin(), n.end(), name);
   return it == n.end() ? -1 : static_cast<int>(it - n.begin());
 }
-double gaitC(int index) { return 0.03 * (index + 1); }
-
 std::string gaitOf(const Record& r) {
   const std::string g = r.paramText("gait");
   if (!g.empty()) return g;
   const double c = r.param("c");
   if (std::isnan(c)) return "";
-  for (int i = 0; i < 6; ++i)
-    if (std::abs(c - gaitC(i)) < 1e-6) return gaitNames()[i];
+  for (const world::Gait& gait : world::gaits())
+    if (std::abs(c - gait.c) < 1e-6) return gait.name;
   char buf[32];
   std::snprintf(buf, sizeof buf, "c=%.3g", c);
   return buf;

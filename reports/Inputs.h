@@ -98,9 +98,8 @@ Inputs readInputs(const std::vector<std::string>& paths);
 
 // Gait name of a record (params.gait, else from params.c), "" if neither.
 std::string gaitOf(const Record& r);
-// The six gaits of the study in order of c; index or -1.
+// The gaits of the study (world/Gaits.h) in order of c; index or -1.
 const std::vector<std::string>& gaitNames();
 int gaitIndex(const std::string& name);
-double gaitC(int index);
 
 }  // namespace amos::reports

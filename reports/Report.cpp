@@ -334,31 +334,7 @@ void nameConditionsIfSeveral(const std::vector<const Record*>& recs) {
 
 std::string heightCm(double h_m) { return num(h_m * 100, "%.3g"); }
 
-std::string shortObstacle(const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
-  std::map<std::string, std::string> kv;
-  if (colon != std::string::npos) {
-    std::stringstream ss(spec.substr(colon + 1));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const auto eq = item.find('=');
-      if (eq != std::string::npos) kv[item.substr(0, eq)] = item.substr(eq + 1);
-    }
-  }
-  auto cm = [&](const std::string& k) {
-    const auto it = kv.find(k);
-    if (it == kv.end()) return std::string("?");
-    return num(std::strtod(it->second.c_str(), nullptr) * 100, "%.3g");
-  };
-  if (kind == "step" || kind == "pen") return kind == "pen" ? "box " + cm("h") + " cm" : "box " + cm("h") + " cm";
-  if (kind == "hetero") return "hetero " + cm("left") + "/" + cm("right") + " cm";
-  if (kind == "slanted") return "slanted " + cm("h") + " cm";
-  if (kind == "valley") return "valley " + cm("h") + "/" + cm("centre") + " cm";
-  if (kind == "stairs") return "stairs " + cm("h") + " cm";
-  if (kind == "ramp") return "ramp " + cm("h") + " cm";
-  return spec;
-}
+std::string shortObstacle(const std::string& spec) { return world::shortObstacleLabel(spec); }
 
 std::string gaitTics(const std::vector<std::string>& gaits, const std::string& axis) {
   std::string s = "set " + axis + " (";
