@@ -28,6 +28,7 @@
 #include "common/Plural.h"
 #include "reports/Inputs.h"
 #include "reports/KeyFallback.h"
+#include "world/Gaits.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -334,31 +335,7 @@ void nameConditionsIfSeveral(const std::vector<const Record*>& recs) {
 
 std::string heightCm(double h_m) { return num(h_m * 100, "%.3g"); }
 
-std::string shortObstacle(const std::string& spec) {
-  const auto colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
-  std::map<std::string, std::string> kv;
-  if (colon != std::string::npos) {
-    std::stringstream ss(spec.substr(colon + 1));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const auto eq = item.find('=');
-      if (eq != std::string::npos) kv[item.substr(0, eq)] = item.substr(eq + 1);
-    }
-  }
-  auto cm = [&](const std::string& k) {
-    const auto it = kv.find(k);
-    if (it == kv.end()) return std::string("?");
-    return num(std::strtod(it->second.c_str(), nullptr) * 100, "%.3g");
-  };
-  if (kind == "step" || kind == "pen") return kind == "pen" ? "box " + cm("h") + " cm" : "box " + cm("h") + " cm";
-  if (kind == "hetero") return "hetero " + cm("left") + "/" + cm("right") + " cm";
-  if (kind == "slanted") return "slanted " + cm("h") + " cm";
-  if (kind == "valley") return "valley " + cm("h") + "/" + cm("centre") + " cm";
-  if (kind == "stairs") return "stairs " + cm("h") + " cm";
-  if (kind == "ramp") return "ramp " + cm("h") + " cm";
-  return spec;
-}
+std::string shortObstacle(const std::string& spec) { return world::shortObstacleLabel(spec); }
 
 std::string gaitTics(const std::vector<std::string>& gaits, const std::string& axis) {
   std::string s = "set " + axis + " (";
@@ -1389,12 +1366,12 @@ void cpgSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   }
   Table tab{{"gait", "c", "period [control steps]", "f at 10 Hz [Hz]", "f at 27 Hz [Hz]"}, {}};
   std::vector<std::vector<std::string>> marks;
-  for (std::size_t k = 0; k < gaitNames().size(); ++k) {
-    const auto it = at.find(num(gaitC(static_cast<int>(k))));
+  for (const world::Gait& gait : world::gaits()) {
+    const auto it = at.find(num(gait.c));
     if (it == at.end()) continue;
     const auto& r = it->second;
-    tab.rows.push_back({gaitNames()[k], r[0], num(std::stod(r[3]), "%.2f"), num(std::stod(r[1]), "%.3f"), num(std::stod(r[2]), "%.3f")});
-    marks.push_back({r[0], r[1], r[2], gaitNames()[k]});
+    tab.rows.push_back({gait.name, r[0], num(std::stod(r[3]), "%.2f"), num(std::stod(r[1]), "%.3f"), num(std::stod(r[2]), "%.3f")});
+    marks.push_back({r[0], r[1], r[2], gait.name});
   }
   const int cycles = g.doc.value("cycles", 0);
   const std::string nText = "n = " + amos::plural(rows.size(), "value") + " of c, each the mean of " +

@@ -19,6 +19,8 @@ endif()
 if(TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/schemas/CMakeLists.txt)
   add_subdirectory(schemas)
 endif()
+# world/: the obstacle and gait tables, and the obstacles as model/, reports/ and app/ see them.
+add_subdirectory(world)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
