@@ -48,6 +48,7 @@ add_custom_target(amos_git_commit
 set(AMOS_MODULES "control;energetics;model;bridge;reports;app" CACHE STRING "Modules to build")
 add_subdirectory(common)
 add_subdirectory(robot)
+add_subdirectory(records)
 foreach(m control energetics model bridge reports app)
   if(m IN_LIST AMOS_MODULES)
     add_subdirectory(${m})

@@ -6,7 +6,7 @@ set(AMOS_APP_INPUT_SOURCES AtomicFile.cpp Experiment.cpp ExperimentTables.cpp Fi
 list(TRANSFORM AMOS_APP_INPUT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 add_library(amos_app_inputs STATIC ${AMOS_APP_INPUT_SOURCES})
 target_include_directories(amos_app_inputs PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_app_inputs PUBLIC amos_model amos_control amos_bridge nlohmann_json::nlohmann_json)
+target_link_libraries(amos_app_inputs PUBLIC amos_records amos_model amos_control amos_bridge nlohmann_json::nlohmann_json)
 
 # amos_app: the trial loop and the command-line subcommands (an object library, so every
 # subcommand's registration is linked); `amos` is the executable.

@@ -19,6 +19,7 @@
 #include "app/FileSystem.h"
 #include "energetics/EnergyAccumulator.h"
 #include "model/Description.h"
+#include "records/Hash.h"
 
 namespace amos::app {
 namespace {
@@ -139,8 +140,8 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
                         {"command", "amos trial --gait wave --distance 1 --time-limit 600 --control-rate " + std::to_string(rate)},
                         {"date_utc", utcNow()},
                         {"version", versionString()},
-                        {"parameters", {{"file", paramPath}, {"fnv1a64", fileFingerprint(paramPath)}, {"prior_quiescent_current_a", ep.quiescent_current_a}}},
-                        {"description", {{"file", model::defaultDescriptionPath()}, {"fnv1a64", fileFingerprint(model::defaultDescriptionPath())}}},
+                        {"parameters", {{"file", paramPath}, {"fnv1a64", records::fileHash(paramPath)}, {"prior_quiescent_current_a", ep.quiescent_current_a}}},
+                        {"description", {{"file", model::defaultDescriptionPath()}, {"fnv1a64", records::fileHash(model::defaultDescriptionPath())}}},
                         {"energy_resolution", "step"},
                         {"fit", fitJson(fit)}};
   if (fit.iq_a >= 0) {

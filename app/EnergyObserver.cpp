@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "records/JsonFields.h"
+
 namespace amos::app {
 
 const char* energyResolutionName(EnergyResolution r) {
@@ -146,7 +148,7 @@ std::string energyHelp() {
 }
 
 void printEnergyLine(std::ostream& out, const nlohmann::json& j) {
-  auto get = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan(""); };
+  auto get = [&](const char* k) { return records::numberOr(j, k); };
   const auto flags = out.flags();
   const auto prec = out.precision();
   out << std::fixed << std::setprecision(1) << "energy " << get("energy_ws") << " W s, mean current "

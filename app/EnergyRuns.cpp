@@ -111,15 +111,4 @@ EnergyRunSetup flatReferenceSetup(const energetics::ElectricalParams& ep, double
   return s;
 }
 
-std::string fileFingerprint(const std::string& path) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : readFileLimited(path, kJsonFileLimit)) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  std::ostringstream os;
-  os << std::hex << std::setw(16) << std::setfill('0') << h;
-  return os.str();
-}
-
 }  // namespace amos::app

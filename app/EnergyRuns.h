@@ -45,7 +45,4 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& setup);
 // --time-limit 600 [--control-rate R]`).
 EnergyRunSetup flatReferenceSetup(const energetics::ElectricalParams& ep, double control_rate_hz);
 
-// 64-bit FNV-1a of a file's bytes as 16 hex digits (to record which data a fit used).
-std::string fileFingerprint(const std::string& path);
-
 }  // namespace amos::app

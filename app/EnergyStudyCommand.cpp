@@ -16,12 +16,16 @@
 #include "app/EnergyRuns.h"
 #include "app/Experiment.h"
 #include "app/FileSystem.h"
+#include "app/ResolveWeights.h"
 #include "app/ResultsStore.h"
 #include "app/Weights.h"
 #include "common/Plural.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "model/Obstacles.h"
+#include "records/Hash.h"
+#include "records/JsonFields.h"
+#include "records/Stats.h"
 
 namespace amos::app {
 namespace {
@@ -30,22 +34,6 @@ struct Case {
   std::string name, obstacle;
   double omega;
 };
-
-struct Stat {
-  double mean = 0, sd = 0;
-};
-Stat stat(const std::vector<double>& v) {
-  Stat s;
-  if (v.empty()) return {std::nan(""), std::nan("")};
-  for (double x : v) s.mean += x / v.size();
-  if (v.size() > 1) {
-    for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
-    s.sd = std::sqrt(s.sd / (v.size() - 1));  // sample SD
-  } else {
-    s.sd = std::nan("");
-  }
-  return s;
-}
 
 std::string csvNum(double v) {
   if (!std::isfinite(v)) return "";
@@ -117,17 +105,14 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     rho1 = vm["rho1"].as<double>();
     rho1Source = "--rho1";
   } else {
-    const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
-                           : !exp.weights_file.empty() ? exp.weights_file
-                                                       : defaultWeightsPath();
-    if (!fileExists(wp))
-      throw UsageError("energy-study: no learned-weights table at " + wp + ": pass --weights FILE or a fixed --rho1");
-    WeightsTable t;
-    try {
-      t = loadWeights(wp);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("energy-study: --weights: ") + e.what());
-    }
+    const ResolvedWeights w = resolveWeights(
+        vm.count("weights") ? std::optional<std::string>(vm["weights"].as<std::string>()) : std::nullopt, exp.weights_file,
+        [](const std::string& wp) {
+          return "energy-study: no learned-weights table at " + wp + ": pass --weights FILE or a fixed --rho1";
+        },
+        "energy-study: --weights: ");
+    const WeightsTable& t = w.table;
+    const std::string& wp = w.path;
     const double c = control::gaitByName("wave");
     rho1 = t.lookup(obstacleH, c);
     std::ostringstream os;
@@ -149,10 +134,10 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   nlohmann::json study = {{"format", "amos-energy-study/1"},
                           {"experiment", "experiments.md sec. 6 (paper Table 1, Fig. 14), on the Simbody model"},
                           {"version", versionString()},
-                          {"parameters", {{"file", paramPath}, {"fnv1a64", fileFingerprint(paramPath)},
+                          {"parameters", {{"file", paramPath}, {"fnv1a64", records::fileHash(paramPath)},
                                           {"quiescent_current_a", ep.quiescent_current_a}}},
                           {"description", {{"file", model::defaultDescriptionPath()},
-                                           {"fnv1a64", fileFingerprint(model::defaultDescriptionPath())}}},
+                                           {"fnv1a64", records::fileHash(model::defaultDescriptionPath())}}},
                           {"setup", {{"gait", "wave"}, {"c", control::gaitByName("wave")}, {"rho1", rho1}, {"rho1_source", rho1Source},
                                      {"control_rate_hz", rate}, {"noise", noise}, {"seeds", reps},
                                      {"distance_m", 1.0}, {"time_limit_s", limit}, {"obstacle", obstacle},
@@ -218,7 +203,9 @@ int energyStudyCommand(const std::vector<std::string>& args) {
                 << r.trial.time_s << " s, P_t " << std::setprecision(1) << e.energy_ws << " W s, epsilon "
                 << std::setprecision(2) << e.specific_resistance << std::endl;
     }
-    const Stat P = stat(pt), E = stat(eps), T = stat(times), W = stat(power), S = stat(seps);
+    // records/Stats.h: SD undefined (null) for fewer than two successful trials.
+    const records::Stats P = records::stats(pt), E = records::stats(eps), T = records::stats(times),
+                         W = records::stats(power), S = records::stats(seps);
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     cj["n"] = reps;
     cj["successes"] = successes;
@@ -240,7 +227,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   writeFileAtomic(outDir + "/energy_study_trials.csv", trialsCsv.str());
   human << "\ncase           P_t [W s] mean +- SD    epsilon mean +- SD   (n ok)\n";
   for (const auto& cj : study["cases"]) {
-    auto g = [&](const char* k) { return cj[k].is_number() ? cj[k].get<double>() : std::nan(""); };
+    auto g = [&](const char* k) { return records::numberOr(cj, k); };
     human << std::left << std::setw(14) << cj["case"].get<std::string>() << std::right << std::setprecision(1)
               << std::setw(9) << g("energy_mean_ws") << " +- " << std::setw(6) << g("energy_sd_ws") << "     "
               << std::setprecision(2) << std::setw(6) << g("epsilon_mean") << " +- " << std::setw(5) << g("epsilon_sd")

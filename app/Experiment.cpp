@@ -14,6 +14,7 @@
 #include "app/Weights.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
+#include "records/Hash.h"
 
 namespace amos::app {
 namespace {
@@ -160,7 +161,7 @@ ExperimentConfig ExperimentConfig::fromJson(const json& j, const std::string& wh
 std::string ExperimentConfig::hash() const {
   json j = toJson();
   j.erase("weights_file");
-  return fnv1aHex(j.dump());
+  return records::fnv1aHex(j.dump());
 }
 
 std::string ExperimentConfig::kind() const {

@@ -22,6 +22,7 @@
 #include "app/EnergyRuns.h"
 #include "app/FileSystem.h"
 #include "app/Learning.h"
+#include "records/LearnRecord.h"
 
 extern char** environ;
 
@@ -71,22 +72,24 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   }
   const LearnResult r = runLearning(ctx.desc, ls);
   const bool diverged = r.reason.rfind("simulation diverged", 0) == 0;
-  rec["outcome"] = diverged ? "diverged" : r.converged ? "converged" : "not-converged";
-  rec["reason"] = r.reason;
-  rec["rho1"] = r.rho1;
-  rec["rho1_right"] = r.rho1_right;
-  rec["rho1_left"] = r.rho1_left;
-  rec["converged"] = r.converged;
-  rec["convergence_time_s"] = r.converged ? json(r.convergence_time_s) : json(nullptr);
-  rec["time_s"] = r.time_s;
-  rec["trials"] = r.trials;
-  rec["reflexes"] = r.reflexes;
-  rec["successes"] = r.successes;
-  rec["climbs"] = r.climbs;
-  rec["turns"] = r.turns;
-  rec["falls"] = r.falls;
-  rec["lane_exits"] = r.lane_exits;
-  rec["timeouts"] = r.timeouts;
+  records::LearnRecord l;  // the learning record's fields (records/LearnRecord.h)
+  l.outcome = diverged ? "diverged" : r.converged ? "converged" : "not-converged";
+  l.reason = r.reason;
+  l.rho1 = r.rho1;
+  l.rho1_right = r.rho1_right;
+  l.rho1_left = r.rho1_left;
+  l.converged = r.converged;
+  l.convergence_time_s = r.converged ? r.convergence_time_s : std::nan("");
+  l.time_s = r.time_s;
+  l.trials = r.trials;
+  l.reflexes = r.reflexes;
+  l.successes = r.successes;
+  l.climbs = r.climbs;
+  l.turns = r.turns;
+  l.falls = r.falls;
+  l.lane_exits = r.lane_exits;
+  l.timeouts = r.timeouts;
+  l.writeTo(rec);
   if (run.keep_series) {
     json s = rec;
     s.erase("wall_s");

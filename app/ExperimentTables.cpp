@@ -9,6 +9,10 @@
 
 #include "app/AtomicFile.h"
 #include "app/FileSystem.h"
+#include "records/JsonFields.h"
+#include "records/LearnAggregate.h"
+#include "records/LearnRecord.h"
+#include "records/Stats.h"
 
 namespace amos::app {
 namespace {
@@ -22,23 +26,12 @@ std::string num(double v, int prec = 6) {
   return os.str();
 }
 
-// Tolerant field access: records are read back from files, so a field may be absent or of
-// another type (docs/results.md: readers ignore what they do not know).
-double getD(const json& j, const char* k, double fallback = NAN) {
-  return j.is_object() && j.contains(k) && j[k].is_number() ? j[k].get<double>() : fallback;
-}
-std::string getS(const json& j, const char* k) {
-  return j.is_object() && j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string();
-}
-long getI(const json& j, const char* k) {
-  const double v = getD(j, k, 0);
-  return v >= -1e15 && v <= 1e15 ? static_cast<long>(v) : 0;
-}
-bool getB(const json& j, const char* k) { return j.is_object() && j.contains(k) && j[k].is_boolean() && j[k].get<bool>(); }
-const json& paramsOf(const json& r) {
-  static const json kNone = json::object();
-  return r.contains("params") && r["params"].is_object() ? r["params"] : kNone;
-}
+// Records are read back from files: fields are read tolerantly (records/JsonFields.h).
+using records::countOr0;
+using records::isTrue;
+using records::numberOr;
+using records::textOr;
+const json& paramsOf(const json& r) { return records::objectOrEmpty(r, "params"); }
 
 // Groups records by a cell id, in first-seen order of the ids produced by `order`.
 struct Groups {
@@ -78,57 +71,26 @@ Groups group(const ExperimentConfig& cfg, const std::vector<json>& records) {
   return g;
 }
 
-struct LearnStats {
-  int n = 0, n_converged = 0, n_diverged = 0;
-  double mean = 0, sd = 0;
-  std::string basis = "converged";
-  double ct_mean = NAN, ct_sd = NAN;
-};
-
-LearnStats learnStats(const std::vector<const json*>& rs) {
-  LearnStats s;
-  std::vector<double> conv, all, ct;
-  for (const json* r : rs) {
-    ++s.n;
-    const std::string o = getS(*r, "outcome");
-    if (o == "diverged") {
-      ++s.n_diverged;
-      continue;
-    }
-    const double rho = getD(*r, "rho1");
-    all.push_back(rho);
-    if (o == "converged") {
-      ++s.n_converged;
-      conv.push_back(rho);
-      const double t = getD(*r, "convergence_time_s");
-      if (std::isfinite(t)) ct.push_back(t);
-    }
-  }
-  const std::vector<double>& basis = conv.empty() ? all : conv;
-  if (conv.empty()) s.basis = "all";
-  if (basis.empty()) s.mean = s.sd = NAN;
-  else std::tie(s.mean, s.sd) = meanSd(basis);
-  if (!ct.empty()) std::tie(s.ct_mean, s.ct_sd) = meanSd(ct);
-  return s;
+// rho1* of a cell's learning runs: the one aggregation (records/LearnAggregate.h).
+records::LearnCell learnStats(const std::vector<const json*>& rs) {
+  std::vector<records::LearnRecord> runs;
+  for (const json* r : rs) runs.push_back(records::LearnRecord::fromJson(*r));
+  return records::aggregateLearning(runs);
 }
 
 using Files = std::vector<std::pair<std::string, std::string>>;
 void write(const std::string& rel, const std::string& text, Files& out) { out.push_back({rel, text}); }
 
-std::string gaitOf(const json& p) { return getS(p, "gait"); }
+std::string gaitOf(const json& p) { return textOr(p, "gait"); }
+
+// "mean ± SD" of the convergence times in the Markdown table ("—" without any, the mean
+// alone for one).
+std::string convergenceTimeText(const records::Stats& t) {
+  if (t.n == 0) return "—";
+  return num(t.mean, 4) + (t.hasSd() ? " ± " + num(t.sd, 3) : std::string(" (n = 1)"));
+}
 
 }  // namespace
-
-std::pair<double, double> meanSd(const std::vector<double>& v) {
-  if (v.empty()) return {NAN, NAN};
-  double m = 0;
-  for (double x : v) m += x;
-  m /= static_cast<double>(v.size());
-  if (v.size() < 2) return {m, 0.0};
-  double ss = 0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return {m, std::sqrt(ss / static_cast<double>(v.size() - 1))};
-}
 
 WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<json>& records) {
   WeightsTable t;
@@ -137,24 +99,26 @@ WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<j
   for (const std::string& id : g.order) {
     const auto& rs = g.by.at(id);
     const json& p = paramsOf(*rs.front());
-    const double h = getD(p, "h_m"), cv = getD(p, "c");
+    const double h = numberOr(p, "h_m"), cv = numberOr(p, "c");
     if (!std::isfinite(h) || !std::isfinite(cv)) continue;  // not a cell of the grid
-    const LearnStats s = learnStats(rs);
-    if (!std::isfinite(s.mean)) continue;  // every run diverged
+    const records::LearnCell s = learnStats(rs);
+    if (!std::isfinite(s.rho1.mean)) continue;  // every run diverged
     WeightsCell c;
     c.h_m = h;
     c.c = cv;
     c.gait = gaitOf(p);
     c.n = s.n;
     c.n_converged = s.n_converged;
-    c.mean = s.mean;
-    c.sd = s.sd;
+    c.mean = s.rho1.mean;
+    c.sd = s.rho1.sd;  // NaN (null in weights.json) for fewer than two runs
     c.basis = s.basis;
-    c.converged_fraction = s.n > 0 ? double(s.n_converged) / s.n : 0;
-    if (std::isfinite(s.ct_mean)) c.convergence_time_mean_s = s.ct_mean, c.convergence_time_sd_s = s.ct_sd;
+    c.converged_fraction = s.convergedFraction();
+    if (s.convergence_time_s.n > 0) {
+      c.convergence_time_mean_s = s.convergence_time_s.mean;
+      if (s.convergence_time_s.hasSd()) c.convergence_time_sd_s = s.convergence_time_s.sd;
+    }
     // What the reader of the table (WeightsTable::fromJson) accepts; damaged records are named.
-    if (!(c.h_m >= 0 && c.h_m <= 1) || !(c.c > 0 && c.c <= 0.19) || !(c.mean >= 0 && c.mean <= 100) ||
-        !std::isfinite(c.sd))
+    if (!(c.h_m >= 0 && c.h_m <= 1) || !(c.c > 0 && c.c <= 0.19) || !(c.mean >= 0 && c.mean <= 100))
       throw std::runtime_error("records of " + id + ": h_m " + num(c.h_m) + ", c " + num(c.c) + ", rho1* " + num(c.mean) +
                                " are not a learned weight (h_m in [0, 1] m, c in (0, 0.19], rho1 in [0, 100])");
     for (const WeightsCell& o : t.cells)
@@ -192,17 +156,16 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
     for (const std::string& id : g.order) {
       const auto& rs = g.by.at(id);
       const json& p = paramsOf(*rs.front());
-      const LearnStats s = learnStats(rs);
-      const double frac = s.n ? double(s.n_converged) / s.n : 0;
-      if (byObstacle) csv << getS(p, "obstacle_name") << ",\"" << getS(p, "obstacle") << "\",";
-      else csv << num(getD(p, "h_m")) << ',';
-      csv << gaitOf(p) << ',' << num(getD(p, "c")) << ',' << s.n << ',' << s.n_converged << ',' << num(frac) << ','
-          << s.n_diverged << ',' << s.basis << ',' << num(s.mean) << ',' << num(s.sd) << ',' << num(s.ct_mean) << ','
-          << num(s.ct_sd) << '\n';
-      md << "| " << (byObstacle ? getS(p, "obstacle_name") : num(getD(p, "h_m") * 100, 3)) << " | " << gaitOf(p)
-         << " | " << num(getD(p, "c")) << " | " << s.n << " | " << s.n_converged << " | " << num(s.mean, 4) << " | "
-         << num(s.sd, 4) << " | "
-         << (std::isfinite(s.ct_mean) ? num(s.ct_mean, 4) + " ± " + num(s.ct_sd, 3) : std::string("—")) << " |\n";
+      const records::LearnCell s = learnStats(rs);
+      const double frac = s.convergedFraction();
+      if (byObstacle) csv << textOr(p, "obstacle_name") << ",\"" << textOr(p, "obstacle") << "\",";
+      else csv << num(numberOr(p, "h_m")) << ',';
+      csv << gaitOf(p) << ',' << num(numberOr(p, "c")) << ',' << s.n << ',' << s.n_converged << ',' << num(frac) << ','
+          << s.n_diverged << ',' << s.basis << ',' << num(s.rho1.mean) << ',' << num(s.rho1.sd) << ','
+          << num(s.convergence_time_s.mean) << ',' << num(s.convergence_time_s.sd) << '\n';
+      md << "| " << (byObstacle ? textOr(p, "obstacle_name") : num(numberOr(p, "h_m") * 100, 3)) << " | " << gaitOf(p)
+         << " | " << num(numberOr(p, "c")) << " | " << s.n << " | " << s.n_converged << " | " << num(s.rho1.mean, 4) << " | "
+         << num(s.rho1.sd, 4) << " | " << convergenceTimeText(s.convergence_time_s) << " |\n";
     }
     write("tables/" + e + ".csv", csv.str(), out);
     write("tables/" + e + ".md", md.str(), out);
@@ -210,12 +173,13 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
     std::ostringstream runs;
     runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,time_s,trials,reflexes,successes,climbs,wall_s\n";
     for (const std::string& id : g.order)
-      for (const json* r : g.by.at(id))
-        runs << (*r)["key"].get<std::string>() << ',' << getS(*r, "outcome") << ',' << num(getD(*r, "rho1"), 9)
-             << ',' << num(getD(*r, "rho1_right"), 9) << ',' << num(getD(*r, "rho1_left"), 9) << ','
-             << (getB(*r, "converged") ? "true" : "false") << ',' << num(getD(*r, "convergence_time_s")) << ','
-             << num(getD(*r, "time_s")) << ',' << getI(*r, "trials") << ',' << getI(*r, "reflexes") << ','
-             << getI(*r, "successes") << ',' << getI(*r, "climbs") << ',' << num(getD(*r, "wall_s"), 4) << '\n';
+      for (const json* r : g.by.at(id)) {
+        const records::LearnRecord l = records::LearnRecord::fromJson(*r);
+        runs << (*r)["key"].get<std::string>() << ',' << l.outcome << ',' << num(l.rho1, 9) << ',' << num(l.rho1_right, 9)
+             << ',' << num(l.rho1_left, 9) << ',' << (l.converged ? "true" : "false") << ',' << num(l.convergence_time_s)
+             << ',' << num(l.time_s) << ',' << l.trials << ',' << l.reflexes << ',' << l.successes << ',' << l.climbs << ','
+             << num(numberOr(*r, "wall_s"), 4) << '\n';
+      }
     write("tables/runs.csv", runs.str(), out);
     if (e == "weights") out.push_back({"weights.json", weightsFromRecords(cfg, records).toJson().dump(2) + "\n"});
     return out;
@@ -232,17 +196,17 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
       std::map<std::string, int> n;
       std::vector<double> ts;
       for (const json* r : rs) {
-        const std::string o = getS(*r, "outcome");
+        const std::string o = textOr(*r, "outcome");
         ++n[o];
-        if (o == "success") ts.push_back(getD(*r, "time_s"));
+        if (o == "success") ts.push_back(numberOr(*r, "time_s"));
       }
       const double sr = double(n["success"]) / double(rs.size());
-      if (std::isfinite(getD(p, "h_m")) && std::isfinite(getD(p, "c")))  // (NaN is no map key)
-        rate[getS(p, "config")][getD(p, "h_m")][getD(p, "c")] = sr;
-      csv << getS(p, "config") << ',' << num(getD(p, "h_m")) << ',' << gaitOf(p) << ',' << num(getD(p, "c")) << ','
+      if (std::isfinite(numberOr(p, "h_m")) && std::isfinite(numberOr(p, "c")))  // (NaN is no map key)
+        rate[textOr(p, "config")][numberOr(p, "h_m")][numberOr(p, "c")] = sr;
+      csv << textOr(p, "config") << ',' << num(numberOr(p, "h_m")) << ',' << gaitOf(p) << ',' << num(numberOr(p, "c")) << ','
           << rs.size() << ',' << n["success"] << ',' << num(sr) << ',' << n["reflex"] << ',' << n["timeout"] << ','
-          << n["fell"] << ',' << n["left-lane"] << ',' << n["diverged"] << ',' << num(getD(p, "rho1")) << ','
-          << num(getD(p, "omega")) << ',' << num(meanSd(ts).first) << '\n';
+          << n["fell"] << ',' << n["left-lane"] << ',' << n["diverged"] << ',' << num(numberOr(p, "rho1")) << ','
+          << num(numberOr(p, "omega")) << ',' << num(records::stats(ts).mean) << '\n';
     }
     write("tables/heatmap.csv", csv.str(), out);
     std::ostringstream md;
@@ -288,20 +252,19 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
       std::vector<double> en, eps, t, pw;
       int succ = 0, refl = 0;
       for (const json* r : rs) {
-        if (getS(*r, "outcome") == "success") ++succ;
-        if (getD(*r, "reflex_periods", 0) > 0) ++refl;
+        if (textOr(*r, "outcome") == "success") ++succ;
+        if (numberOr(*r, "reflex_periods", 0) > 0) ++refl;
         for (auto [k, v] : {std::pair<const char*, std::vector<double>*>{"energy_ws", &en},
                             {"specific_resistance", &eps}, {"time_s", &t}, {"mean_power_w", &pw}})
-          if (std::isfinite(getD(*r, k))) v->push_back(getD(*r, k));
+          if (std::isfinite(numberOr(*r, k))) v->push_back(numberOr(*r, k));
       }
-      const auto [em, es] = meanSd(en);
-      const auto [xm, xs] = meanSd(eps);
-      const auto [tm, tsd] = meanSd(t);
-      csv << getS(p, "obstacle_name") << ",\"" << getS(p, "obstacle") << "\"," << gaitOf(p) << ','
-          << num(getD(p, "c")) << ',' << num(getD(p, "omega")) << ',' << num(getD(p, "rho1")) << ',' << rs.size()
+      const records::Stats E = records::stats(en), X = records::stats(eps), T = records::stats(t);
+      const double em = E.mean, es = E.sd, xm = X.mean, xs = X.sd, tm = T.mean, tsd = T.sd;
+      csv << textOr(p, "obstacle_name") << ",\"" << textOr(p, "obstacle") << "\"," << gaitOf(p) << ','
+          << num(numberOr(p, "c")) << ',' << num(numberOr(p, "omega")) << ',' << num(numberOr(p, "rho1")) << ',' << rs.size()
           << ',' << succ << ',' << refl << ',' << num(em) << ',' << num(es) << ',' << num(xm) << ',' << num(xs) << ','
-          << num(tm) << ',' << num(tsd) << ',' << num(meanSd(pw).first) << '\n';
-      md << "| " << getS(p, "obstacle_name") << " | " << num(getD(p, "omega")) << " | " << num(getD(p, "rho1"), 4)
+          << num(tm) << ',' << num(tsd) << ',' << num(records::stats(pw).mean) << '\n';
+      md << "| " << textOr(p, "obstacle_name") << " | " << num(numberOr(p, "omega")) << " | " << num(numberOr(p, "rho1"), 4)
          << " | " << rs.size() << " | " << succ << " | " << num(em, 5) << " ± " << num(es, 3) << " | " << num(xm, 4)
          << " ± " << num(xs, 3) << " | " << num(tm, 4) << " |\n";
     }
@@ -318,11 +281,11 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
       const json& p = paramsOf(*r);
       static const json kNoLink = json::object();
       const json& link = r->contains("link") ? (*r)["link"] : kNoLink;
-      csv << (*r)["key"].get<std::string>() << ',' << getS(*r, "outcome") << ',' << num(getD(p, "h_m")) << ','
-          << gaitOf(p) << ',' << num(getD(p, "c")) << ',' << num(getD(p, "rho1")) << ',' << num(getD(*r, "distance_m"))
-          << ',' << num(getD(*r, "lateral_m")) << ',' << num(getD(*r, "time_s")) << ',' << getI(link, "cycles") << ','
-          << getI(link, "valid") << ',' << getI(link, "skipped") << ',' << num(getD(*r, "energy_ws")) << ','
-          << num(getD(*r, "mean_current_a")) << '\n';
+      csv << (*r)["key"].get<std::string>() << ',' << textOr(*r, "outcome") << ',' << num(numberOr(p, "h_m")) << ','
+          << gaitOf(p) << ',' << num(numberOr(p, "c")) << ',' << num(numberOr(p, "rho1")) << ',' << num(numberOr(*r, "distance_m"))
+          << ',' << num(numberOr(*r, "lateral_m")) << ',' << num(numberOr(*r, "time_s")) << ',' << countOr0(link, "cycles") << ','
+          << countOr0(link, "valid") << ',' << countOr0(link, "skipped") << ',' << num(numberOr(*r, "energy_ws")) << ','
+          << num(numberOr(*r, "mean_current_a")) << '\n';
     }
   write("tables/transfer.csv", csv.str(), out);
   return out;

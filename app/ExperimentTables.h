@@ -27,7 +27,4 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
 std::vector<std::string> writeTables(const std::string& dir, const ExperimentConfig& cfg,
                                      const std::vector<nlohmann::json>& records);
 
-// mean and sample SD (n - 1; 0 for one value).
-std::pair<double, double> meanSd(const std::vector<double>& v);
-
 }  // namespace amos::app

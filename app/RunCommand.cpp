@@ -21,10 +21,12 @@
 #include "app/FileSystem.h"
 #include "app/OwnerLock.h"
 #include "app/Progress.h"
+#include "app/ResolveWeights.h"
 #include "app/ResultsStore.h"
 #include "app/RunStop.h"
 #include "app/RunSupport.h"
 #include "model/Obstacles.h"
+#include "records/Hash.h"
 #include "common/Plural.h"
 
 namespace amos::app {
@@ -183,20 +185,17 @@ int runCommand(const std::vector<std::string>& argsIn) {
   const std::string elPath = energetics::defaultParameterFile();
   ctx.electrical = energetics::loadElectricalParams(elPath);
   if (cfg.needsWeights()) {  // --list too: it checks what a run checks
-    const std::string wp = vm.count("weights") ? vm["weights"].as<std::string>()
-                           : !cfg.weights_file.empty() ? cfg.weights_file
-                                                       : defaultWeightsPath();
-    if (!fileExists(wp))
-      throw UsageError("run: " + cfg.experiment + " needs the learned-weights table, and there is none at " + wp +
-                       ": run `amos run weights --out DIR` and pass --weights DIR/weights.json (or copy it to " +
-                       defaultWeightsPath() + "), or give a fixed --rho1");
-    try {
-      ctx.weights = loadWeights(wp);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("run: --weights: ") + e.what());
-    }
-    cfg.weights_file = wp;
-    cfg.weights_fingerprint = fileHash(wp);
+    ResolvedWeights w = resolveWeights(
+        vm.count("weights") ? std::optional<std::string>(vm["weights"].as<std::string>()) : std::nullopt, cfg.weights_file,
+        [&](const std::string& wp) {
+          return "run: " + cfg.experiment + " needs the learned-weights table, and there is none at " + wp +
+                 ": run `amos run weights --out DIR` and pass --weights DIR/weights.json (or copy it to " +
+                 defaultWeightsPath() + "), or give a fixed --rho1";
+        },
+        "run: --weights: ");
+    ctx.weights = std::move(w.table);
+    cfg.weights_file = w.path;
+    cfg.weights_fingerprint = records::fileHash(w.path);
   } else if (vm.count("weights")) {
     throw UsageError("run: --weights is not used by " + cfg.experiment +
                      (cfg.rho1 >= 0 ? " with a fixed --rho1" : std::string()));

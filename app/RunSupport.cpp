@@ -3,6 +3,7 @@
 #include "app/Cli.h"
 #include "app/ResultsStore.h"
 #include "app/Weights.h"
+#include "records/Hash.h"
 
 #include <sys/stat.h>
 
@@ -14,7 +15,7 @@ using nlohmann::json;
 
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path) {
-  return fnv1aHex(cfg.hash() + ":" + fileHash(description_path) + ":" + fileHash(electrical_path));
+  return records::fnv1aHex(cfg.hash() + ":" + records::fileHash(description_path) + ":" + records::fileHash(electrical_path));
 }
 
 json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
@@ -30,8 +31,8 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
           {"git_commit", gitCommit()},
           {"config", cfg.toJson()},
           {"config_hash", hash},
-          {"data", {{"description", {{"path", description_path}, {"fnv1a", fileHash(description_path)}}},
-                    {"electrical", {{"path", electrical_path}, {"fnv1a", fileHash(electrical_path)}}},
+          {"data", {{"description", {{"path", description_path}, {"fnv1a", records::fileHash(description_path)}}},
+                    {"electrical", {{"path", electrical_path}, {"fnv1a", records::fileHash(electrical_path)}}},
                     {"weights", cfg.weights_file.empty()
                                     ? json(nullptr)
                                     : json{{"path", cfg.weights_file}, {"fnv1a", cfg.weights_fingerprint}}}}},

@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -74,7 +72,7 @@ nlohmann::json WeightsTable::toJson() const {
                   {"n", c.n},
                   {"n_converged", c.n_converged},
                   {"mean", c.mean},
-                  {"sd", c.sd},
+                  {"sd", std::isfinite(c.sd) ? nlohmann::json(c.sd) : nlohmann::json(nullptr)},
                   {"basis", c.basis},
                   {"converged_fraction", c.converged_fraction},
                   {"convergence_time_mean_s", opt(c.convergence_time_mean_s)},
@@ -100,7 +98,7 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
     c.h_m = number(cj, "h_m", where);
     c.c = number(cj, "c", where);
     c.mean = number(cj, "mean", where);
-    c.sd = number(cj, "sd", where, false);
+    c.sd = number(cj, "sd", where, false, std::nan(""));  // null: undefined (fewer than two runs)
     c.n = count(cj, "n", where);
     c.n_converged = count(cj, "n_converged", where);
     c.converged_fraction = number(cj, "converged_fraction", where, false);
@@ -172,21 +170,6 @@ double obstacleHeight(const std::string& spec) {
   }
   if (!kv.count("h")) throw std::invalid_argument("obstacle '" + spec + "' has no height h");
   return kv["h"];
-}
-
-std::string fnv1aHex(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream os;
-  os << std::hex << std::setw(16) << std::setfill('0') << h;
-  return os.str();
-}
-
-std::string fileHash(const std::string& path) {
-  return fnv1aHex(readFileLimited(path, kJsonFileLimit));
 }
 
 }  // namespace amos::app

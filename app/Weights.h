@@ -18,7 +18,8 @@ struct WeightsCell {
   std::string gait;              // gait name, or "" for a c not named by a gait
   int n = 0;                     // convergence runs in the cell (diverged ones included)
   int n_converged = 0;
-  double mean = 0, sd = 0;       // rho1* over the runs of `basis`
+  double mean = 0, sd = 0;       // rho1* over the runs of `basis`; sd NaN (null) for fewer
+                                 // than two runs (records/LearnAggregate.h)
   std::string basis = "converged";  // converged: over the converged runs; all: none converged,
                                     // over every run that did not diverge
   double converged_fraction = 0;
@@ -53,10 +54,6 @@ std::string defaultWeightsPath();
 // valley (outer), stairs (one step), ramp: h; hetero: the higher half; none: 0.
 // Throws std::invalid_argument for a spec without a height.
 double obstacleHeight(const std::string& spec);
-
-// 64-bit FNV-1a of a string / of a file's bytes, as 16 hex digits.
-std::string fnv1aHex(const std::string& bytes);
-std::string fileHash(const std::string& path);  // throws std::runtime_error if unreadable
 
 }  // namespace amos::app
 

@@ -1,7 +1,8 @@
 # amos_reports: report bundles from result files (amos report). Reads what amos run, trial,
 # learn and validate write; never runs a simulation, so it links no model/control/energetics.
+# Statistics and record fields come from amos_records (records/), as in app/.
 # Figures are drawn by the gnuplot executable (Debian gnuplot-nox) at run time.
 add_library(amos_reports Inputs.cpp KeyFallback.cpp RunDedup.cpp Gnuplot.cpp Program.cpp RobotPose.cpp Climb.cpp ClimbPhases.cpp
             Animation.cpp AnimationFile.cpp Report.cpp Welch.cpp)
 target_include_directories(amos_reports PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_reports PUBLIC nlohmann_json::nlohmann_json PRIVATE Boost::headers amos_common)
+target_link_libraries(amos_reports PUBLIC amos_records nlohmann_json::nlohmann_json PRIVATE Boost::headers amos_common)

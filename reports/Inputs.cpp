@@ -2,6 +2,7 @@
 #include "reports/RunDedup.h"
 #include "common/ReadFile.h"
 #include "common/Plural.h"
+#include "records/JsonFields.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -163,9 +164,7 @@ nlohmann::json readJsonFile(const std::string& path) {
 }
 
 double Record::param(const std::string& name) const {
-  if (!j.contains("params") || !j["params"].is_object()) return kNaN;
-  const auto& p = j["params"];
-  return p.contains(name) && p[name].is_number() ? p[name].get<double>() : kNaN;
+  return records::numberOr(records::objectOrEmpty(j, "params"), name.c_str());
 }
 
 std::string Record::paramText(const std::string& name) const {
@@ -175,9 +174,7 @@ std::string Record::paramText(const std::string& name) const {
   return p[name].is_string() ? p[name].get<std::string>() : p[name].dump();
 }
 
-double Record::num(const std::string& name) const {
-  return j.contains(name) && j[name].is_number() ? j[name].get<double>() : kNaN;
-}
+double Record::num(const std::string& name) const { return records::numberOr(j, name.c_str()); }
 
 const std::vector<std::string>& gaitNames() {
   static const std::vector<std::string> n = {"wave", "tetrapod", "caterpillar", "intermixed", "slow-tripod", "fast-tripod"};

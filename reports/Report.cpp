@@ -28,6 +28,9 @@
 #include "common/Plural.h"
 #include "reports/Inputs.h"
 #include "reports/KeyFallback.h"
+#include "records/JsonFields.h"
+#include "records/LearnAggregate.h"
+#include "records/Stats.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -40,25 +43,9 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---------------------------------------------------------------------------------------
-// Statistics: mean and sample standard deviation (n - 1); SD is NaN for n < 2.
-struct Stat {
-  int n = 0;
-  double mean = kNaN, sd = kNaN;
-};
-Stat stat(const std::vector<double>& v) {
-  Stat s;
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  double sum = 0;
-  for (double x : v) sum += x;
-  s.mean = sum / s.n;
-  if (s.n >= 2) {
-    double ss = 0;
-    for (double x : v) ss += (x - s.mean) * (x - s.mean);
-    s.sd = std::sqrt(ss / (s.n - 1));
-  }
-  return s;
-}
+// Statistics: mean and sample standard deviation (n - 1), SD NaN for n < 2 (records/Stats.h).
+using Stat = records::Stats;
+Stat stat(const std::vector<double>& v) { return records::stats(v); }
 std::string pm(const Stat& s, const char* fmt) {
   if (s.n == 0 || !std::isfinite(s.mean)) return "–";
   return num(s.mean, fmt) + (std::isfinite(s.sd) ? " ± " + num(s.sd, fmt) : " (n = 1)");
@@ -594,7 +581,7 @@ void energySweepSection(const Inputs& in, Bundle& b, std::vector<Section>& out) 
     const double w = std::isnan(R->param("omega")) ? 1.0 : R->param("omega");
     auto& v = by[{w, run}];
     const double vals[3] = {energyWsOf(R->j), specificResistanceOf(R->j),
-                            R->j.contains("time_s") && R->j["time_s"].is_number() ? R->j["time_s"].get<double>() : kNaN};
+                            records::numberOr(R->j, "time_s")};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(vals[k])) v[k].push_back(vals[k]);
     runs.insert(run);
@@ -844,8 +831,8 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   Section f9{"fig9", "Fig. 9: learned weight ρ1* against obstacle height", "", "", {}, {}, {}, {}, {}, {}};
   Section f10{"fig10", "Fig. 10: convergence time", "", "", {}, {}, {}, {}, {}, {}};
   struct Pair {
-    std::vector<double> rho_conv, rho_all, time_conv;
-    int n = 0, conv = 0, nMean = 0;  // runs, converged runs, runs the table's mean is over
+    std::vector<records::LearnRecord> runs;
+    int n = 0, conv = 0, nMean = 0, nTime = 0;  // runs, converged runs, runs the mean is over, runs with a time
     double mean = kNaN, sd = kNaN, frac = kNaN, tmean = kNaN, tsd = kNaN;
     bool fromTable = false;
   };
@@ -857,28 +844,17 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     const double h = R->param("h_m");
     const std::string g = gaitOf(*R);
     if (std::isnan(h) || g.empty()) throw InputError(R->where() + ": weights record without params.h_m and params.gait/c");
-    const double rho = R->num("rho1");
-    const bool conv = (R->j.contains("converged") && R->j["converged"].is_boolean() && R->j["converged"].get<bool>()) ||
-                      R->outcome == "converged";
-    Pair& p = pairs[{g, std::round(h * 1e5) / 1e5}];
-    ++p.n;
-    if (std::isfinite(rho)) p.rho_all.push_back(rho);
-    if (conv) {
-      ++p.conv;
-      if (std::isfinite(rho)) p.rho_conv.push_back(rho);
-      const double t = R->num("convergence_time_s");
-      if (std::isfinite(t)) p.time_conv.push_back(t);
-    }
+    pairs[{g, std::round(h * 1e5) / 1e5}].runs.push_back(records::LearnRecord::fromJson(R->j));
     gaitSet.insert(g);
   }
   if (!pairs.empty()) {
     source = "the weights experiment's learning runs";
-    for (auto& [k, p] : pairs) {
-      const Stat s = stat(p.rho_conv.empty() ? p.rho_all : p.rho_conv);
-      p.mean = s.mean, p.sd = s.sd;
-      p.frac = static_cast<double>(p.conv) / p.n;
-      const Stat t = stat(p.time_conv);
-      p.tmean = t.mean, p.tsd = t.sd;
+    for (auto& [k, p] : pairs) {  // the run's tables' aggregation (records/LearnAggregate.h)
+      const records::LearnCell c = records::aggregateLearning(p.runs);
+      p.n = c.n, p.conv = c.n_converged, p.nMean = c.rho1.n, p.nTime = c.convergence_time_s.n;
+      p.mean = c.rho1.mean, p.sd = c.rho1.sd;
+      p.frac = c.convergedFraction();
+      p.tmean = c.convergence_time_s.mean, p.tsd = c.convergence_time_s.sd;
     }
   } else {
     for (const ResultsDir& r : in.results) {
@@ -897,7 +873,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
         }
         if (g.empty()) throw InputError(where + ": needs gait or c");
         Pair& p = pairs[{g, std::round(c["h_m"].get<double>() * 1e5) / 1e5}];
-        auto get = [&](const char* k) { return c.contains(k) && c[k].is_number() ? c[k].get<double>() : kNaN; };
+        auto get = [&](const char* k) { return records::numberOr(c, k); };
         p.fromTable = true;
         // (counts written by other tools may be missing: 0, not a NaN cast to int)
         auto count = [&](const char* k) { const double v = get(k); return std::isfinite(v) && v >= 0 && v < 1e9 ? static_cast<int>(v) : 0; };
@@ -908,6 +884,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
         p.nMean = overAll || p.conv == 0 ? p.n : p.conv;
         p.mean = get("mean"), p.sd = get("sd"), p.frac = get("converged_fraction");
         p.tmean = get("convergence_time_mean_s"), p.tsd = get("convergence_time_sd_s");
+        p.nTime = p.conv;
         gaitSet.insert(g);
       }
       source = r.weights_path;
@@ -936,8 +913,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   // n per point: the converged runs the mean is over (all runs of a ringed pair).
   std::vector<int> nPairs;
   for (const auto& [k, p] : pairs) {
-    const int used = p.fromTable ? p.nMean : static_cast<int>(p.rho_conv.empty() ? p.rho_all.size() : p.rho_conv.size());
-    nPairs.push_back(used);
+    nPairs.push_back(p.nMean);
   }
   const std::string n9 = nText(nPairs, "run", "point");
   std::ostringstream g;
@@ -956,7 +932,8 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                 kDoubleColumnPx, 700, g.str()));
   f9.sentence = "The learned weight ρ1* against obstacle height, one curve per gait, mean ± SD over the converged runs "
                 "of each (height, gait) pair (from " + source + "); ringed points: fewer than half of the pair's runs "
-                "converged (the mean is still over the converged ones; over all runs only where none converged).";
+                "converged (the mean is still over the converged ones; over all runs that did not diverge only where none "
+                "converged).";
   f9.tables.push_back(tab);
   f9.remarks.push_back(runsRemark(in, "weights", n9));
   if (marked)
@@ -985,7 +962,7 @@ void weightsSections(const Inputs& in, Bundle& b, std::vector<Section>& out) {
       any = any || std::isfinite(p.tmean);
       rows10.push_back({heightCm(hs[ih]), std::to_string(ih), gaits[ig], std::to_string(ig),
                         num(static_cast<double>(ih) + (static_cast<double>(ig) - (ng - 1) / 2) * w),
-                        std::to_string(p.fromTable ? p.conv : static_cast<int>(p.time_conv.size())), num(p.tmean), num(p.tsd)});
+                        std::to_string(p.nTime), num(p.tmean), num(p.tsd)});
     }
   if (!any) {
     f10.notice = "no converged learning run among the weights results (no convergence time to show)";
@@ -1022,40 +999,38 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
   const auto recs = sectionRecords(s, out, in, "complex", "learn");
   if (recs.empty()) return;
   std::vector<std::string> order;
-  std::map<std::string, std::vector<double>> rho;
-  std::map<std::string, int> n, conv;
+  std::map<std::string, std::vector<records::LearnRecord>> runs;
   std::map<std::string, std::string> names;  // params.obstacle_name (amos run), else from the spec
   for (const Record* R : recs) {
     const std::string o = R->paramText("obstacle");
     if (o.empty()) throw InputError(R->where() + ": complex record without params.obstacle");
-    if (!rho.count(o)) order.push_back(o);
+    if (!runs.count(o)) order.push_back(o);
     if (!R->paramText("obstacle_name").empty()) names[o] = R->paramText("obstacle_name");
-    const double r = R->num("rho1");
-    rho[o];
-    if (std::isfinite(r)) rho[o].push_back(r);
-    ++n[o];
-    conv[o] += (R->j.contains("converged") && R->j["converged"].is_boolean() && R->j["converged"].get<bool>()) ||
-               R->outcome == "converged";
+    runs[o].push_back(records::LearnRecord::fromJson(R->j));
   }
+  // The run's tables' aggregation (records/LearnAggregate.h): over the converged runs.
+  std::map<std::string, records::LearnCell> cell;
+  for (const auto& [o, rs] : runs) cell[o] = records::aggregateLearning(rs);
   std::vector<std::vector<std::string>> rows;
   Table tab{{"#", "obstacle", "spec", "runs", "converged", "ρ1* (mean ± SD)"}, {}};
   std::string tics;
   auto label = [&](const std::string& o) { return names.count(o) ? names[o] + " (" + shortObstacle(o) + ")" : shortObstacle(o); };
   for (std::size_t i = 0; i < order.size(); ++i) {
-    const Stat st = stat(rho[order[i]]);
-        std::string specField = order[i];  // commas would split the CSV field
+    const records::LearnCell& c = cell[order[i]];
+    const Stat& st = c.rho1;
+    std::string specField = order[i];  // commas would split the CSV field
     std::replace(specField.begin(), specField.end(), ',', ';');
-    rows.push_back({std::to_string(i), label(order[i]), specField, std::to_string(n[order[i]]),
-                    std::to_string(conv[order[i]]), num(st.mean), num(st.sd)});
-    tab.rows.push_back({std::to_string(i + 1), label(order[i]), order[i], std::to_string(n[order[i]]),
-                        std::to_string(conv[order[i]]), pm(st, "%.4f")});
+    rows.push_back({std::to_string(i), label(order[i]), specField, std::to_string(c.n), std::to_string(c.n_converged),
+                    num(st.mean), num(st.sd)});
+    tab.rows.push_back({std::to_string(i + 1), label(order[i]), order[i], std::to_string(c.n), std::to_string(c.n_converged),
+                        pm(st, "%.4f")});
     std::string lab = std::to_string(i + 1) + ": " + shortObstacle(order[i]);
     const auto sp = lab.find(' ', lab.find(' ') + 1);  // "1: box" / "8 cm" on two lines
     if (sp != std::string::npos) lab = gpString(lab.substr(0, sp)) + "\\n" + gpString(lab.substr(sp + 1));
     tics += (i ? ", " : "") + std::string("\"") + lab + "\" " + std::to_string(i);
   }
   std::vector<int> nBars;
-  for (const auto& o : order) nBars.push_back(n[o]);
+  for (const auto& o : order) nBars.push_back(cell[o].n);
   const std::string n11 = nText(nBars, "run", "bar");
   double top = 0;
   for (const auto& r : rows) top = std::max(top, std::atof(r[5].c_str()) + (r[6] == "NaN" ? 0.0 : std::atof(r[6].c_str())));
@@ -1071,8 +1046,8 @@ void complexSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
                                {{"fig11.csv", csvText({"index", "obstacle", "spec", "n", "converged", "rho1_mean", "rho1_sd"},
                                                       rows)}},
                                kDoubleColumnPx, 620, g.str()));
-  s.sentence = "The learned weight ρ1* on each complex obstacle (the specs are in the table), mean ± SD over its runs (" + n11 +
-               ", written above each bar).";
+  s.sentence = "The learned weight ρ1* on each complex obstacle (the specs are in the table), mean ± SD over its converged "
+               "runs, over all its runs that did not diverge where none converged (" + n11 + ", written above each bar).";
   s.remarks.push_back(runsRemark(in, "complex", n11));
   s.tables.push_back(tab);
   out.push_back(s);

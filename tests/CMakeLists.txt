@@ -7,6 +7,10 @@ foreach(dir control energetics model bridge reports app)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# records/: Stats, the rho1* aggregation, hasher, readers; the run's table vs the bundle.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/records/CMakeLists.txt)
+  add_subdirectory(records)
+endif()
 # Across modules: the amos executable run as a subprocess on bad input (cli), and the
 # fuzz targets (fuzz: seeds and crash regressions replayed as GoogleTests in every build;
 # the libFuzzer executables only with clang and -DAMOS_FUZZ=ON, see scripts/fuzz.sh).

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "RunHelpers.h"
+#include "records/Hash.h"
 #include "app/Weights.h"
 
 using namespace amos::runtest;
@@ -273,7 +274,7 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
     EXPECT_EQ(rec["params"]["omega"], rec["params"]["config"] == "learned" ? 1.0 : 5.0);
   }
   const json m = json::parse(readFile(h + "/manifest.json"));
-  EXPECT_EQ(m["data"]["weights"]["fnv1a"], amos::app::fileHash(w + "/weights.json"));
+  EXPECT_EQ(m["data"]["weights"]["fnv1a"], amos::records::fileHash(w + "/weights.json"));
 }
 
 // --quick end to end (label long): the weights experiment's small grid.

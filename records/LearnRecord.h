@@ -1,0 +1,35 @@
+// The learning record: what one learning run of `amos run weights|complex|convergence`
+// leaves in records.jsonl beside the store's own fields (key, experiment, kind, params,
+// seed, wall_s, series; docs/results.md). One struct and one to/from JSON for its writer
+// (app/ExperimentRuns) and its readers (the run's tables, the aggregation of rho1*, the
+// report bundle). The on-disk format is the one amos has always written.
+#pragma once
+
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace amos::records {
+
+struct LearnRecord {
+  std::string outcome;  // converged | not-converged | diverged
+  std::string reason;   // why the run stopped, in words
+  double rho1 = std::numeric_limits<double>::quiet_NaN();  // mean of both sides at the end
+  double rho1_right = std::numeric_limits<double>::quiet_NaN(), rho1_left = std::numeric_limits<double>::quiet_NaN();
+  bool converged = false;
+  double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  // NaN (null) unless converged
+  double time_s = std::numeric_limits<double>::quiet_NaN();              // simulated time used
+  long trials = 0, reflexes = 0, successes = 0, climbs = 0, turns = 0, falls = 0, lane_exits = 0, timeouts = 0;
+
+  bool diverged() const { return outcome == "diverged"; }
+  // Did not diverge, and converged by its outcome (or, in records of other writers, its flag).
+  bool hasConverged() const { return !diverged() && (outcome == "converged" || converged); }
+
+  // Sets these fields in `record` (a NaN convergence time as null).
+  void writeTo(nlohmann::json& record) const;
+  // Read tolerantly (records/JsonFields.h): absent or mistyped fields keep their defaults
+  // (NaN, 0, "", false).
+  static LearnRecord fromJson(const nlohmann::json& record);
+};
+
+}  // namespace amos::records
