@@ -49,6 +49,7 @@ set(AMOS_MODULES "control;energetics;model;bridge;reports;app" CACHE STRING "Mod
 add_subdirectory(common)
 add_subdirectory(world)
 add_subdirectory(robot)
+add_subdirectory(records)
 foreach(m control energetics model bridge reports app)
   if(m IN_LIST AMOS_MODULES)
     add_subdirectory(${m})

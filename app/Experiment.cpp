@@ -15,6 +15,7 @@
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "world/Gaits.h"
+#include "records/Hash.h"
 
 namespace amos::app {
 namespace {
@@ -161,7 +162,7 @@ ExperimentConfig ExperimentConfig::fromJson(const json& j, const std::string& wh
 std::string ExperimentConfig::hash() const {
   json j = toJson();
   j.erase("weights_file");
-  return fnv1aHex(j.dump());
+  return records::fnv1aHex(j.dump());
 }
 
 std::string ExperimentConfig::kind() const {
