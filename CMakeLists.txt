@@ -45,10 +45,14 @@ add_custom_target(amos_git_commit
 
 # AMOS_MODULES narrows the build to some modules (e.g. "control" while working on it
 # alone); by default everything is built.
-set(AMOS_MODULES "control;energetics;model;bridge;reports;app" CACHE STRING "Modules to build")
+set(AMOS_MODULES "control;energetics;model;bridge;sim;reports;app" CACHE STRING "Modules to build")
 add_subdirectory(common)
 add_subdirectory(robot)
-foreach(m control energetics model bridge reports app)
+# app needs sim (a build directory configured before sim/ existed keeps the old list).
+if("app" IN_LIST AMOS_MODULES AND NOT "sim" IN_LIST AMOS_MODULES)
+  list(APPEND AMOS_MODULES sim)
+endif()
+foreach(m control energetics model bridge sim reports app)
   if(m IN_LIST AMOS_MODULES)
     add_subdirectory(${m})
   endif()

@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "app/EnergyRuns.h"
-#include "app/Learning.h"
+#include "sim/Learning.h"
 #include "control/Cpg.h"
 #include "energetics/ServoElectrical.h"
 

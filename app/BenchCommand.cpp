@@ -9,7 +9,7 @@
 
 #include "app/AccuracyGates.h"
 #include "model/Bounds.h"
-#include "app/Bench.h"
+#include "sim/Bench.h"
 #include "app/Cli.h"
 #include "model/Obstacles.h"
 #include "common/Plural.h"

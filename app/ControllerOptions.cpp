@@ -2,7 +2,7 @@
 #include "app/ControllerOptions.h"
 #include "model/Bounds.h"
 
-#include "app/NeuralController.h"
+#include "sim/NeuralController.h"
 #include "control/Cpg.h"
 #include "control/StateIO.h"
 

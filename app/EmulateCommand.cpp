@@ -11,6 +11,10 @@
 //             (the real robot's order: the sample is taken when the request arrives, the servos
 //             then run on the new command). Deterministic for a given byte stream.
 // The ground-truth log (--log) has one row per answered request.
+// Not a configuration of sim/Loop.h: the model here serves a host instead of running a
+// controller, so its period is command -> advance -> sense (an answer is the state after the
+// period, read with the period's noise draws), and in lockstep the period is run from the
+// responder's callbacks (a sensor request, a motor frame), not by a loop of its own.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -57,11 +61,12 @@ struct ModelSnapshot {
 
 class EmulatedRobot : public bridge::RobotBackend {
  public:
-  EmulatedRobot(model::SimRobot& sim, energetics::ServoBus& bus, const bridge::SerialConfig& cfg, bool lockstep,
-                const std::string& log_path)
+  // neutral: the commands until the host's first motor frame (the model's neutral posture).
+  EmulatedRobot(RobotIO& sim, const std::array<double, kMotors>& neutral, energetics::ServoBus& bus,
+                const bridge::SerialConfig& cfg, bool lockstep, const std::string& log_path)
       : sim_(sim), bus_(bus), cfg_(cfg), lockstep_(lockstep), t0_(wallSeconds()) {
     // Start: the model standing in its initial posture, the commands at the model's neutral.
-    cmd_.cmd = sim_.description().simulation.neutral_command;
+    cmd_.cmd = neutral;
     snap_.sensors = sim_.sense();
     snap_.pose = sim_.trunkPose();
     snap_.model_t_s = sim_.time();
@@ -174,7 +179,7 @@ class EmulatedRobot : public bridge::RobotBackend {
   std::uint64_t overruns() const { return overruns_.load(); }
 
  private:
-  model::SimRobot& sim_;
+  RobotIO& sim_;
   energetics::ServoBus& bus_;
   const bridge::SerialConfig& cfg_;
   bool lockstep_;
@@ -244,7 +249,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   model::SimRobot sim(desc, so);
   energetics::ServoBus bus(ep);
   const bool lockstep = pacing == "lockstep";
-  EmulatedRobot robot(sim, bus, cfg, lockstep, vm.count("log") ? vm["log"].as<std::string>() : "");
+  EmulatedRobot robot(sim, desc.simulation.neutral_command, bus, cfg, lockstep, vm.count("log") ? vm["log"].as<std::string>() : "");
 
   StopSignals signals;
   bridge::Pty pty;

@@ -11,8 +11,8 @@
 #include <stdexcept>
 
 #include "app/Cli.h"
-#include "app/TrialProgress.h"
-#include "app/NeuralController.h"
+#include "sim/TrialProgress.h"
+#include "sim/NeuralController.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "app/EnergyObserver.h"
-#include "app/Trial.h"
+#include "sim/EnergyObserver.h"
+#include "sim/Trial.h"
 #include "control/Controller.h"
 #include "energetics/ServoElectrical.h"
 #include "model/SimRobot.h"

@@ -21,7 +21,7 @@
 #include "app/AtomicFile.h"
 #include "app/EnergyRuns.h"
 #include "app/FileSystem.h"
-#include "app/Learning.h"
+#include "sim/Learning.h"
 
 extern char** environ;
 

@@ -1,5 +1,7 @@
 #include "app/Progress.h"
 
+#include "sim/Heartbeat.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,13 +11,7 @@ namespace amos::app {
 Progress::Progress(std::ostream& out, bool live, long total, long already)
     : out_(out), live_(live), total_(total), already_(already), start_(std::chrono::steady_clock::now()) {}
 
-std::string Progress::clock(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long t = std::lround(s);
-  char b[32];
-  std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-  return b;
-}
+std::string Progress::clock(double s) { return sim::clockText(s); }
 
 void Progress::finished(const std::string& key, const std::string& outcome, bool failed, double wall_s) {
   std::lock_guard<std::mutex> lock(m_);

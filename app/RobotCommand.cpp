@@ -18,11 +18,13 @@
 #include "app/Cli.h"
 #include "app/FileSystem.h"
 #include "app/ControllerOptions.h"
-#include "app/NeuralController.h"
+#include "sim/NeuralController.h"
 #include "bridge/CurrentLogger.h"
 #include "bridge/SerialRobot.h"
 #include "control/MotorMapping.h"
 #include "common/Plural.h"
+#include "sim/Limits.h"
+#include "sim/Loop.h"
 
 namespace amos::app {
 namespace {
@@ -66,26 +68,47 @@ nlohmann::json summaryJson(const bridge::CurrentSummary& s) {
           {"mean_power_w", s.mean_power_w}, {"peak_current_a", s.peak_current_a}};
 }
 
-// The shared loop: step(robot) decides the command of each cycle (null: none).
-template <class Step>
-LinkRun runLink(bridge::SerialRobot& robot, long max_cycles, Step step) {
+// The study's controller on what it sees of the real robot (controllerView).
+class RobotController : public TrialController {
+ public:
+  explicit RobotController(const control::ControllerConfig& cfg) : c_(cfg) {}
+  MotorFrame step(const SensorFrame& measured) override {
+    last_ = c_.step(controllerView(measured, last_));
+    return last_;
+  }
+
+ private:
+  NeuralController c_;
+  MotorFrame last_{};  // SerialRobot starts at mid range (all 0)
+};
+
+// The link's cycles: --duration (max_cycles; 0: none) and the link's failures as stop words.
+class LinkJudge : public PeriodLimit {
+ public:
+  using PeriodLimit::PeriodLimit;
+  Verdict failed(const RobotIO&, const std::exception& e) override {
+    if (dynamic_cast<const bridge::DisconnectedError*>(&e)) return {"disconnected", e.what()};
+    if (dynamic_cast<const bridge::NoAnswerError*>(&e)) return {"no-answer", e.what()};
+    return {"error", e.what()};
+  }
+};
+
+// The loop (sim/Loop.h) over the serial robot until --duration, a signal or a failure;
+// controller null: nothing is commanded and nothing sensed (amos log).
+LinkRun runLink(bridge::SerialRobot& robot, long max_cycles, TrialController* controller) {
+  LinkJudge judge(max_cycles);
+  LoopOptions lo;
+  lo.stop = &StopSignals::flag();
+  lo.sense = controller != nullptr;
+  const LoopEnd end = runLoop(robot, controller, {}, judge, lo);
   LinkRun r;
-  try {
-    while ((max_cycles <= 0 || r.cycles < max_cycles) && !StopSignals::requested()) {
-      step();
-      robot.advance();
-      ++r.cycles;
-    }
-    if (StopSignals::requested()) r.stop = "signal";
-  } catch (const bridge::DisconnectedError& e) {
-    r.stop = "disconnected";
-    r.message = e.what();
-  } catch (const bridge::NoAnswerError& e) {
-    r.stop = "no-answer";
-    r.message = e.what();
-  } catch (const std::exception& e) {
-    r.stop = "error";
-    r.message = e.what();
+  r.cycles = end.periods;
+  const std::string& o = end.verdict.outcome;
+  if (o == "disconnected" || o == "no-answer" || o == "error") {
+    r.stop = o;
+    r.message = end.verdict.reason;
+  } else if (StopSignals::requested()) {
+    r.stop = "signal";
   }
   return r;
 }
@@ -184,12 +207,8 @@ int robotCommand(const std::vector<std::string>& args) {
     logger = std::make_unique<bridge::CurrentLogger>(vm["log"].as<std::string>(), cfg);
     robot->setLogger(logger.get());
   }
-  NeuralController controller(ccfg);
-  MotorFrame last{};  // SerialRobot starts at mid range (all 0)
-  LinkRun r = runLink(*robot, max_cycles, [&] {
-    last = controller.step(controllerView(robot->sense(), last));
-    robot->command(last);
-  });
+  RobotController controller(ccfg);
+  LinkRun r = runLink(*robot, max_cycles, &controller);
   std::string posture = "not sent (link failed)";
   if (r.stop == "duration" || r.stop == "signal") {
     try {
@@ -241,7 +260,7 @@ int logCommand(const std::vector<std::string>& args) {
   robot->command(unknown);  // never sent; logged as NaN
   bridge::CurrentLogger logger(vm["log"].as<std::string>(), cfg);
   robot->setLogger(&logger);
-  const LinkRun r = runLink(*robot, max_cycles, [] {});
+  const LinkRun r = runLink(*robot, max_cycles, nullptr);
   return report("log", port, r, *robot, &logger, rate, vm.count("json") > 0, nlohmann::json::object());
 }
 

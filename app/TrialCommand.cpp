@@ -15,29 +15,15 @@
 #include "app/FileSystem.h"
 #include "app/OwnerLock.h"
 #include "app/ControllerOptions.h"
-#include "app/EnergyObserver.h"
-#include "app/NeuralController.h"
-#include "app/OpenLoopGait.h"
-#include "app/Trial.h"
-#include "app/TrialProgress.h"
 #include "app/Weights.h"
 #include "model/Obstacles.h"
+#include "sim/EnergyObserver.h"
+#include "sim/NeuralController.h"
+#include "sim/OpenLoopGait.h"
+#include "sim/Trial.h"
+#include "sim/TrialProgress.h"
 
 namespace amos::app {
-namespace {
-
-class OpenLoopController : public TrialController {
- public:
-  explicit OpenLoopController(const OpenLoopGaitParams& p) : gait_(p) {}
-  MotorFrame step(const SensorFrame& s) override { return gait_.step(s.time_s); }
-
- private:
-  OpenLoopGait gait_;
-};
-
-
-}  // namespace
-
 int trialCommand(const std::vector<std::string>& args);
 const CommandRegistration kRegistration{"trial", "run one trial of AMOS II on the Simbody model", trialCommand};
 

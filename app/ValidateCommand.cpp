@@ -43,6 +43,8 @@
 #include "energetics/ServoBus.h"
 #include "model/Obstacles.h"
 #include "model/SimRobot.h"
+#include "sim/Limits.h"
+#include "sim/Loop.h"
 
 namespace amos::app {
 namespace {
@@ -79,6 +81,45 @@ std::vector<std::string> commandedPhases(const RobotLog& log, std::array<double,
   return out;
 }
 
+// The logged commands, one per period, as the servos received them (quantised, trimmed,
+// clipped), back to the joint's command. Reads no sensors.
+class LoggedCommands : public TrialController {
+ public:
+  LoggedCommands(const RobotLog& log, const bridge::Codec& codec) : log_(log), codec_(codec) {}
+  MotorFrame step(const SensorFrame&) override {
+    const MotorFrame& logged = log_.cmd[next_++];
+    MotorFrame m;
+    for (int i = 0; i < kMotors; ++i) {
+      const double servo = codec_.positionCommand(i, codec_.positionByte(i, logged.cmd[i]));
+      m.cmd[i] = std::clamp(servo - codec_.config().motors[i].trim, -1.0, 1.0);
+    }
+    return m;
+  }
+
+ private:
+  const RobotLog& log_;
+  const bridge::Codec& codec_;
+  std::size_t next_ = 0;
+};
+
+// The bus current of every period (what the ZAP 25 samples) and the trunk's x.
+class BusPrediction : public TrialObserver {
+ public:
+  BusPrediction(const energetics::ElectricalParams& ep, double period, Prediction& p) : bus_(ep), period_(period), p_(p) {}
+  void afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) override {
+    const energetics::StepRecord r = bus_.step(robot.servoSample(), period_);
+    p_.current_a.push_back(r.bus_current_end_a);
+    p_.current_mean_a.push_back(r.bus_current_a);
+    p_.adc.push_back(r.sensor_count);
+    p_.x_m.push_back(robot.trunkPose().x);
+  }
+
+ private:
+  energetics::ServoBus bus_;
+  double period_;
+  Prediction& p_;
+};
+
 Prediction predictWithModel(const RobotLog& log, const bridge::Codec& codec, const model::Description& desc,
                             const std::string& obstacle, double period, const energetics::ElectricalParams& ep) {
   model::SimOptions so;
@@ -86,25 +127,15 @@ Prediction predictWithModel(const RobotLog& log, const bridge::Codec& codec, con
   so.control_period_s = period;
   so.noise = 0;
   model::SimRobot sim(desc, so);
-  energetics::ServoBus bus(ep);
   Prediction p;
   p.method = "simbody";
+  BusPrediction bus(ep, period, p);
+  LoggedCommands commands(log, codec);
+  PeriodLimit records(static_cast<long>(log.cmd.size()));
+  LoopOptions lo;
+  lo.sense = false;  // the model only replays the commands
   const double x0 = sim.trunkPose().x;
-  for (const MotorFrame& logged : log.cmd) {
-    MotorFrame m;
-    for (int i = 0; i < kMotors; ++i) {
-      // What the servo receives (quantised, trimmed, clipped), back to the joint's command.
-      const double servo = codec.positionCommand(i, codec.positionByte(i, logged.cmd[i]));
-      m.cmd[i] = std::clamp(servo - codec.config().motors[i].trim, -1.0, 1.0);
-    }
-    sim.command(m);
-    sim.advance();
-    const energetics::StepRecord r = bus.step(sim.servoSample(), period);
-    p.current_a.push_back(r.bus_current_end_a);
-    p.current_mean_a.push_back(r.bus_current_a);
-    p.adc.push_back(r.sensor_count);
-    p.x_m.push_back(sim.trunkPose().x);
-  }
+  runLoop(sim, &commands, {&bus}, records, lo);
   p.distance_m = p.x_m.back() - x0;
   return p;
 }

@@ -31,17 +31,12 @@
 
 #include "model/ContactForce.h"
 #include "model/Description.h"
+#include "model/Diverged.h"
 #include "model/Servo.h"
 #include "model/Terrain.h"
 #include "robot/RobotIO.h"
 
 namespace amos::model {
-
-// The simulation left the physically meaningful region (NaN/Inf, runaway speeds).
-class Diverged : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct BodyPose {
   std::string name;

@@ -31,7 +31,7 @@ t0=$(date +%s)
 # not the amos executable, not the GoogleTest suites);
 # all of them instrumented for coverage (fuzzer-no-link) and with ASan/UBSan, UB fatal.
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;reports;app" \
+      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;sim;reports;app" \
       -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link -fno-sanitize-recover=all" >/dev/null
 cmake --build "$build" -j "$jobs" --target amos_fuzz
 t1=$(date +%s)

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "app/EnergyObserver.h"
+#include "sim/EnergyObserver.h"
 #include "energetics/ServoElectrical.h"
 
 using namespace amos;

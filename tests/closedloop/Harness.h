@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "app/NeuralController.h"
-#include "app/Trial.h"
+#include "sim/NeuralController.h"
+#include "sim/Trial.h"
 #include "model/SimRobot.h"
 
 namespace amos::test {

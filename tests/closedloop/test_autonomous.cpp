@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "Harness.h"
-#include "app/Learning.h"
+#include "sim/Learning.h"
 
 #include <cmath>
 

@@ -16,9 +16,10 @@ namespace {
 // above its stance floor), to read the gait's phase relations.
 class GaitRecorder : public app::TrialObserver {
  public:
-  void afterPeriod(const model::SimRobot& r, const SensorFrame& s, const MotorFrame& m) override {
+  void afterPeriod(const RobotIO& robot, const SensorFrame& s, const MotorFrame& m) override {
     if (s.time_s < 20) return;  // after the start-up of the CPG post-processing
-    for (double f : r.footForces()) feet_ += f > 3.0 ? 1 : 0;
+    // The foot forces are the simulated robot's (runNeural runs one).
+    for (double f : dynamic_cast<const model::SimRobot&>(robot).footForces()) feet_ += f > 3.0 ? 1 : 0;
     for (int i = 0; i < 2; ++i) {
       const bool up = m.cmd[motorIndex(JointKind::CTr, i == 0 ? R1 : R0)] > 0.65;
       if (up && !wasUp_[i]) onsets_[i].push_back(step_);

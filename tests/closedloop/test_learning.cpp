@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "Harness.h"
-#include "app/Learning.h"
+#include "sim/Learning.h"
 
 using namespace amos;
 

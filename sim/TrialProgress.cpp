@@ -1,17 +1,17 @@
-#include "app/TrialProgress.h"
+#include "sim/TrialProgress.h"
 
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
-namespace amos::app {
+namespace amos::sim {
 
 TrialProgress::TrialProgress(std::string label, double time_limit_s)
     : label_(std::move(label)), limit_(time_limit_s), beat_(std::cerr) {}
 
-void TrialProgress::start(const model::SimRobot& robot) { start_x_ = robot.trunkPose().x; }
+void TrialProgress::start(const RobotIO& robot) { start_x_ = robot.trunkPose().x; }
 
-void TrialProgress::afterPeriod(const model::SimRobot& robot, const SensorFrame&, const MotorFrame&) {
+void TrialProgress::afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) {
   if (!beat_.due()) return;
   const double t = robot.time();
   std::ostringstream line;
@@ -21,4 +21,4 @@ void TrialProgress::afterPeriod(const model::SimRobot& robot, const SensorFrame&
   beat_.show(line.str());
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

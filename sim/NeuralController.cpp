@@ -1,6 +1,6 @@
-#include "app/NeuralController.h"
+#include "sim/NeuralController.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 std::vector<std::string> NeuralController::logNames() const {
   return {"x0_right", "x0_left", "x1_right", "x1_left", "rho1_right", "rho1_left",
@@ -13,4 +13,4 @@ std::vector<double> NeuralController::logValues() const {
           o.bjc_in[0], o.bjc_in[1], o.bj, o.reflex ? 1.0 : 0.0};
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "app/Trial.h"
+#include "sim/Loop.h"
 #include "control/Controller.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 class NeuralController : public TrialController {
  public:
@@ -28,4 +28,4 @@ class NeuralController : public TrialController {
 // serial loop ran at about 27 Hz (use --control-rate 27 to match it).
 constexpr double kDefaultControlRateHz = 10.0;
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -1,4 +1,4 @@
-#include "app/Heartbeat.h"
+#include "sim/Heartbeat.h"
 
 #include <unistd.h>
 
@@ -8,9 +8,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/Progress.h"
+namespace amos::sim {
 
-namespace amos::app {
+std::string clockText(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char b[32];
+  std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return b;
+}
 
 double progressIntervalFromEnv() {
   if (const char* v = std::getenv("AMOS_PROGRESS_INTERVAL"); v && *v) {
@@ -56,9 +62,9 @@ double Heartbeat::wallSeconds() const {
 std::string Heartbeat::timing(double done, double total) const {
   const double wall = wallSeconds();
   std::ostringstream s;
-  s << Progress::clock(wall) << " wall";
-  if (done > 0 && total > done) s << ", ETA " << Progress::clock(wall / done * (total - done)) << " wall";
+  s << clockText(wall) << " wall";
+  if (done > 0 && total > done) s << ", ETA " << clockText(wall / done * (total - done)) << " wall";
   return s.str();
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -1,4 +1,4 @@
-#include "app/EnergyObserver.h"
+#include "sim/EnergyObserver.h"
 
 #include <cmath>
 #include <iomanip>
@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace amos::app {
+namespace amos::sim {
 
 const char* energyResolutionName(EnergyResolution r) {
   return r == EnergyResolution::PhysicsStep ? "step" : "period";
@@ -48,8 +48,8 @@ void EnergyObserver::reset(double t0_s) {
   last_ = EnergyPeriod{};
 }
 
-void EnergyObserver::start(const model::SimRobot& robot) {
-  if (resolution_ == EnergyResolution::PhysicsStep && robot_ != &robot)
+void EnergyObserver::start(const RobotIO& robot) {
+  if (resolution_ == EnergyResolution::PhysicsStep && static_cast<const RobotIO*>(robot_) != &robot)
     throw std::logic_error("EnergyObserver: attach(robot) before the trial (physics-step resolution)");
   reset(robot.time());
 }
@@ -96,7 +96,7 @@ const EnergyPeriod& EnergyObserver::endPeriod(double dt_s, const ServoSample& sa
   return last_;
 }
 
-void EnergyObserver::afterPeriod(const model::SimRobot& robot, const SensorFrame&, const MotorFrame&) {
+void EnergyObserver::afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) {
   endPeriod(robot.controlPeriod(), robot.servoSample());
 }
 
@@ -156,4 +156,4 @@ void printEnergyLine(std::ostream& out, const nlohmann::json& j) {
   out.precision(prec);
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

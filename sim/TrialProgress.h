@@ -1,19 +1,19 @@
-// A trial observer that prints progress lines (app/Heartbeat.h) while a trial runs: the
+// A trial observer that prints progress lines (sim/Heartbeat.h) while a trial runs: the
 // simulated time against the time limit, the advance so far, wall time and ETA.
 #pragma once
 
 #include <string>
 
-#include "app/Heartbeat.h"
-#include "app/Trial.h"
+#include "sim/Heartbeat.h"
+#include "sim/Loop.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 class TrialProgress : public TrialObserver {
  public:
   TrialProgress(std::string label, double time_limit_s);  // label: "trial", "trial 3/30", ...
-  void start(const model::SimRobot& robot) override;
-  void afterPeriod(const model::SimRobot& robot, const SensorFrame&, const MotorFrame&) override;
+  void start(const RobotIO& robot) override;
+  void afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) override;
   void close() { beat_.close(); }
 
  private:
@@ -23,4 +23,4 @@ class TrialProgress : public TrialObserver {
   Heartbeat beat_;
 };
 
-}  // namespace amos::app
+}  // namespace amos::sim

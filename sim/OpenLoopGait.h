@@ -7,8 +7,9 @@
 #include <array>
 
 #include "robot/RobotIO.h"
+#include "sim/Loop.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 struct OpenLoopGaitParams {
   double period_s = 1.5;
@@ -26,4 +27,14 @@ class OpenLoopGait {
   OpenLoopGaitParams p_;
 };
 
-}  // namespace amos::app
+// The gait as the loop's controller (amos trial --controller open-loop, amos bench).
+class OpenLoopController : public TrialController {
+ public:
+  explicit OpenLoopController(const OpenLoopGaitParams& p) : gait_(p) {}
+  MotorFrame step(const SensorFrame& s) override { return gait_.step(s.time_s); }
+
+ private:
+  OpenLoopGait gait_;
+};
+
+}  // namespace amos::sim

@@ -1,9 +1,9 @@
-#include "app/OpenLoopGait.h"
+#include "sim/OpenLoopGait.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace amos::app {
+namespace amos::sim {
 
 MotorFrame OpenLoopGait::step(double t) const {
   MotorFrame m;
@@ -18,4 +18,4 @@ MotorFrame OpenLoopGait::step(double t) const {
   return m;
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

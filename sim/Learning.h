@@ -9,6 +9,8 @@
 //    turn, so in the arena (terraces, model/Obstacles.cpp) the robot meets a face again and
 //    again (paper Video S1). Climbs onto a higher level are counted (successes stay 0);
 //    convergence also needs a climb since the last change of rho1 (walking off must not count).
+// The loop is sim/Loop.h's; the learning judge (Learning.cpp) keeps the episodes, writes the
+// learning curve and puts the robot back through an Arena, the one thing it needs of Simbody.
 #pragma once
 
 #include <functional>
@@ -16,8 +18,9 @@
 
 #include "control/Controller.h"
 #include "model/SimRobot.h"
+#include "sim/AppNames.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 struct LearnSpec {
   control::ControllerConfig cfg;  // learning on, mu, c
@@ -48,7 +51,17 @@ struct LearnResult {
   std::string reason;
 };
 
+// What a learning run needs of the simulated robot beyond RobotIO.
+class Arena {
+ public:
+  virtual ~Arena() = default;
+  // Back to the start (model::SimRobot::reset(false): the State restored, the sensor
+  // noise generator runs on, so approaches differ).
+  virtual void restart() = 0;
+  virtual double groundAt(double x, double y) const = 0;  // terrain height [m]
+};
+
 LearnResult runLearning(const model::Description& desc, const LearnSpec& spec,
                         const LearnProgressFn& on_period = {});
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -10,8 +10,9 @@
 
 #include "model/Description.h"
 #include "model/SimRobot.h"
+#include "sim/AppNames.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 struct BenchTrialSpec {
   double seconds = 60;                          // simulated
@@ -43,4 +44,4 @@ BenchFigures benchOpenLoop(const model::Description& d, double seconds, double m
 // A learning run (reset mode, wave gait, 8 cm step, mu 0.01) for `seconds` simulated.
 BenchFigures benchLearning(const model::Description& d, double seconds, double max_step_s = 0);
 
-}  // namespace amos::app
+}  // namespace amos::sim

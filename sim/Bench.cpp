@@ -1,16 +1,17 @@
-#include "app/Bench.h"
+#include "sim/Bench.h"
 
 #include <chrono>
 #include <ctime>
 
-#include "app/EnergyObserver.h"
-#include "app/Learning.h"
-#include "app/NeuralController.h"
-#include "app/OpenLoopGait.h"
-#include "app/Trial.h"
+#include "sim/EnergyObserver.h"
+#include "sim/Learning.h"
+#include "sim/NeuralController.h"
+#include "sim/OpenLoopGait.h"
+#include "sim/Trial.h"
 #include "energetics/ServoElectrical.h"
+#include "sim/Limits.h"
 
-namespace amos::app {
+namespace amos::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -45,8 +46,8 @@ class TimedController : public TrialController {
 class TimedEnergy : public TrialObserver {
  public:
   explicit TimedEnergy(EnergyObserver& e) : e_(e) {}
-  void start(const model::SimRobot& r) override { e_.start(r); }
-  void afterPeriod(const model::SimRobot& r, const SensorFrame& s, const MotorFrame& m) override {
+  void start(const RobotIO& r) override { e_.start(r); }
+  void afterPeriod(const RobotIO& r, const SensorFrame& s, const MotorFrame& m) override {
     const auto t = Clock::now();
     e_.afterPeriod(r, s, m);
     seconds += since(t);
@@ -137,16 +138,13 @@ BenchFigures benchOpenLoop(const model::Description& d, double seconds, double m
   model::SimRobot robot(d, so);
   OpenLoopGaitParams gp;
   gp.neutral = d.simulation.neutral_command;
-  const OpenLoopGait gait(gp);
+  OpenLoopController gait(gp);  // reads every sensor, as a trial does
+  TimeLimit limit(seconds);
   const double x0 = robot.trunkPose().x;
   robot.enableProfile(true);
   const auto w0 = Clock::now();
   const double c0 = processCpu();
-  while (robot.time() < seconds - 1e-9) {
-    const SensorFrame s = robot.sense();  // every sensor, as a trial reads them
-    robot.command(gait.step(s.time_s));
-    robot.advance();
-  }
+  runLoop(robot, &gait, {}, limit);
   BenchFigures f;
   f.cpu_s = processCpu() - c0;
   f.wall_s = since(w0);
@@ -180,4 +178,4 @@ BenchFigures benchLearning(const model::Description& d, double seconds, double m
   return f;
 }
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -8,7 +8,9 @@
 #include <ostream>
 #include <string>
 
-namespace amos::app {
+#include "sim/AppNames.h"
+
+namespace amos::sim {
 
 class Heartbeat {
  public:
@@ -35,5 +37,6 @@ class Heartbeat {
 };
 
 double progressIntervalFromEnv();  // $AMOS_PROGRESS_INTERVAL, default 10 [s]
+std::string clockText(double seconds);  // H:MM:SS of a wall time, "?" if negative or not finite
 
-}  // namespace amos::app
+}  // namespace amos::sim

@@ -15,17 +15,20 @@
 // end (IntegratorOptions::sensor_sampling PeriodEnd) or as the period mean (PeriodMean).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "app/Trial.h"
+#include "model/SimRobot.h"
+#include "sim/Loop.h"
+#include "sim/TrialJudge.h"
 #include "energetics/EnergyAccumulator.h"
 #include "energetics/ServoBus.h"
 #include "model/Servo.h"
 
-namespace amos::app {
+namespace amos::sim {
 
 enum class EnergyResolution { PhysicsStep, ControlPeriod };
 const char* energyResolutionName(EnergyResolution r);               // "step" | "period"
@@ -55,15 +58,15 @@ class EnergyObserver : public TrialObserver {
   void attach(model::SimRobot& robot);
   void detach();
 
-  void start(const model::SimRobot& robot) override;
-  void afterPeriod(const model::SimRobot& robot, const SensorFrame&, const MotorFrame&) override;
+  void start(const RobotIO& robot) override;
+  void afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) override;
   // supply_current_a, current_adc, sensor_current_a, power_w, energy_ws
   std::vector<std::string> logNames() const override;
   std::vector<double> logValues() const override;
   // Adds energy_ws, mean_current_a, mean_power_w, specific_resistance (m g from the
   // robot, distance = the trial's forward progress) and "energetics" (the rest of the
   // summary: sensor-based figures, breakdowns, parameters used; not repeating the top level).
-  void summarize(const model::SimRobot& robot, const TrialResult& result, nlohmann::json& j) const override;
+  void summarize(const model::SimRobot& robot, const TrialResult& result, nlohmann::json& j) const;
 
   // The building blocks, also for tests and other loops:
   void reset(double t0_s = 0);
@@ -102,4 +105,4 @@ std::string energyHelp();
 // "energy 1343.2 W s, mean current 2.71 A, mean power 13.6 W, specific resistance 23.6"
 void printEnergyLine(std::ostream& out, const nlohmann::json& summary);
 
-}  // namespace amos::app
+}  // namespace amos::sim
