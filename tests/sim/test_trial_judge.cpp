@@ -13,15 +13,15 @@ using test::CallLog;
 
 namespace {
 
-struct Run {
+struct TrialRun {
   sim::TrialResult result;
   CallLog log;
 };
 
 // A trial of the fake robot (0.1 s periods, dx per period) under rules and site.
-Run trial(const sim::TrialRules& rules, const sim::TrialSite& site, const std::function<void(test::FakeRobot&)>& setup = {},
+TrialRun trial(const sim::TrialRules& rules, const sim::TrialSite& site, const std::function<void(test::FakeRobot&)>& setup = {},
           int reflex_after = 0) {
-  Run run;
+  TrialRun run;
   test::FakeRobot robot(run.log);
   if (setup) setup(robot);
   test::FakeController controller(run.log);
@@ -41,36 +41,36 @@ sim::TrialRules rules(double limit_s, double distance_m = 0) {
 }  // namespace
 
 TEST(TrialJudge, TimeLimitEndsWithOrWithoutAGoal) {
-  const Run ended = trial(rules(1.0), {});
+  const TrialRun ended = trial(rules(1.0), {});
   EXPECT_EQ(ended.result.outcome, "ended");
   EXPECT_EQ(ended.result.reason, "time limit reached");
   EXPECT_EQ(ended.result.steps, 10);
   EXPECT_NEAR(ended.result.time_s, 1.0, 1e-12);
   EXPECT_NEAR(ended.result.distance_m, 1.0, 1e-12);
   EXPECT_EQ(ended.result.at_obstacle, "none");
-  const Run timeout = trial(rules(1.0, 5.0), {});
+  const TrialRun timeout = trial(rules(1.0, 5.0), {});
   EXPECT_EQ(timeout.result.outcome, "timeout");
   EXPECT_EQ(timeout.result.reason, "time limit reached before the goal");
 }
 
 TEST(TrialJudge, SuccessAtTheGoalDistance) {
-  const Run r = trial(rules(60, 0.35), {});
+  const TrialRun r = trial(rules(60, 0.35), {});
   EXPECT_EQ(r.result.outcome, "success");
   EXPECT_EQ(r.result.reason, "advanced the goal distance");
   EXPECT_EQ(r.result.steps, 4);
 }
 
 TEST(TrialJudge, FellLeftLaneAndReflex) {
-  const Run fell = trial(rules(60), {}, [](test::FakeRobot& r) { r.dpitch = 0.3; });  // 17 degrees per period
+  const TrialRun fell = trial(rules(60), {}, [](test::FakeRobot& r) { r.dpitch = 0.3; });  // 17 degrees per period
   EXPECT_EQ(fell.result.outcome, "fell");
   EXPECT_EQ(fell.result.reason, "trunk tilted beyond 60.000000 degrees");
   EXPECT_EQ(fell.result.steps, 4);
   EXPECT_NEAR(fell.result.max_pitch_deg, 1.2 * 180 / M_PI, 1e-9);
-  const Run lane = trial(rules(60), {}, [](test::FakeRobot& r) { r.dy = -0.2; });
+  const TrialRun lane = trial(rules(60), {}, [](test::FakeRobot& r) { r.dy = -0.2; });
   EXPECT_EQ(lane.result.outcome, "left-lane");
   EXPECT_EQ(lane.result.steps, 3);
   EXPECT_NEAR(lane.result.lateral_m, -0.6, 1e-12);
-  const Run reflex = trial(rules(60), {}, {}, 2);
+  const TrialRun reflex = trial(rules(60), {}, {}, 2);
   EXPECT_EQ(reflex.result.outcome, "reflex");
   EXPECT_EQ(reflex.result.reason, "the reflex fired: the robot ran into the obstacle");
   EXPECT_EQ(reflex.result.steps, 2);
@@ -88,7 +88,7 @@ TEST(TrialJudge, WhatHappenedAtTheObstacle) {
 }
 
 TEST(TrialJudge, ANanSensorEndsItAsDivergedNamingTheSensor) {
-  const Run r = trial(rules(60), {}, [](test::FakeRobot& robot) { robot.nan_at_period = 3; });
+  const TrialRun r = trial(rules(60), {}, [](test::FakeRobot& robot) { robot.nan_at_period = 3; });
   EXPECT_EQ(r.result.outcome, "diverged");
   EXPECT_EQ(r.result.reason, "sensor fc_R2 is not finite at t=0.300000");
   EXPECT_EQ(r.result.steps, 3);
@@ -99,7 +99,7 @@ TEST(TrialJudge, ANanSensorEndsItAsDivergedNamingTheSensor) {
 }
 
 TEST(TrialJudge, DivergedFromTheModelEndsItOtherErrorsPropagate) {
-  const Run r = trial(rules(60), {}, [](test::FakeRobot& robot) {
+  const TrialRun r = trial(rules(60), {}, [](test::FakeRobot& robot) {
     robot.throw_at_period = 2;
     robot.make_error = [] { return std::make_exception_ptr(model::Diverged("joint speed runaway at t=0.2")); };
   });
