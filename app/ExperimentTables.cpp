@@ -83,11 +83,11 @@ void write(const std::string& rel, const std::string& text, Files& out) { out.pu
 
 std::string gaitOf(const json& p) { return textOr(p, "gait"); }
 
-// "mean ± SD" of the convergence times in the Markdown table ("—" without any, the mean
-// alone for one).
-std::string convergenceTimeText(const records::Stats& t) {
+// "mean ± SD" in a Markdown table: "—" without values, the mean and "(n = 1)" for one (its
+// SD is undefined, records/Stats.h).
+std::string meanSdText(const records::Stats& t, int mean_prec, int sd_prec) {
   if (t.n == 0) return "—";
-  return num(t.mean, 4) + (t.hasSd() ? " ± " + num(t.sd, 3) : std::string(" (n = 1)"));
+  return num(t.mean, mean_prec) + (t.hasSd() ? " ± " + num(t.sd, sd_prec) : std::string(" (n = 1)"));
 }
 
 }  // namespace
@@ -165,7 +165,7 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
           << num(s.convergence_time_s.mean) << ',' << num(s.convergence_time_s.sd) << '\n';
       md << "| " << (byObstacle ? textOr(p, "obstacle_name") : num(numberOr(p, "h_m") * 100, 3)) << " | " << gaitOf(p)
          << " | " << num(numberOr(p, "c")) << " | " << s.n << " | " << s.n_converged << " | " << num(s.rho1.mean, 4) << " | "
-         << num(s.rho1.sd, 4) << " | " << convergenceTimeText(s.convergence_time_s) << " |\n";
+         << num(s.rho1.sd, 4) << " | " << meanSdText(s.convergence_time_s, 4, 3) << " |\n";
     }
     write("tables/" + e + ".csv", csv.str(), out);
     write("tables/" + e + ".md", md.str(), out);
@@ -265,8 +265,8 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
           << ',' << succ << ',' << refl << ',' << num(em) << ',' << num(es) << ',' << num(xm) << ',' << num(xs) << ','
           << num(tm) << ',' << num(tsd) << ',' << num(records::stats(pw).mean) << '\n';
       md << "| " << textOr(p, "obstacle_name") << " | " << num(numberOr(p, "omega")) << " | " << num(numberOr(p, "rho1"), 4)
-         << " | " << rs.size() << " | " << succ << " | " << num(em, 5) << " ± " << num(es, 3) << " | " << num(xm, 4)
-         << " ± " << num(xs, 3) << " | " << num(tm, 4) << " |\n";
+         << " | " << rs.size() << " | " << succ << " | " << meanSdText(E, 5, 3) << " | " << meanSdText(X, 4, 3) << " | "
+         << num(tm, 4) << " |\n";
     }
     write("tables/energy.csv", csv.str(), out);
     write("tables/energy.md", md.str(), out);

@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -87,6 +88,8 @@ class LoggedCommands : public TrialController {
  public:
   LoggedCommands(const RobotLog& log, const bridge::Codec& codec) : log_(log), codec_(codec) {}
   MotorFrame step(const SensorFrame&) override {
+    // The loop's PeriodLimit is the log's length, so this holds unless the two are rewired.
+    if (next_ >= log_.cmd.size()) throw std::logic_error("validate: replay asked for more periods than the log has");
     const MotorFrame& logged = log_.cmd[next_++];
     MotorFrame m;
     for (int i = 0; i < kMotors; ++i) {

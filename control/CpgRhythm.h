@@ -18,7 +18,8 @@ struct CpgRhythm {
 };
 
 // Throws std::invalid_argument for c outside (0, 0.19] (validateC), settle_steps < 0,
-// cycles < 2, or if `cycles` periods do not occur within 100000 steps.
+// cycles < 2, or if `cycles` periods do not occur within 2000 * (cycles + 2) steps (no
+// oscillation).
 CpgRhythm measureCpgRhythm(double c, int settle_steps = 2000, int cycles = 20);
 
 }  // namespace amos::control

@@ -1348,7 +1348,11 @@ void cpgSection(const Inputs& in, Bundle& b, std::vector<Section>& out) {
     tab.rows.push_back({gait.name, r[0], num(std::stod(r[3]), "%.2f"), num(std::stod(r[1]), "%.3f"), num(std::stod(r[2]), "%.3f")});
     marks.push_back({r[0], r[1], r[2], gait.name});
   }
-  const int cycles = g.doc.value("cycles", 0);
+  const json& cy = g.doc.contains("cycles") ? g.doc["cycles"] : json();
+  if (!cy.is_number_integer() || cy.get<long>() < 2) throw InputError(file + ": \"cycles\" must be a whole number >= 2");
+  if (g.doc.contains("control_rates_hz") && g.doc["control_rates_hz"] != json({10.0, 27.0}))
+    throw InputError(file + ": \"control_rates_hz\" must be [10, 27] (the loops amos cpg measures at)");
+  const long cycles = cy.get<long>();
   const std::string nText = "n = " + amos::plural(rows.size(), "value") + " of c, each the mean of " +
                             amos::plural(static_cast<std::size_t>(cycles), "period") + " (deterministic, no noise)";
   std::ostringstream p;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Characterisation outputs of one amos binary, for refactorings that must not change
 # behaviour (#15): every command's --help, short trials over each obstacle kind and gait,
-# refused specs, a short learning run, tiny experiment runs, energy-study, a report bundle
-# and the validation of a log. Usage:
+# refused specs, short learning runs, tiny experiment runs, energy-study, the CPG rhythm and
+# report bundles (robot, log, validate and emulate are covered by tests/bridge). Usage:
 #   scripts/golden.sh AMOS OUTDIR        # writes OUTDIR (replaced)
 #   diff -r OUT_BEFORE OUT_AFTER         # must print nothing
 # Lines naming the version, commit, date, host or timings are dropped, since they differ
@@ -22,7 +22,7 @@ run() {
   "$amos" "$@" >"$out/$name.stdout" 2>"$out/$name.stderr"
   echo $? >"$out/$name.rc"
 }
-for c in bench calibrate-energy emulate energy-study learn log merge render report robot run \
+for c in bench calibrate-energy cpg emulate energy-study learn log merge render report robot run \
   trial validate; do
   run "help-$c" "$c" --help
 done
@@ -56,8 +56,9 @@ run run-heatmap run heatmap --quick --heights 0.04 --gaits wave --trials 2 --rho
   --jobs 2 --out "$out/run-heatmap.d"
 run run-complex run complex --quick --obstacles step8 --trials 1 --time-limit 30 --jobs 2 \
   --out "$out/run-complex.d"
+run cpg cpg --c-step 0.01 --json --out "$out/cpg.d"
 run energy-study energy-study --rho1 0.3 --reps 1 --time-limit 20 --json --out "$out/energy-study.d"
-run report report "$out/run-weights.d" "$out/run-heatmap.d" "$out/run-complex.d" "$out/trial-step_h_0.08.d" \
+run report report "$out/run-weights.d" "$out/run-heatmap.d" "$out/run-complex.d" "$out/trial-step_h_0.08.d" "$out/cpg.d" \
   --out "$out/report.d"
 run report-weights report "$out/run-weights.d" --out "$out/report-weights.d"
 # Volatile parts: in JSON the keys naming version, commit, dates, host and timings; in other

@@ -46,6 +46,13 @@ TEST(CpgRhythm, FrequencyGrowsWithCAndScalesWithTheControlRate) {
   }
 }
 
+// The step budget grows with the cycles asked for: the slowest c of amos cpg's grid, many cycles.
+TEST(CpgRhythm, ManyCyclesOfTheSlowestRhythmFit) {
+  const CpgRhythm r = measureCpgRhythm(0.001, 0, 1000);
+  EXPECT_EQ(r.cycles, 1000);
+  EXPECT_GT(r.period_steps, measureCpgRhythm(0.005).period_steps);
+}
+
 TEST(CpgRhythm, RefusesWhatItCannotMeasure) {
   EXPECT_THROW(measureCpgRhythm(0.0), std::invalid_argument);
   EXPECT_THROW(measureCpgRhythm(0.2), std::invalid_argument);

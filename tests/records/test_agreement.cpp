@@ -153,3 +153,24 @@ TEST(Agreement, OldAndShippedWeightsTablesLoad) {
   EXPECT_FALSE(shipped.cells.empty());
   EXPECT_GT(shipped.lookup(0.11, 0.03), 0.0);
 }
+
+// A condition of one trial has an undefined SD (records/Stats.h): the energy table says
+// "(n = 1)" instead of a dangling "±" or a made-up "± 0".
+TEST(Agreement, EnergyTableOfOneTrialShowsNoSd) {
+  const json rec = {{"key", "obstacle=carpet/c=0.03/omega=1/rep=0"}, {"experiment", "energy"}, {"kind", "trial"},
+                    {"params", {{"obstacle_name", "carpet"}, {"obstacle", "carpet:h=0.11"}, {"gait", "wave"}, {"c", 0.03},
+                                {"omega", 1.0}, {"rho1", 0.28}, {"rep", 0}}},
+                    {"outcome", "success"}, {"energy_ws", 2171.0}, {"specific_resistance", 38.2}, {"time_s", 41.0},
+                    {"mean_power_w", 53.0}};
+  const amos::app::ExperimentConfig cfg = amos::app::loadExperiment(amos::app::experimentFilePath("energy"), true);
+  std::string md;
+  for (const auto& [rel, text] : amos::app::tableFiles(cfg, {rec}))
+    if (rel == "tables/energy.md") md = text;
+  ASSERT_FALSE(md.empty());
+  EXPECT_NE(md.find("2171 (n = 1)"), std::string::npos) << md;
+  for (std::size_t at = md.find("±"); at != std::string::npos; at = md.find("±", at + 1)) {
+    const std::size_t next = md.find_first_not_of(' ', at + std::string("±").size());
+    EXPECT_TRUE(next != std::string::npos && md[next] != '|') << "a dangling ± in\n" << md;
+  }
+  EXPECT_EQ(md.find("± 0"), std::string::npos) << md;
+}

@@ -751,6 +751,17 @@ TEST(Report, MalformedCpgRhythmNamesFileAndRow) {
   } catch (const amos::reports::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cpg_rhythm.json: rows[1]: \"frequency_hz\""), std::string::npos) << e.what();
   }
+  for (const char* bad : {R"("cycles": "many")", R"("cycles": -3)", R"("cycles": 20, "control_rates_hz": [10, 30])"}) {
+    writeText(t.path / "cpg" / "cpg_rhythm.json",
+              std::string(R"({"rows": [{"c": 0.03, "period_steps": 87.5, "period_sd_steps": 0, "frequency_hz": [0.11, 0.31]}], )") +
+                  bad + "}");
+    try {
+      makeReport(options({t.path / "cpg"}, t.path / "bundle"), log);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const amos::reports::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cpg_rhythm.json: \""), std::string::npos) << e.what();
+    }
+  }
   writeText(t.path / "cpg" / "cpg_rhythm.json", R"({"rows": []})");
   EXPECT_THROW(makeReport(options({t.path / "cpg"}, t.path / "bundle"), log), amos::reports::InputError);
   EXPECT_FALSE(fs::exists(t.path / "bundle"));

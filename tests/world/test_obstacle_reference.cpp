@@ -2,8 +2,10 @@
 // model's boxes (model::makeTerrain), the report's side profile (reports::obstacleProfile)
 // and the learned-weights height (app::obstacleHeight), or the message each refuses it with,
 // for a fixed list of specs. tests/data/world/obstacles_reference.txt was written by this test
-// on the code before world/ existed (AMOS_WRITE_REFERENCE=FILE writes it again), so an
-// unchanged file proves the move to world/'s table changed nothing; every number exact (%.17g).
+// on the code before world/ existed (AMOS_WRITE_REFERENCE=FILE writes it again); the move to
+// world/'s table left every box, face and height line of it unchanged (every number exact,
+// %.17g) and changed only profile lines of specs the model refuses (e027b55: the side view
+// now refuses them too), so a change to this file is a change of behaviour to explain.
 #include <gtest/gtest.h>
 
 #include <cstdio>
