@@ -14,11 +14,11 @@ set key outside top center horizontal maxrows 2
 set boxwidth 0.122667
 set xtics ("2" 0, "11" 1)
 set xrange [-0.6:1.6]
-plot "fig10.csv" using ($4==0 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 1 title "wave", \
-     "fig10.csv" using ($4==1 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 2 title "tetrapod", \
-     "fig10.csv" using ($4==2 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 3 title "caterpillar", \
-     "fig10.csv" using ($4==3 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 4 title "intermixed", \
-     "fig10.csv" using ($4==4 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 5 title "slow-tripod", \
-     "fig10.csv" using ($4==5 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 6 title "fast-tripod"
+plot "fig10.csv" using ($4==0 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 1 title "wave", \
+     "fig10.csv" using ($4==1 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 2 title "tetrapod", \
+     "fig10.csv" using ($4==2 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 3 title "caterpillar", \
+     "fig10.csv" using ($4==3 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 4 title "intermixed", \
+     "fig10.csv" using ($4==4 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 5 title "slow-tripod", \
+     "fig10.csv" using ($4==5 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 6 title "fast-tripod"
 unset output
 }
