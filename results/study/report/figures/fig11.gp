@@ -6,7 +6,7 @@ W = 1050; H = 620  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig11.".fmt
-set title "Learned weight on complex obstacles (mean ± SD; n = 1–5 runs per bar)"
+set title "Learned weight on complex obstacles (mean ± SD; n = 2–5 runs per bar)"
 set ylabel "ρ_1^*"
 unset xlabel
 set yrange [0:0.2902]
