@@ -23,6 +23,10 @@ endif()
 if(TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/schemas/CMakeLists.txt)
   add_subdirectory(schemas)
 endif()
+# The committed bundles of results/study/ against a regeneration from their records.
+if(TARGET amos AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/study/CMakeLists.txt)
+  add_subdirectory(study)
+endif()
 # world/: the obstacle and gait tables, and the obstacles as model/, reports/ and app/ see them.
 add_subdirectory(world)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

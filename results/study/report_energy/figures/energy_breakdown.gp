@@ -15,19 +15,19 @@ set title "per joint group"
 set xlabel "joint group"
 set xtics ("TC" 0, "CTr" 1, "FTi" 2, "BJ" 3)
 set xrange [-0.6:3.6]
-plot "energy_breakdown.csv" using (strcol(1) eq "group" && $5==0 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 1 title "ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==1 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 2 title "ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==2 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 3 title "ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==3 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 4 title "no obstacle" noenhanced
+plot "energy_breakdown.csv" using (strcol(1) eq "group" && $5==0 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 title "ω = 0.1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==1 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 title "ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==2 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 title "ω = 10" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==3 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 title "no obstacle" noenhanced
 set title "per leg (BJ: the backbone joint)"
 set xlabel "leg"
 set xtics ("R0" 0, "R1" 1, "R2" 2, "L0" 3, "L1" 4, "L2" 5, "BJ" 6)
 set xrange [-0.6:6.6]
 unset key
-plot "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==0 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 1 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==1 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 2 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==2 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 3 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==3 ? $6 : NaN):8:($9==$9 ? $9 : 0) with boxerrorbars lt 4 notitle
+plot "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==0 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 notitle, \
+     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==1 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 notitle, \
+     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==2 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 notitle, \
+     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==3 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 notitle
 unset multiplot
 unset output
 }

@@ -14,6 +14,6 @@ set key outside top center horizontal maxrows 2
 set boxwidth 0.23
 set xtics ("11" 0)
 set xrange [-0.6:0.6]
-plot "fig10.csv" using ($4==0 ? $5 : NaN):7:($8==$8 ? $8 : 0) with boxerrorbars lt 1 title "wave"
+plot "fig10.csv" using ($4==0 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 1 title "wave"
 unset output
 }

@@ -12,7 +12,7 @@ set ylabel "ρ_1^*"
 set key inside top left vertical Left reverse
 set xrange [0:*]
 set yrange [0:*]
-plot "fig9.csv" using ($2==0 ? $3 : NaN):6:($7==$7 ? $7 : 0) with yerrorlines lt 1 title "wave", \
+plot "fig9.csv" using ($2==0 ? $3 : NaN):6:(strcol(7) eq "NaN" ? 0 : $7) with yerrorlines lt 1 title "wave", \
      "" using ($8==1 ? $3 : NaN):6 with points pt 6 ps 3.2 lw 2 lc rgb "#000000" title "not converged (< 50 % of runs)"
 unset output
 }
