@@ -1,7 +1,8 @@
 // amos merge OUT SHARD_DIR... (or SHARD_DIR... --out OUT): joins the results directories of
-// the shards of one experiment (`amos run --shard K/N`) into one, refusing directories made
-// with different configurations and runs recorded twice; recomputes the tables (and the
-// weights table) from the joined records.
+// the shards of one experiment (`amos run --shard K/N`), or sub-grids of it (`--heights`,
+// `--gaits`, fewer `--trials`: a column run first), into one, refusing directories made with
+// different configurations and runs recorded twice; recomputes the tables (and the weights
+// table) from the joined records.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +22,27 @@
 namespace amos::app {
 
 using nlohmann::json;
+
+namespace {
+
+// The fields that choose which cells and repetitions of a grid are run; a directory that
+// differs only in these holds some of the grid's runs (same keys, same seeds).
+json withoutGridSelection(json config) {
+  for (const char* k : {"heights_m", "gaits", "configs", "obstacles", "trials", "omegas"}) config.erase(k);
+  return config;
+}
+
+bool sameDataFiles(const json& a, const json& b) {
+  for (const char* k : {"description", "electrical"}) {
+    const json none;
+    const json& x = a.contains("data") && a["data"].contains(k) ? a["data"][k] : none;
+    const json& y = b.contains("data") && b["data"].contains(k) ? b["data"][k] : none;
+    if (!x.is_object() || !y.is_object() || x.value("fnv1a", "") != y.value("fnv1a", "")) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 int mergeCommand(const std::vector<std::string>& args);
 const CommandRegistration kMergeRegistration{"merge", "join the shard results of one experiment into one directory",
@@ -46,8 +68,11 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   po::variables_map vm;
   if (!parseOptions("merge", "OUT SHARD_DIR... | SHARD_DIR... --out OUT", o, args, vm,
                     "\nEvery SHARD_DIR must hold a manifest.json and records.jsonl of the same experiment and\n"
-                    "configuration (config_hash); a run key found twice, a missing run (unless\n"
-                    "--allow-incomplete) or an OUT that already has results is refused (exit 2).\n"))
+                    "configuration (config_hash), or of a sub-grid of the largest one: the same configuration\n"
+                    "but fewer heights, gaits, configs, obstacles or trials (amos run --heights 0.11 --gaits\n"
+                    "wave, or --trials 5 of a 20-trial grid), whose runs have the grid's keys and seeds.\n"
+                    "A run key found twice, a missing run (unless --allow-incomplete) or an OUT that\n"
+                    "already has results is refused (exit 2).\n"))
     return 0;
   std::string out;
   if (vm.count("out")) out = vm["out"].as<std::string>();
@@ -81,20 +106,30 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     s.records = rf.records;
     shards.push_back(std::move(s));
   }
-  const json& first = shards.front().manifest;
+  // The grid is the largest directory's; the others are its shards or sub-grids of it.
+  size_t gi = 0;
+  for (size_t i = 1; i < shards.size(); ++i)
+    if (shards[i].manifest.value("runs_total", 0L) > shards[gi].manifest.value("runs_total", 0L)) gi = i;
+  const Shard& grid = shards[gi];
+  const json& first = grid.manifest;
+  std::set<std::string> subgrids;  // dirs whose records must have the grid's parameters, checked below
   for (const Shard& s : shards) {
     if (s.manifest.value("experiment", "") != first.value("experiment", ""))
       throw UsageError("merge: " + s.dir + " is experiment '" + s.manifest.value("experiment", "") + "', " +
-                       shards.front().dir + " is '" + first.value("experiment", "") + "'");
+                       grid.dir + " is '" + first.value("experiment", "") + "'");
     if (s.manifest.value("config_hash", "") != first.value("config_hash", "")) {
-      std::string diff = configDifferences(first.value("config", json::object()), s.manifest.value("config", json::object()));
-      if (diff.empty()) diff = "the robot or electrical data files differ";
-      throw UsageError("merge: " + s.dir + " was made with a different configuration than " + shards.front().dir + " (" +
-                       diff + ")");
+      const json a = withoutGridSelection(first.value("config", json::object()));
+      const json b = withoutGridSelection(s.manifest.value("config", json::object()));
+      std::string diff = configDifferences(a, b);
+      if (diff.empty() && !sameDataFiles(first, s.manifest)) diff = "the robot or electrical data files differ";
+      if (!diff.empty())
+        throw UsageError("merge: " + s.dir + " was made with a different configuration than " + grid.dir + " (" +
+                         diff + ")");
+      subgrids.insert(s.dir);
     }
     if (s.manifest.value("git_commit", "") != first.value("git_commit", ""))
       std::cerr << "amos merge: warning: " << s.dir << " was made by commit " << s.manifest.value("git_commit", "")
-                << ", " << shards.front().dir << " by " << first.value("git_commit", "") << "\n";
+                << ", " << grid.dir << " by " << first.value("git_commit", "") << "\n";
   }
   // Each run once (docs/results.md): a record found again, identical, in another directory
   // (a merged directory and one of its shards) counts once; a different record of the same
@@ -121,7 +156,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   for (const auto& [dirs, n] : again)
     std::cerr << "amos merge: note: " << amos::plural(n, "record") << " of " << dirs.first << (n == 1 ? " is" : " are") << " also in " << dirs.second
               << " (identical); each counted once\n";
-  const std::string firstManifest = shards.front().dir + "/manifest.json";
+  const std::string firstManifest = grid.dir + "/manifest.json";
   ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
   try {
     validate(cfg);
@@ -131,8 +166,19 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   const std::vector<RunSpec> runs = makeRuns(cfg, 0);
   std::map<std::string, size_t> order;
   for (size_t i = 0; i < runs.size(); ++i) order[runs[i].key] = i;
-  for (const auto& [k, d] : owner)
-    if (!order.count(k)) throw UsageError("merge: " + d + " records '" + k + "', which is not a run of its configuration");
+  for (const auto& [k, d] : owner) {
+    if (!order.count(k))
+      throw UsageError("merge: " + d + " records '" + k + "', which is not a run of " +
+                       (subgrids.count(d) ? "the grid of " + grid.dir : std::string("its configuration")));
+    if (subgrids.count(d)) {  // the grid's parameters of the run (seed, obstacle, c...), whatever the run added
+      const json& p = (*byKey[k])["params"];
+      for (const auto& [name, v] : runs[order[k]].params.items())
+        if (!p.contains(name) || p[name] != v)
+          throw UsageError("merge: " + d + " records '" + k + "' with other parameters than that run of the grid of " +
+                           grid.dir + " (" + name + ": " + v.dump() + " vs " + (p.contains(name) ? p[name].dump() : "absent") +
+                           ")");
+    }
+  }
   std::vector<std::string> missing;
   for (const RunSpec& r : runs)
     if (!owner.count(r.key)) missing.push_back(r.key);
@@ -172,7 +218,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     if (field("finished").is_string()) finished = std::max(finished, field("finished").get<std::string>());
     from.push_back({{"dir", s.dir}, {"shard", field("shard")}, {"records", s.records.size()},
                     {"started", field("started")}, {"finished", field("finished")},
-                    {"complete", s.manifest.value("complete", false)}, {"machine", field("machine")},
+                    {"complete", s.manifest.value("complete", false)}, {"config_hash", field("config_hash")},
+                    {"subgrid", subgrids.count(s.dir) > 0}, {"machine", field("machine")},
                     {"amos_version", field("amos_version")}, {"git_commit", field("git_commit")},
                     {"sessions", s.manifest.value("sessions", json::array())}});
     if (s.manifest.contains("seeds") && s.manifest["seeds"].contains("runs"))

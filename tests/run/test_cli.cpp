@@ -206,6 +206,64 @@ TEST(Merge, ShardsMergeIntoTheSingleRun) {
   EXPECT_NE(r.err.find("seed"), std::string::npos) << r.err;
 }
 
+// A column of the grid run first (--heights/--gaits) and fewer --trials are sub-grids: they
+// merge into the grid's directory, which then resumes with only the runs left, ending with
+// the records of one uninterrupted run.
+TEST(Merge, SubGridsMergeIntoTheGridAndItResumes) {
+  TempDir t;
+  auto heatmap = [](const std::string& out, const std::string& heights, const std::string& gaits,
+                    const std::string& configs, const std::string& trials, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"run", "heatmap", "--heights", heights, "--gaits", gaits, "--configs", configs,
+                                  "--trials", trials, "--time-limit", "5", "--rho1", "0.1", "--energy-resolution",
+                                  "period", "--jobs", "2", "--out", out};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  // the grid's directory: its shard 0/8 (h = 2 and 5 cm, wave, learned, rep 0)
+  const std::string grid = t.path() + "/grid", column = t.path() + "/column", fewer = t.path() + "/fewer";
+  ASSERT_EQ(runAmos(tinyHeatmap(grid, {"--jobs", "1", "--shard", "0/8"})).exit_code, 0);
+  ASSERT_EQ(runAmos(heatmap(column, "0.05", "tetrapod", "learned,off", "2")).exit_code, 0);  // 4 runs
+  ASSERT_EQ(runAmos(heatmap(fewer, "0.02", "wave,tetrapod", "off", "1")).exit_code, 0);      // 2 runs
+  const std::string merged = t.path() + "/merged";
+  Result r = runAmos({"merge", merged, column, grid, fewer});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("8 of 16 runs are missing"), std::string::npos) << r.err;
+  r = runAmos({"merge", merged, column, grid, fewer, "--allow-incomplete"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json m = json::parse(readFile(merged + "/manifest.json"));
+  EXPECT_EQ(m["config_hash"], json::parse(readFile(grid + "/manifest.json"))["config_hash"]) << "the grid's, whatever the order";
+  EXPECT_EQ(m["records"], 8);
+  EXPECT_EQ(m["merged_from"][0]["subgrid"], true);
+  EXPECT_EQ(m["merged_from"][1]["subgrid"], false);
+  r = runAmos(tinyHeatmap(merged, {"--jobs", "2"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("8 already done, 8 to run"), std::string::npos) << r.err;
+  EXPECT_EQ(byKey(records(merged)), byKey(records(reference())));
+  EXPECT_EQ(json::parse(readFile(merged + "/manifest.json"))["complete"], true);
+
+  // refused: a sub-grid of another configuration, one with a cell outside the grid, a record
+  // whose parameters are not the grid's run
+  const std::string noisy = t.path() + "/noisy", outside = t.path() + "/outside";
+  ASSERT_EQ(runAmos(heatmap(noisy, "0.05", "tetrapod", "off", "1", {"--noise", "0.03"})).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m2", grid, noisy, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different configuration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("noise"), std::string::npos) << r.err;
+  ASSERT_EQ(runAmos(heatmap(outside, "0.08", "wave", "off", "1")).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m3", grid, outside, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("records 'h=0.080/c=0.03/config=off/rep=0', which is not a run of the grid of " + grid),
+            std::string::npos) << r.err;
+  std::string text = readFile(fewer + "/records.jsonl");
+  const size_t at = text.find("\"seed\":");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 7, "\"seed\":1,\"x\":");
+  writeFile(fewer + "/records.jsonl", text);
+  r = runAmos({"merge", t.path() + "/m4", grid, fewer, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("with other parameters than that run of the grid of " + grid), std::string::npos) << r.err;
+}
+
 TEST(Run, BadExperimentFileOrGridGetsAClearError) {
   TempDir t;
   auto expect2 = [&](std::vector<std::string> args, const std::string& what) {
