@@ -45,16 +45,19 @@ add_custom_target(amos_git_commit
 
 # AMOS_MODULES narrows the build to some modules (e.g. "control" while working on it
 # alone); by default everything is built.
-set(AMOS_MODULES "control;energetics;model;bridge;sim;reports;app" CACHE STRING "Modules to build")
+set(AMOS_MODULES "control;energetics;model;bridge;sim;experiments;reports;app" CACHE STRING "Modules to build")
 add_subdirectory(common)
 add_subdirectory(world)
 add_subdirectory(robot)
 add_subdirectory(records)
-# app needs sim (a build directory configured before sim/ existed keeps the old list).
-if("app" IN_LIST AMOS_MODULES AND NOT "sim" IN_LIST AMOS_MODULES)
-  list(APPEND AMOS_MODULES sim)
-endif()
-foreach(m control energetics model bridge sim reports app)
+# app needs sim and experiments (a build directory configured before they existed keeps
+# the old list).
+foreach(needed sim experiments)
+  if("app" IN_LIST AMOS_MODULES AND NOT needed IN_LIST AMOS_MODULES)
+    list(APPEND AMOS_MODULES ${needed})
+  endif()
+endforeach()
+foreach(m control energetics model bridge sim experiments reports app)
   if(m IN_LIST AMOS_MODULES)
     add_subdirectory(${m})
   endif()

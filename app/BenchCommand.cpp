@@ -7,7 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "app/AccuracyGates.h"
+#include "experiments/AccuracyGates.h"
 #include "model/Bounds.h"
 #include "sim/Bench.h"
 #include "app/Cli.h"
@@ -15,6 +15,12 @@
 #include "common/Plural.h"
 
 namespace amos::app {
+
+using sim::BenchFigures;
+using sim::BenchTrialSpec;
+using sim::benchLearning;
+using sim::benchOpenLoop;
+using sim::benchTrial;
 namespace {
 
 double peakRssMb() {

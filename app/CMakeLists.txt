@@ -1,20 +1,14 @@
-# amos_app_inputs: the readers of the files amos takes from outside (experiment files,
-# results directories, learned-weights tables, robot logs) and what they need, as a library
-# of its own so that the fuzz targets (tests/fuzz) link exactly the code the commands run.
-set(AMOS_APP_INPUT_SOURCES AtomicFile.cpp Experiment.cpp ExperimentTables.cpp FileSystem.cpp ResultsStore.cpp
-    RobotLog.cpp Weights.cpp)
-list(TRANSFORM AMOS_APP_INPUT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-add_library(amos_app_inputs STATIC ${AMOS_APP_INPUT_SOURCES})
-target_include_directories(amos_app_inputs PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_app_inputs PUBLIC amos_records amos_model amos_control amos_bridge nlohmann_json::nlohmann_json)
-
-# amos_app: the command-line subcommands (an object library, so every
-# subcommand's registration is linked); `amos` is the executable.
+# amos_app: the command-line subcommands only (one *Command.cpp each, plus their shared
+# glue: Cli, ControllerOptions, BridgeApp, ResolveWeights, RunSupport, RunStop). An object
+# library, so every subcommand's registration is linked; `amos` is the executable. The
+# commands map the libraries' errors to exit codes (Cli.h: usage 2, failure 1).
+# May include every other folder; nothing includes app/.
 file(GLOB AMOS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM AMOS_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${AMOS_APP_INPUT_SOURCES})
+list(REMOVE_ITEM AMOS_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(amos_app OBJECT ${AMOS_APP_SOURCES})
 target_include_directories(amos_app PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_app PUBLIC amos_app_inputs amos_model amos_control Boost::program_options nlohmann_json::nlohmann_json)
+target_link_libraries(amos_app PUBLIC amos_experiments amos_model amos_control Boost::program_options
+                      nlohmann_json::nlohmann_json)
 foreach(m sim energetics bridge reports)
   if(TARGET amos_${m})
     target_link_libraries(amos_app PUBLIC amos_${m})

@@ -12,11 +12,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
-#include "app/EnergyRuns.h"
-#include "app/FileSystem.h"
+#include "experiments/EnergyRuns.h"
+#include "records/FileSystem.h"
 #include "energetics/EnergyAccumulator.h"
 #include "model/Description.h"
 #include "records/Hash.h"
@@ -126,7 +126,7 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
     throw UsageError("calibrate-energy: --compare-rate must be 0 or in [1, 1000] Hz");
   if (!(maxPlausible > 0 && maxPlausible <= 10))
     throw UsageError("calibrate-energy: --max-plausible must be in (0, 10] A per servo");
-  checkCanCreate(vm["out"].as<std::string>());  // before the two trials, not after
+  records::checkCanCreate(vm["out"].as<std::string>());  // before the two trials, not after
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);
 
@@ -163,8 +163,8 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
 
   const std::string out = vm["out"].as<std::string>();
   const auto slash = out.find_last_of('/');
-  if (slash != std::string::npos && slash > 0) makeDirectories(out.substr(0, slash));
-  writeFileAtomic(out, rec.dump(2) + "\n");
+  if (slash != std::string::npos && slash > 0) records::makeDirectories(out.substr(0, slash));
+  records::writeFileAtomic(out, rec.dump(2) + "\n");
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   human << std::fixed << std::setprecision(4) << "fit at " << rate << " Hz: I_q = " << fit.iq_a << " A per servo ("

@@ -8,6 +8,8 @@
 
 namespace amos::app {
 
+using sim::kDefaultControlRateHz;
+
 control::ControllerConfig controllerConfigFromOptions(const po::variables_map& vm, const std::string& cmd) {
   control::ControllerConfig cfg;
   if (vm.count("gait") && vm.count("c")) throw UsageError(cmd + ": give --gait or --c, not both");

@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "app/Cli.h"
-#include "app/FileSystem.h"
-#include "app/ResultsStore.h"
+#include "records/FileSystem.h"
+#include "experiments/ResultsStore.h"
 #include "control/Cpg.h"
 #include "control/CpgRhythm.h"
 
@@ -46,7 +46,7 @@ int cpgCommand(const std::vector<std::string>& args) {
   if (settle < 0 || settle > 1000000) throw UsageError("cpg: --settle-steps must be in [0, 1000000]");
   if (cycles < 2 || cycles > 1000) throw UsageError("cpg: --cycles must be in [2, 1000]");
   const std::string out = vm["out"].as<std::string>();
-  makeDirectories(out);
+  records::makeDirectories(out);
 
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream csv;
@@ -72,8 +72,8 @@ int cpgCommand(const std::vector<std::string>& args) {
                               {"c_step", step},
                               {"control_rates_hz", {kRatesHz[0], kRatesHz[1]}},
                               {"rows", rows}};
-  writeFileAtomic(out + "/cpg_rhythm.csv", csv.str());
-  writeFileAtomic(out + "/cpg_rhythm.json", doc.dump(2) + "\n");
+  records::writeFileAtomic(out + "/cpg_rhythm.csv", csv.str());
+  records::writeFileAtomic(out + "/cpg_rhythm.json", doc.dump(2) + "\n");
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   const nlohmann::json& lo = rows.front();
   const nlohmann::json& hi = rows.back();

@@ -33,7 +33,7 @@
 #include "model/Bounds.h"
 #include "app/Cli.h"
 #include "common/Plural.h"
-#include "app/OwnedLink.h"
+#include "experiments/OwnedLink.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialPort.h"
 #include "energetics/ServoBus.h"

@@ -10,15 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
-#include "app/EnergyRuns.h"
-#include "app/Experiment.h"
-#include "app/FileSystem.h"
+#include "experiments/EnergyRuns.h"
+#include "experiments/Experiment.h"
+#include "records/FileSystem.h"
 #include "app/ResolveWeights.h"
-#include "app/ResultsStore.h"
-#include "app/Weights.h"
+#include "experiments/ResultsStore.h"
+#include "experiments/Weights.h"
 #include "common/Plural.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
@@ -127,7 +127,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   const std::string paramPath = vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   const energetics::ElectricalParams ep = energetics::loadElectricalParams(paramPath);
   const std::string outDir = vm["out"].as<std::string>();
-  makeDirectories(outDir);
+  records::makeDirectories(outDir);
 
   std::vector<Case> cases = {{"no obstacle", "none", 1.0}};
   for (double w : exp.omegas) cases.push_back({"omega " + formatNumber(w), obstacle, w});
@@ -222,9 +222,9 @@ int energyStudyCommand(const std::vector<std::string>& args) {
              << csvNum(P.mean) << ',' << csvNum(P.sd) << ',' << csvNum(E.mean) << ',' << csvNum(E.sd) << ','
              << csvNum(T.mean) << ',' << csvNum(W.mean) << ',' << csvNum(S.mean) << '\n';
   }
-  writeFileAtomic(outDir + "/energy_study.json", study.dump(2) + "\n");
-  writeFileAtomic(outDir + "/energy_study_cases.csv", casesCsv.str());
-  writeFileAtomic(outDir + "/energy_study_trials.csv", trialsCsv.str());
+  records::writeFileAtomic(outDir + "/energy_study.json", study.dump(2) + "\n");
+  records::writeFileAtomic(outDir + "/energy_study_cases.csv", casesCsv.str());
+  records::writeFileAtomic(outDir + "/energy_study_trials.csv", trialsCsv.str());
   human << "\ncase           P_t [W s] mean +- SD    epsilon mean +- SD   (n ok)\n";
   for (const auto& cj : study["cases"]) {
     auto g = [&](const char* k) { return records::numberOr(cj, k); };

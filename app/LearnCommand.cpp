@@ -5,20 +5,25 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
 #include "app/ControllerOptions.h"
-#include "app/FileSystem.h"
+#include "records/FileSystem.h"
 #include "sim/Heartbeat.h"
 #include "sim/Learning.h"
-#include "app/OwnerLock.h"
+#include "experiments/OwnerLock.h"
 #include "control/StateIO.h"
 #include "model/Obstacles.h"
 #include "world/Gaits.h"
 #include "world/Obstacles.h"
 
 namespace amos::app {
+
+using sim::Heartbeat;
+using sim::LearnResult;
+using sim::LearnSpec;
+using sim::runLearning;
 
 int learnCommand(const std::vector<std::string>& args);
 const CommandRegistration kRegistration{"learn", "learn rho1 in a convergence trial (experiment 1)", learnCommand};
@@ -72,7 +77,7 @@ int learnCommand(const std::vector<std::string>& args) {
   std::string outDir;
   if (vm.count("out")) {
     outDir = vm["out"].as<std::string>();
-    makeDirectories(outDir);
+    records::makeDirectories(outDir);
     spec.curve_path = outDir + "/learning.csv";
   }
   // One learning run per output directory: a second one would share learning.csv.part.
@@ -119,7 +124,7 @@ int learnCommand(const std::vector<std::string>& args) {
                       {"control_period_s", spec.cfg.control_period_s},
                       {"version", versionString()}};
   if (!outDir.empty()) {
-    writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
+    records::writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
     control::saveRho1(outDir + "/rho1.json", {r.rho1_right, r.rho1_left});
   }
   // Under --json, stdout is the one JSON document and the human line goes to stderr.

@@ -8,13 +8,13 @@
 #include <map>
 #include <set>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "app/Cli.h"
-#include "app/OwnerLock.h"
-#include "app/Experiment.h"
-#include "app/ExperimentTables.h"
-#include "app/FileSystem.h"
-#include "app/ResultsStore.h"
+#include "experiments/OwnerLock.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentTables.h"
+#include "records/FileSystem.h"
+#include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
 #include "common/Plural.h"
 
@@ -144,7 +144,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   std::sort(all.begin(), all.end(), [&](const json* a, const json* b) {
     return order[(*a)["key"].get<std::string>()] < order[(*b)["key"].get<std::string>()];
   });
-  makeDirectories(out);
+  records::makeDirectories(out);
   // One merge per output: a second one into the same directory is refused while this runs.
   const OwnerLock lock(out + "/.lock", "merged results directory " + out);
   if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
@@ -152,7 +152,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   {
     std::string text;
     for (const json* r : all) text += r->dump() + "\n";
-    writeFileAtomic(out + "/records.jsonl", text);
+    records::writeFileAtomic(out + "/records.jsonl", text);
   }
   // Kept time series: copied.
   for (const Shard& s : shards)
@@ -190,7 +190,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   m["complete"] = missing.empty();
   m["missing"] = missing.size();
   m.erase("sessions");
-  writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
+  records::writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
   std::cout << "merged " << all.size() << " of " << amos::plural(runs.size(), "run") << " of " << cfg.experiment << " from "
             << amos::plural(shards.size(), "directory", "directories") << " into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
   return 0;

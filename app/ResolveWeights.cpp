@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "app/Cli.h"
-#include "app/ResultsStore.h"
+#include "experiments/ResultsStore.h"
 
 namespace amos::app {
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 
 namespace amos::app {
 

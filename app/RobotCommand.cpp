@@ -16,7 +16,7 @@
 #include "app/BridgeApp.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
-#include "app/FileSystem.h"
+#include "records/FileSystem.h"
 #include "app/ControllerOptions.h"
 #include "sim/NeuralController.h"
 #include "bridge/CurrentLogger.h"
@@ -28,6 +28,14 @@
 #include "world/Gaits.h"
 
 namespace amos::app {
+
+using sim::LoopEnd;
+using sim::LoopOptions;
+using sim::NeuralController;
+using sim::PeriodLimit;
+using sim::TrialController;
+using sim::Verdict;
+using sim::runLoop;
 namespace {
 
 // What the controller sees of the real robot. The board reports no joint angles and no
@@ -196,7 +204,7 @@ int robotCommand(const std::vector<std::string>& args) {
   if (max_skips < 0) throw UsageError("robot: --max-skips must be >= 0");
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const std::string port = vm["port"].as<std::string>();
-  if (vm.count("log")) checkCanCreate(vm["log"].as<std::string>());  // before the robot moves
+  if (vm.count("log")) records::checkCanCreate(vm["log"].as<std::string>());  // before the robot moves
 
   StopSignals signals;
   bridge::SerialRobotOptions so;
@@ -248,7 +256,7 @@ int logCommand(const std::vector<std::string>& args) {
   if (max_skips < 0) throw UsageError("log: --max-skips must be >= 0");
   const bridge::SerialConfig cfg = serialConfigFromOptions(vm);
   const std::string port = vm["port"].as<std::string>();
-  checkCanCreate(vm["log"].as<std::string>());
+  records::checkCanCreate(vm["log"].as<std::string>());
 
   StopSignals signals;
   bridge::SerialRobotOptions so;

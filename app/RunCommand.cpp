@@ -12,17 +12,17 @@
 #include <sstream>
 #include <thread>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
-#include "app/Experiment.h"
-#include "app/ExperimentRuns.h"
-#include "app/ExperimentTables.h"
-#include "app/FileSystem.h"
-#include "app/OwnerLock.h"
-#include "app/Progress.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentRuns.h"
+#include "experiments/ExperimentTables.h"
+#include "records/FileSystem.h"
+#include "experiments/OwnerLock.h"
+#include "experiments/Progress.h"
 #include "app/ResolveWeights.h"
-#include "app/ResultsStore.h"
+#include "experiments/ResultsStore.h"
 #include "app/RunStop.h"
 #include "app/RunSupport.h"
 #include "model/Obstacles.h"
@@ -208,7 +208,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   try {
     all = makeRuns(cfg, ctx.desc.trunk.length / 2);
     std::set<std::string> specs;
-    for (const RunSpec& r : all) specs.insert(r.params["obstacle"].get<std::string>());
+    for (const RunSpec& r : all) specs.insert(r.params.obstacle);
     for (const std::string& s : specs) model::makeTerrain(s, ctx.desc.trunk.length / 2);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("run: obstacle: ") + e.what());
@@ -243,7 +243,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   const std::string started = utcNow();
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
-  makeDirectories(out);
+  records::makeDirectories(out);
   const OwnerLock lock(out + "/.lock", "results directory " + out);
   StopSignals signals;  // from here a signal ends the run through stopRun
   resumed = checkResultsManifest(out, cfg, hash, shardText);  // records: checked as they are read below
@@ -257,7 +257,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   manifest["sessions"].push_back(session);
   manifest["finished"] = nullptr;
   manifest["complete"] = false;
-  writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
+  records::writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
 
   const std::string recordsPath = out + "/records.jsonl";
   RecordsFile existing = readRecords(recordsPath, true);
@@ -307,7 +307,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
         if (!writer.append(rec)) break;
         const std::string outcome = rec.value("outcome", "");
         progress.finished(run.key, outcome, outcome == "diverged", rec.value("wall_s", 0.0));
-      } catch (const WriteError& e) {
+      } catch (const records::WriteError& e) {
         std::lock_guard<std::mutex> lock(errMutex);
         if (!writeFailed) writeError = e.what();
         writeFailed = true;
@@ -363,7 +363,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   manifest["finished"] = finished;
   manifest["complete"] = complete;
   manifest["records"] = have.size();
-  writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
+  records::writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
   for (const std::string& l : errorLines) std::cerr << "amos run: error: " << l << "\n";
   std::cerr << "amos run " << cfg.experiment << ": " << have.size() << "/" << amos::plural(slice.size(), "run") << " recorded"
             << (errors ? ", " + std::to_string(errors.load()) + " failed (re-run the same command to retry them)" : "")

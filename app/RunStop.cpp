@@ -3,8 +3,8 @@
 #include <csignal>
 #include <cstring>
 
-#include "app/AtomicFile.h"
-#include "app/ResultsStore.h"
+#include "records/AtomicFile.h"
+#include "experiments/ResultsStore.h"
 #include "common/Plural.h"
 
 namespace amos::app {
@@ -42,7 +42,7 @@ int stopRun(nlohmann::json& manifest, const std::string& manifest_path, const St
   for (const std::string& l : stop.errors) err << "amos run: error: " << l << "\n";
   if (!stop.write_error.empty()) err << "amos run: error: " << stop.write_error << "\n";
   try {
-    writeFileAtomic(manifest_path, manifest.dump(2) + "\n");
+    records::writeFileAtomic(manifest_path, manifest.dump(2) + "\n");
   } catch (const std::exception& e) {
     // The manifest of the session's start stays (complete false): resuming still works.
     err << "amos run: error: " << e.what() << " (the manifest of this session's start is kept)\n";

@@ -1,8 +1,8 @@
 #include "app/RunSupport.h"
 
 #include "app/Cli.h"
-#include "app/ResultsStore.h"
-#include "app/Weights.h"
+#include "experiments/ResultsStore.h"
+#include "experiments/Weights.h"
 #include "records/Hash.h"
 
 #include <sys/stat.h>

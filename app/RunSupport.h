@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/Experiment.h"
+#include "experiments/Experiment.h"
 
 namespace amos::app {
 

@@ -9,13 +9,13 @@
 #include <memory>
 #include <sstream>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
-#include "app/FileSystem.h"
-#include "app/OwnerLock.h"
+#include "records/FileSystem.h"
+#include "experiments/OwnerLock.h"
 #include "app/ControllerOptions.h"
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 #include "model/Obstacles.h"
 #include "sim/EnergyObserver.h"
 #include "sim/NeuralController.h"
@@ -26,6 +26,21 @@
 #include "world/Obstacles.h"
 
 namespace amos::app {
+
+using sim::EnergyObserver;
+using sim::EnergyResolution;
+using sim::NeuralController;
+using sim::OpenLoopController;
+using sim::OpenLoopGaitParams;
+using sim::TrialController;
+using sim::TrialProgress;
+using sim::TrialResult;
+using sim::TrialSpec;
+using sim::energyHelp;
+using sim::energyResolutionFromName;
+using sim::printEnergyLine;
+using sim::runTrial;
+using sim::trialResultJson;
 int trialCommand(const std::vector<std::string>& args);
 const CommandRegistration kRegistration{"trial", "run one trial of AMOS II on the Simbody model", trialCommand};
 
@@ -102,7 +117,7 @@ int trialCommand(const std::vector<std::string>& args) {
   std::string outDir;
   if (vm.count("out")) {
     outDir = vm["out"].as<std::string>();
-    makeDirectories(outDir);
+    records::makeDirectories(outDir);
     spec.timeseries_path = outDir + "/timeseries.csv";
   }
 
@@ -154,7 +169,7 @@ int trialCommand(const std::vector<std::string>& args) {
             {"description", descPath},
             {"version", versionString()}});
   energy.summarize(robot, r, j);
-  if (!outDir.empty()) writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
+  if (!outDir.empty()) records::writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   human << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s

@@ -33,12 +33,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
-#include "app/FileSystem.h"
-#include "app/RobotLog.h"
+#include "records/FileSystem.h"
+#include "bridge/RobotLog.h"
 #include "bridge/Codec.h"
 #include "energetics/Replay.h"
 #include "energetics/ServoBus.h"
@@ -48,7 +48,17 @@
 #include "sim/Loop.h"
 
 namespace amos::app {
+
+using sim::LoopOptions;
+using sim::PeriodLimit;
+using sim::TrialController;
+using sim::TrialObserver;
+using sim::runLoop;
 namespace {
+
+using bridge::logPeriod;
+using bridge::readRobotLog;
+using bridge::RobotLog;
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -353,7 +363,7 @@ int validateCommand(const std::vector<std::string>& args) {
 
   if (vm.count("out")) {
     const std::string dir = vm["out"].as<std::string>();
-    makeDirectories(dir);
+    records::makeDirectories(dir);
     std::ostringstream csv;
     csv << "t_s,cycle,fresh,measured_raw,measured_a,predicted_a,predicted_raw,predicted_mean_a,phase,model_x_m\n";
     char buf[256];
@@ -370,9 +380,9 @@ int validateCommand(const std::vector<std::string>& args) {
       }
       csv << "\n";
     }
-    writeFileAtomic(dir + "/validation.csv", csv.str());
+    records::writeFileAtomic(dir + "/validation.csv", csv.str());
     j["timeseries"] = dir + "/validation.csv";
-    writeFileAtomic(dir + "/validation.json", j.dump(2) + "\n");
+    records::writeFileAtomic(dir + "/validation.json", j.dump(2) + "\n");
   }
 
   // Under --json, stdout is the one JSON document and the human lines go to stderr.

@@ -1,7 +1,7 @@
 // The learning record: what one learning run of `amos run weights|complex|convergence`
 // leaves in records.jsonl beside the store's own fields (key, experiment, kind, params,
 // seed, wall_s, series; docs/results.md). One struct and one to/from JSON for its writer
-// (app/ExperimentRuns) and its readers (the run's tables, the aggregation of rho1*, the
+// (experiments/ExperimentRuns) and its readers (the run's tables, the aggregation of rho1*, the
 // report bundle). The on-disk format is the one amos has always written.
 #pragma once
 

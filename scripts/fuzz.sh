@@ -27,11 +27,11 @@ fi
 build="${AMOS_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 jobs="$(nproc)"; ((jobs > 2)) && jobs=2
 t0=$(date +%s)
-# Only the libraries that have parsers are built (of app/ only its readers, amos_app_inputs;
+# Only the libraries that have parsers are built (the readers in experiments/ and bridge/;
 # not the amos executable, not the GoogleTest suites);
 # all of them instrumented for coverage (fuzzer-no-link) and with ASan/UBSan, UB fatal.
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;sim;reports;app" \
+      -DAMOS_SANITIZE=ON -DAMOS_FUZZ=ON -DAMOS_MODULES="control;energetics;model;bridge;sim;experiments;reports;app" \
       -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link -fno-sanitize-recover=all" >/dev/null
 cmake --build "$build" -j "$jobs" --target amos_fuzz
 t1=$(date +%s)

@@ -10,7 +10,6 @@
 
 #include "model/Description.h"
 #include "model/SimRobot.h"
-#include "sim/AppNames.h"
 
 namespace amos::sim {
 

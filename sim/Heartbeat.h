@@ -8,7 +8,6 @@
 #include <ostream>
 #include <string>
 
-#include "sim/AppNames.h"
 
 namespace amos::sim {
 

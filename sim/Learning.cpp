@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <optional>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "sim/Loop.h"
 #include "sim/NeuralController.h"
 
@@ -131,7 +131,7 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec, c
   model::SimRobot robot(desc, spec.sim);
   SimArena arena(robot);
 
-  std::optional<app::PartFile> curve;
+  std::optional<records::PartFile> curve;
   if (!spec.curve_path.empty()) {
     curve.emplace(spec.curve_path);
     curve->out() << std::setprecision(9)

@@ -18,7 +18,6 @@
 
 #include "control/Controller.h"
 #include "model/SimRobot.h"
-#include "sim/AppNames.h"
 
 namespace amos::sim {
 

@@ -16,7 +16,7 @@
 //
 // May include: robot/, control/, energetics/, model/ (only where the Simbody robot is
 // needed: the trial's geometry and body poses, episode resets, the physics-step energy),
-// common/ and app/AtomicFile.h (until records/ holds it). Never app/'s commands.
+// common/ and records/ (AtomicFile.h: the .part files). Never experiments/ or app/.
 // Loop, TrialJudge and Limits include robot/ and model/Diverged.h only (library
 // amos_sim_loop), so the loop runs against a fake robot (tests/sim) without Simbody.
 //
@@ -39,7 +39,6 @@
 #include <vector>
 
 #include "robot/RobotIO.h"
-#include "sim/AppNames.h"
 
 namespace amos::sim {
 

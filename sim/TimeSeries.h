@@ -2,13 +2,13 @@
 // the simulated robot, the 19 commands, joint angles and torques, the sensors the controller
 // read, then the controller's and the other observers' log columns. An observer that goes
 // last (it reads the others' values of the period); the file is written as FILE.part and
-// renamed when the loop ends by a verdict (app/AtomicFile.h); left as FILE.part after an error.
+// renamed when the loop ends by a verdict (records/AtomicFile.h); left as FILE.part after an error.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/SimRobot.h"
 #include "sim/Loop.h"
 
@@ -23,7 +23,7 @@ class TimeSeries : public TrialObserver {
   void finish(const LoopEnd&) override { file_.commit(); }
 
  private:
-  app::PartFile file_;
+  records::PartFile file_;
   const model::SimRobot& sim_;
   const TrialController& controller_;
   std::vector<const TrialObserver*> others_;

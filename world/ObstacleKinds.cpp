@@ -65,7 +65,7 @@ void profilePen(const ObstacleSpec& s, double frontX, ObstacleProfile& P) {
 // --- arena: autonomous learning without resets. Terraces around the start, each a square
 // ring one step h higher than the ring inside it, so every climb leads to a new face, and
 // after an avoidance half turn the robot walks back across and meets the opposite one.
-// h from 1 cm: a climb is counted from a 5 mm rise (app/Learning.cpp).
+// h from 1 cm: a climb is counted from a 5 mm rise (sim/Learning.cpp).
 Obstacle buildArena(const ObstacleSpec& s, double frontX) {
   Obstacle o;
   const double a = frontX + s.num("d"), w = s.num("width"), h = s.num("h");

@@ -8,7 +8,7 @@
 #include "energetics/ServoElectrical.h"
 
 using namespace amos;
-using namespace amos::app;
+using namespace amos::sim;  // the trial loop and trials (sim/)
 
 namespace {
 

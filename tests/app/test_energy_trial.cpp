@@ -12,11 +12,12 @@
 #include <string>
 
 #include "app/Cli.h"
-#include "app/EnergyRuns.h"
+#include "experiments/EnergyRuns.h"
 #include "energetics/ServoElectrical.h"
 
 using namespace amos;
 using namespace amos::app;
+using namespace amos::sim;  // the trial loop and trials (sim/)
 
 namespace {
 

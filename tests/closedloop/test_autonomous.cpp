@@ -11,7 +11,7 @@
 using namespace amos;
 
 TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
-  app::LearnSpec spec;
+  sim::LearnSpec spec;
   spec.cfg = test::neuralConfig(0.03);
   spec.cfg.ico.mu = 0.1;
   spec.cfg.convergence_time_s = 300;
@@ -20,7 +20,7 @@ TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
   spec.sim.noise = 0.02;
   spec.sim.control_period_s = spec.cfg.control_period_s;
   spec.max_time_s = 900;
-  const app::LearnResult r = app::runLearning(test::description(), spec);
+  const sim::LearnResult r = sim::runLearning(test::description(), spec);
   EXPECT_TRUE(r.converged) << r.reason;
   EXPECT_EQ(r.trials, 1);  // never put back
   EXPECT_EQ(r.falls, 0);

@@ -14,7 +14,7 @@ namespace {
 
 // Feet on the ground (force > 3 N) and the lift onsets of R1 and R0 (CTr command rising
 // above its stance floor), to read the gait's phase relations.
-class GaitRecorder : public app::TrialObserver {
+class GaitRecorder : public sim::TrialObserver {
  public:
   void afterPeriod(const RobotIO& robot, const SensorFrame& s, const MotorFrame& m) override {
     if (s.time_s < 20) return;  // after the start-up of the CPG post-processing
@@ -61,7 +61,7 @@ TEST(Gaits, AllSixWalkForwardAndSpeedRisesWithC) {
   std::vector<double> stance, lag;
   for (const char* g : gaits) {
     GaitRecorder counter;
-    const app::TrialResult r = test::runNeural(test::neuralConfig(control::gaitByName(g)), "none", 60, 0, &counter);
+    const sim::TrialResult r = test::runNeural(test::neuralConfig(control::gaitByName(g)), "none", 60, 0, &counter);
     EXPECT_EQ(r.outcome, "ended") << g << ": " << r.reason;
     EXPECT_GT(r.distance_m, 0.5) << g;                              // >= 0.8 cm/s
     EXPECT_LT(std::abs(r.lateral_m), 0.35 * r.distance_m) << g;

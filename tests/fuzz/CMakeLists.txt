@@ -10,7 +10,7 @@
 set(AMOS_FUZZ_ALL)
 if(TARGET amos_bridge)
   list(APPEND AMOS_FUZZ_ALL answer_framer:amos_bridge command_parser:amos_bridge codec:amos_bridge
-       serial_config:amos_bridge)
+       serial_config:amos_bridge robot_log:amos_bridge)
 endif()
 if(TARGET amos_model)
   list(APPEND AMOS_FUZZ_ALL description:amos_model obstacle:amos_model)
@@ -24,9 +24,9 @@ endif()
 if(TARGET amos_reports)
   list(APPEND AMOS_FUZZ_ALL report_inputs:amos_reports)
 endif()
-if(TARGET amos_app_inputs)
-  list(APPEND AMOS_FUZZ_ALL records:amos_app_inputs manifest:amos_app_inputs experiment:amos_app_inputs
-       weights:amos_app_inputs robot_log:amos_app_inputs)
+if(TARGET amos_experiments)
+  list(APPEND AMOS_FUZZ_ALL records:amos_experiments manifest:amos_experiments experiment:amos_experiments
+       weights:amos_experiments)
 endif()
 
 # The replay test: each target's source compiled again with its entry points renamed

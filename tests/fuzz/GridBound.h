@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "app/Experiment.h"
+#include "experiments/Experiment.h"
 
 namespace amos::fuzz {
 

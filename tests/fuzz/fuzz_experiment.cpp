@@ -3,7 +3,7 @@
 // Accepted configurations survive the round trip through the manifest (toJson, fromJson).
 #include <set>
 
-#include "app/Experiment.h"
+#include "experiments/Experiment.h"
 #include "tests/fuzz/FuzzUtil.h"
 #include "tests/fuzz/GridBound.h"
 

@@ -1,8 +1,8 @@
 // The manifest reader of amos run (resume) and amos merge (app::readManifest on
 // manifest.json), then what they do with an accepted manifest: the configuration in it
 // (ExperimentConfig::fromJson, validate, the grid of runs).
-#include "app/Experiment.h"
-#include "app/ResultsStore.h"
+#include "experiments/Experiment.h"
+#include "experiments/ResultsStore.h"
 #include "tests/fuzz/FuzzUtil.h"
 #include "tests/fuzz/GridBound.h"
 

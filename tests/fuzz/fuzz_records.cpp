@@ -3,10 +3,10 @@
 // learned-weights table of "weights".
 #include <cmath>
 
-#include "app/Experiment.h"
-#include "app/ExperimentTables.h"
-#include "app/ResultsStore.h"
-#include "app/Weights.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentTables.h"
+#include "experiments/ResultsStore.h"
+#include "experiments/Weights.h"
 #include "tests/fuzz/FuzzUtil.h"
 
 using namespace amos;

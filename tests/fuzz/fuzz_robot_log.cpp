@@ -1,8 +1,8 @@
-// The robot current log of amos validate (app::readRobotLog on the CSV of amos robot --log)
-// and the control period taken from it (app::logPeriod).
+// The robot current log of amos validate (bridge::readRobotLog on the CSV of amos robot --log)
+// and the control period taken from it (bridge::logPeriod).
 #include <cmath>
 
-#include "app/RobotLog.h"
+#include "bridge/RobotLog.h"
 #include "tests/fuzz/FuzzUtil.h"
 
 using namespace amos;
@@ -16,8 +16,8 @@ const bridge::SerialConfig& serialConfig() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& path = fuzz::writeScratch(data, size, ".csv");
-  app::RobotLog log;
-  auto loaded = fuzz::loadOrRefused(path + ":", [&] { return app::readRobotLog(path, serialConfig()); });  // and line
+  bridge::RobotLog log;
+  auto loaded = fuzz::loadOrRefused(path + ":", [&] { return bridge::readRobotLog(path, serialConfig()); });  // and line
   if (!loaded) return 0;
   log = std::move(*loaded);
   const std::size_t n = log.t.size();
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     AMOS_FUZZ_CHECK(std::isfinite(log.current[k]) && log.cycle[k] >= 0);
   }
   try {
-    const double p = app::logPeriod(log, path);
+    const double p = bridge::logPeriod(log, path);
     AMOS_FUZZ_CHECK(p >= 1e-3 * 0.99 && p <= 1.0 * 1.01);
   } catch (const std::runtime_error& e) {
     AMOS_FUZZ_CHECK(std::string(e.what()).rfind(path + ":", 0) == 0);

@@ -3,7 +3,7 @@
 // and outside the table: an accepted table gives a finite rho1 in [0, 100] everywhere.
 #include <cmath>
 
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 #include "tests/fuzz/FuzzUtil.h"
 
 using namespace amos;

@@ -1,4 +1,4 @@
-// The run's tables (app/ExperimentTables: tables/weights.csv, weights.json) and the bundle's
+// The run's tables (experiments/ExperimentTables: tables/weights.csv, weights.json) and the bundle's
 // Fig. 9 (reports/) aggregate the same records the same way (records/LearnAggregate.h):
 // before records/, a diverged run entered the bundle's mean but not the table's, and a
 // one-run cell had SD 0 in the table and NaN in the bundle. Also: weights.json keeps being
@@ -13,9 +13,9 @@
 #include <map>
 #include <sstream>
 
-#include "app/Experiment.h"
-#include "app/ExperimentTables.h"
-#include "app/Weights.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentTables.h"
+#include "experiments/Weights.h"
 #include "reports/Report.h"
 
 namespace fs = std::filesystem;

@@ -16,7 +16,7 @@
 
 #include "RunHelpers.h"
 #include "records/Hash.h"
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 
 using namespace amos::runtest;
 using nlohmann::json;

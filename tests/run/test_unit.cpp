@@ -10,10 +10,10 @@
 #include <set>
 #include <sstream>
 
-#include "app/Experiment.h"
-#include "app/ExperimentTables.h"
-#include "app/ResultsStore.h"
-#include "app/Weights.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentTables.h"
+#include "experiments/ResultsStore.h"
+#include "experiments/Weights.h"
 #include "model/Description.h"
 
 using namespace amos::app;
@@ -52,6 +52,31 @@ TEST(Experiments, FullScaleGridsHaveThePaperSizes) {
   EXPECT_DOUBLE_EQ(fileConfig("weights").mu, 0.01);
 }
 
+// A run's typed parameters are its record's "params" object, field for field: the fields
+// each experiment has, with their JSON types, and nothing else; fromJson reads them back.
+TEST(RunParams, JsonIsTheRecordsParamsAndRoundTrips) {
+  for (const char* n : {"weights", "heatmap", "complex", "energy", "convergence", "transfer"}) {
+    for (const RunSpec& r : makeRuns(fileConfig(n, true), 0.215)) {
+      const nlohmann::json j = r.params.toJson();
+      EXPECT_EQ(RunParams::fromJson(j).toJson(), j) << n << " " << r.key;
+      EXPECT_TRUE(j["seed"].is_number_unsigned()) << n;
+      EXPECT_TRUE(j["rep"].is_number_integer()) << n;
+      EXPECT_TRUE(j["h_m"].is_number_float()) << n;
+      EXPECT_TRUE(j["gait"].is_string() || j["gait"].is_null()) << n;
+      EXPECT_EQ(j.contains("mu"), r.kind == "learn") << n;
+      EXPECT_EQ(j.contains("omega"), j.contains("config")) << n;
+    }
+  }
+  const auto heat = makeRuns(fileConfig("heatmap"), 0.215);
+  const nlohmann::json h = heat.front().params.toJson();
+  EXPECT_EQ(h["config"], "learned");
+  EXPECT_EQ(h["omega"], 1.0);
+  EXPECT_FALSE(h.contains("obstacle_name"));
+  const nlohmann::json e = makeRuns(fileConfig("energy"), 0.215).front().params.toJson();
+  EXPECT_EQ(e["config"], "omega");
+  EXPECT_TRUE(e.contains("obstacle_name"));
+}
+
 TEST(Keys, UniqueDeterministicAndReadable) {
   const ExperimentConfig c = fileConfig("heatmap");
   const auto a = makeRuns(c, 0.215), b = makeRuns(c, 0.215);
@@ -69,13 +94,13 @@ TEST(Keys, UniqueDeterministicAndReadable) {
   EXPECT_TRUE(keys.count("h=0.080/c=0.03/config=learned/rep=3"));
   EXPECT_TRUE(keys.count("h=0.150/c=0.18/config=off/rep=19"));
   // the heatmap's step 0.75 m ahead of the front, as in the learning runs
-  EXPECT_EQ(a.front().params["obstacle"], "step:h=0.01,d=0.75");
+  EXPECT_EQ(a.front().params.obstacle, "step:h=0.01,d=0.75");
   // a template with {d}: the face obstacle_face_m ahead of the trunk centre, d = that - front offset
   ExperimentConfig faced = c;
   faced.obstacle = "step:h={h},d={d}";
   faced.obstacle_face_m = 0.5;
-  EXPECT_EQ(makeRuns(faced, 0.215).front().params["obstacle"], "step:h=0.01,d=0.285");
-  EXPECT_EQ(a.front().params["seed"], a.front().seed);
+  EXPECT_EQ(makeRuns(faced, 0.215).front().params.obstacle, "step:h=0.01,d=0.285");
+  EXPECT_EQ(a.front().params.seed, a.front().seed);
 }
 
 TEST(Seeds, DependOnExperimentSeedAndKeyOnly) {

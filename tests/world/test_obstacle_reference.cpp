@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 #include "model/Obstacles.h"
 #include "reports/Climb.h"
 

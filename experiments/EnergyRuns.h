@@ -21,16 +21,16 @@ struct EnergyRunSetup {
   double distance_m = 1.0;
   double time_limit_s = 600;
   energetics::ElectricalParams electrical;
-  EnergyResolution resolution = EnergyResolution::PhysicsStep;
+  sim::EnergyResolution resolution = sim::EnergyResolution::PhysicsStep;
   // false: the reflex (x0 > 0.9, "ran into the obstacle") is counted but does not end the
   // trial; the energy study lets the robot push on over the carpet ramp as the real one did.
   bool reflex_ends_trial = true;
   std::string timeseries_path;  // empty: none
-  std::string progress_label;   // non-empty: progress lines on stderr (app/TrialProgress.h)
+  std::string progress_label;   // non-empty: progress lines on stderr (sim/TrialProgress.h)
 };
 
 struct EnergyRunResult {
-  TrialResult trial;
+  sim::TrialResult trial;
   energetics::TrialSummary energy;
   nlohmann::json summary;  // like `amos trial --json` (trial + energy fields)
   long reflex_periods = 0;  // control periods in which the reflex signal was on

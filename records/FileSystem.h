@@ -2,7 +2,7 @@
 
 #include <string>
 
-namespace amos::app {
+namespace amos::records {
 
 // mkdir -p; throws std::runtime_error naming the directory.
 void makeDirectories(const std::string& dir);
@@ -12,4 +12,4 @@ void makeDirectories(const std::string& dir);
 // a robot is driven).
 void checkCanCreate(const std::string& file);
 
-}  // namespace amos::app
+}  // namespace amos::records

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace amos::app {
+namespace amos::records {
 
 // A write that did not reach the disk (ENOSPC, EIO, EFBIG, ...): what was being written is
 // not there (cut back or removed), and the command must stop rather than go on.
@@ -37,4 +37,4 @@ class PartFile {
   std::ofstream out_;
 };
 
-}  // namespace amos::app
+}  // namespace amos::records

@@ -1,4 +1,4 @@
-#include "app/AccuracyGates.h"
+#include "experiments/AccuracyGates.h"
 
 #include <algorithm>
 #include <atomic>
@@ -7,13 +7,17 @@
 #include <functional>
 #include <thread>
 
-#include "app/EnergyRuns.h"
+#include "experiments/EnergyRuns.h"
+#include "records/Stats.h"
 #include "sim/Learning.h"
 #include "control/Cpg.h"
 #include "energetics/ServoElectrical.h"
 #include "world/Gaits.h"
 
 namespace amos::app {
+
+using sim::LearnSpec;
+using sim::runLearning;
 namespace {
 
 struct Sample {
@@ -29,18 +33,23 @@ struct Case {
   std::function<Sample(std::uint64_t seed, double h)> run;
 };
 
+// The samples' values summarised by records::stats; mean and sample variance are 0 where
+// they are undefined (no samples; fewer than two), as the gates compare them.
+records::Stats statsOf(const std::vector<Sample>& v) {
+  std::vector<double> values;
+  values.reserve(v.size());
+  for (const Sample& x : v) values.push_back(x.value);
+  return records::stats(values);
+}
+
 double mean(const std::vector<Sample>& v) {
-  double s = 0;
-  for (const Sample& x : v) s += x.value;
-  return v.empty() ? 0 : s / double(v.size());
+  const records::Stats s = statsOf(v);
+  return s.n == 0 ? 0 : s.mean;
 }
 
 double variance(const std::vector<Sample>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double s = 0;
-  for (const Sample& x : v) s += (x.value - m) * (x.value - m);
-  return s / double(v.size() - 1);
+  const records::Stats s = statsOf(v);
+  return s.n < 2 ? 0 : s.sd * s.sd;
 }
 
 // Runs tasks on `jobs` threads (each task owns its own robot and controller); the first

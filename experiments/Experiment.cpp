@@ -1,4 +1,4 @@
-#include "app/Experiment.h"
+#include "experiments/Experiment.h"
 #include "model/Bounds.h"
 #include "common/ReadFile.h"
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "world/Gaits.h"
@@ -329,34 +329,57 @@ std::string formatNumber(double v) {
 
 std::uint64_t runSeed(std::uint64_t experimentSeed, const std::string& experiment, const std::string& key) {
   const std::string s = std::to_string(experimentSeed) + "/" + experiment + "/" + key;
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ull;
-  return splitmix(h) % 2147483647ull + 1;
+  return splitmix(records::fnv1a64(s)) % 2147483647ull + 1;
+}
+
+json RunParams::toJson() const {
+  json j = {{"h_m", h_m}, {"c", c}, {"obstacle", obstacle}, {"seed", seed}, {"rep", rep}};
+  j["gait"] = gait ? json(*gait) : json(nullptr);
+  if (obstacle_name) j["obstacle_name"] = *obstacle_name;
+  if (config) j["config"] = *config;
+  if (omega) j["omega"] = *omega;
+  if (mu) j["mu"] = *mu;
+  return j;
+}
+
+RunParams RunParams::fromJson(const json& j) {
+  RunParams p;
+  p.h_m = j.at("h_m").get<double>();
+  p.c = j.at("c").get<double>();
+  if (j.contains("gait") && !j["gait"].is_null()) p.gait = j["gait"].get<std::string>();
+  p.obstacle = j.at("obstacle").get<std::string>();
+  if (j.contains("obstacle_name")) p.obstacle_name = j["obstacle_name"].get<std::string>();
+  if (j.contains("config")) p.config = j["config"].get<std::string>();
+  if (j.contains("omega")) p.omega = j["omega"].get<double>();
+  if (j.contains("mu")) p.mu = j["mu"].get<double>();
+  p.seed = j.at("seed").get<std::uint64_t>();
+  p.rep = j.at("rep").get<int>();
+  return p;
 }
 
 std::vector<RunSpec> makeRuns(const ExperimentConfig& c, double front_offset_m) {
   std::vector<RunSpec> runs;
   const std::string kind = c.kind();
   const std::string d = formatNumber(std::max(0.0, c.obstacle_face_m - front_offset_m));
-  auto add = [&](const std::string& key, json params, int rep) {
+  auto add = [&](const std::string& key, RunParams params, int rep) {
     RunSpec r;
     r.key = key;
     r.kind = kind;
     r.seed = runSeed(c.seed, c.experiment, key);
-    params["seed"] = r.seed;
-    params["rep"] = rep;
-    if (kind == "learn") params["mu"] = c.mu;
+    params.seed = r.seed;
+    params.rep = rep;
+    if (kind == "learn") params.mu = c.mu;
     r.params = std::move(params);
     r.keep_series = c.series == "all" || (c.series == "first" && rep == 0);
     runs.push_back(std::move(r));
   };
   auto gaitParams = [&](const std::string& g) {
-    json p = {{"c", gaitC(g)}};
+    RunParams p;
+    p.c = gaitC(g);
     try {
       control::gaitByName(g);
-      p["gait"] = g;
+      p.gait = g;
     } catch (const std::invalid_argument&) {
-      p["gait"] = nullptr;
     }
     return p;
   };
@@ -365,18 +388,18 @@ std::vector<RunSpec> makeRuns(const ExperimentConfig& c, double front_offset_m) 
     for (double h : c.heights_m) {
       const std::string spec = replaceAll(replaceAll(c.obstacle, "{h}", formatNumber(h)), "{d}", d);
       for (const std::string& g : c.gaits) {
-        const json gp = gaitParams(g);
-        const std::string cell = "h=" + formatH(h) + "/c=" + formatNumber(gp["c"].get<double>());
+        const RunParams gp = gaitParams(g);
+        const std::string cell = "h=" + formatH(h) + "/c=" + formatNumber(gp.c);
         const std::vector<std::string> configs = c.experiment == "heatmap" ? c.configs : std::vector<std::string>{""};
         for (const std::string& conf : configs)
           for (int rep = 0; rep < c.trials; ++rep) {
-            json p = gp;
-            p["h_m"] = h;
-            p["obstacle"] = spec;
+            RunParams p = gp;
+            p.h_m = h;
+            p.obstacle = spec;
             std::string key = cell;
             if (!conf.empty()) {
-              p["config"] = conf;
-              p["omega"] = conf == "learned-x5" ? 5.0 : 1.0;
+              p.config = conf;
+              p.omega = conf == "learned-x5" ? 5.0 : 1.0;
               key += "/config=" + conf;
             }
             add(key + "/rep=" + std::to_string(rep), p, rep);
@@ -387,25 +410,25 @@ std::vector<RunSpec> makeRuns(const ExperimentConfig& c, double front_offset_m) 
     for (const NamedObstacle& o : c.obstacles) {
       const std::string spec = replaceAll(o.spec, "{d}", d);
       for (const std::string& g : c.gaits) {
-        const json gp = gaitParams(g);
-        const std::string cell = "obstacle=" + o.name + "/c=" + formatNumber(gp["c"].get<double>());
+        const RunParams gp = gaitParams(g);
+        const std::string cell = "obstacle=" + o.name + "/c=" + formatNumber(gp.c);
         std::vector<double> omegas = {1.0};
         if (c.experiment == "energy") omegas = o.omegas.empty() ? c.omegas : o.omegas;
         for (double w : omegas)
           for (int rep = 0; rep < c.trials; ++rep) {
-            json p = gp;
-            p["obstacle"] = spec;
-            p["obstacle_name"] = o.name;
+            RunParams p = gp;
+            p.obstacle = spec;
+            p.obstacle_name = o.name;
             double h = 0;
             try {
               h = obstacleHeight(spec);
             } catch (const std::invalid_argument&) {
             }
-            p["h_m"] = h;
+            p.h_m = h;
             std::string key = cell;
             if (c.experiment == "energy") {
-              p["config"] = "omega";
-              p["omega"] = w;
+              p.config = "omega";
+              p.omega = w;
               key += "/omega=" + formatNumber(w);
             }
             add(key + "/rep=" + std::to_string(rep), p, rep);

@@ -1,4 +1,4 @@
-#include "app/FileSystem.h"
+#include "records/FileSystem.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace amos::app {
+namespace amos::records {
 
 void makeDirectories(const std::string& dir) {
   std::string path;
@@ -38,4 +38,4 @@ void checkCanCreate(const std::string& file) {
   if (::stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(file + ": is a directory");
 }
 
-}  // namespace amos::app
+}  // namespace amos::records

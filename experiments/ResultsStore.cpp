@@ -1,7 +1,7 @@
-#include "app/ResultsStore.h"
+#include "experiments/ResultsStore.h"
 #include "common/ReadFile.h"
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -84,7 +84,7 @@ bool RecordWriter::append(const nlohmann::json& record) {
   // last complete record: a failure cuts back to it, never leaving a fragment that the
   // next record would be glued onto.
   const off_t before = ::lseek(fd_, 0, SEEK_END);
-  if (before < 0) throw WriteError(path_ + ": cannot append a record: " + std::strerror(errno));
+  if (before < 0) throw records::WriteError(path_ + ": cannot append a record: " + std::strerror(errno));
   auto fail = [&](int err) {
     std::string cut = " (cut back to its last complete record)";
     if (::ftruncate(fd_, before) != 0)
@@ -94,7 +94,7 @@ bool RecordWriter::append(const nlohmann::json& record) {
     // closes, and the records of runs still in flight are dropped like those of a stop.
     ::close(fd_);
     fd_ = -1;
-    return WriteError(path_ + ": cannot append a record: " + std::strerror(err) + cut);
+    return records::WriteError(path_ + ": cannot append a record: " + std::strerror(err) + cut);
   };
   size_t done = 0;
   while (done < line.size()) {

@@ -1,4 +1,4 @@
-#include "app/Weights.h"
+#include "experiments/Weights.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 #include "model/Description.h"
 #include "world/Obstacles.h"
 
@@ -130,7 +130,7 @@ WeightsTable loadWeights(const std::string& path) {
   return WeightsTable::fromJson(j, path);
 }
 
-void saveWeights(const std::string& path, const WeightsTable& t) { writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
+void saveWeights(const std::string& path, const WeightsTable& t) { records::writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
 
 std::string WeightsTable::outsideCells(double h_m, double c) const {
   double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "app/OwnerLock.h"
+#include "experiments/OwnerLock.h"
 
 namespace amos::app {
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,10 +73,29 @@ inline constexpr double kMaxRuns = 1e6;
 void validate(const ExperimentConfig& cfg);
 
 // One run of the grid.
+// The parameters of one run, typed; its record's "params" object is toJson() (the same
+// fields, types and presence as ever: the optional ones only where the experiment has them),
+// fromJson() reads that object back.
+struct RunParams {
+  double h_m = 0;                            // obstacle height [m] (0: none, or not a height)
+  double c = 0;                              // CPG modulation of the gait
+  std::optional<std::string> gait;           // the gait's name; null for a c without one
+  std::string obstacle;                      // the resolved obstacle spec
+  std::optional<std::string> obstacle_name;  // complex, energy
+  std::optional<std::string> config;         // heatmap: learned | learned-x5 | off; energy: omega
+  std::optional<double> omega;               // with config
+  std::optional<double> mu;                  // learning runs
+  std::uint64_t seed = 0;
+  int rep = 0;
+
+  nlohmann::json toJson() const;
+  static RunParams fromJson(const nlohmann::json& j);  // throws nlohmann's errors on a bad object
+};
+
 struct RunSpec {
   std::string key;
   std::string kind;        // learn | trial | transfer
-  nlohmann::json params;   // h_m, c, gait, obstacle (resolved spec), obstacle_name, config, omega, mu, seed, rep
+  RunParams params;
   std::uint64_t seed = 0;
   bool keep_series = false;
 };

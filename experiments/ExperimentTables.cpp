@@ -1,4 +1,4 @@
-#include "app/ExperimentTables.h"
+#include "experiments/ExperimentTables.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/AtomicFile.h"
-#include "app/FileSystem.h"
+#include "records/AtomicFile.h"
+#include "records/FileSystem.h"
 #include "records/JsonFields.h"
 #include "records/LearnAggregate.h"
 #include "records/LearnRecord.h"
@@ -131,10 +131,10 @@ WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<j
 
 std::vector<std::string> writeTables(const std::string& dir, const ExperimentConfig& cfg, const std::vector<json>& records) {
   const Files files = tableFiles(cfg, records);  // everything computed before anything is written
-  makeDirectories(dir + "/tables");
+  records::makeDirectories(dir + "/tables");
   std::vector<std::string> out;
   for (const auto& [rel, text] : files) {
-    writeFileAtomic(dir + "/" + rel, text);
+    records::writeFileAtomic(dir + "/" + rel, text);
     out.push_back(rel);
   }
   return out;

@@ -1,4 +1,4 @@
-#include "app/ExperimentRuns.h"
+#include "experiments/ExperimentRuns.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -18,15 +18,20 @@
 #include <stdexcept>
 #include <thread>
 
-#include "app/AtomicFile.h"
-#include "app/EnergyRuns.h"
-#include "app/FileSystem.h"
+#include "records/AtomicFile.h"
+#include "experiments/EnergyRuns.h"
+#include "records/FileSystem.h"
 #include "sim/Learning.h"
 #include "records/LearnRecord.h"
 
 extern char** environ;
 
 namespace amos::app {
+
+using sim::LearnResult;
+using sim::LearnSpec;
+using sim::energyResolutionFromName;
+using sim::runLearning;
 namespace {
 
 using nlohmann::json;
@@ -51,12 +56,12 @@ json numOrNull(const json& j, const char* key) {
 json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   LearnSpec ls;
-  ls.cfg.c = run.params["c"].get<double>();
+  ls.cfg.c = run.params.c;
   ls.cfg.control_period_s = 1.0 / c.control_rate_hz;
   ls.cfg.ico.mu = c.mu;
   ls.cfg.ico.learning = true;
   ls.cfg.convergence_time_s = c.convergence_time_s;
-  ls.sim.obstacle = run.params["obstacle"].get<std::string>();
+  ls.sim.obstacle = run.params.obstacle;
   ls.sim.seed = run.seed;
   ls.sim.noise = c.noise;
   ls.sim.control_period_s = ls.cfg.control_period_s;
@@ -66,7 +71,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   ls.autonomous = c.autonomous;
   if (run.keep_series) {
     const std::string rel = seriesDir(run);
-    makeDirectories(ctx.out_dir + "/" + rel);
+    records::makeDirectories(ctx.out_dir + "/" + rel);
     ls.curve_path = ctx.out_dir + "/" + rel + "/learning.csv";
     rec["series"] = rel;
   }
@@ -93,7 +98,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   if (run.keep_series) {
     json s = rec;
     s.erase("wall_s");
-    writeFileAtomic(ctx.out_dir + "/" + rec["series"].get<std::string>() + "/summary.json", s.dump(2) + "\n");
+    records::writeFileAtomic(ctx.out_dir + "/" + rec["series"].get<std::string>() + "/summary.json", s.dump(2) + "\n");
   }
   return rec;
 }
@@ -102,16 +107,16 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   EnergyRunSetup su;
   su.description_path = ctx.description_path;
-  su.sim.obstacle = run.params["obstacle"].get<std::string>();
+  su.sim.obstacle = run.params.obstacle;
   su.sim.seed = run.seed;
   su.sim.noise = c.noise;
-  su.controller.c = run.params["c"].get<double>();
+  su.controller.c = run.params.c;
   su.controller.control_period_s = 1.0 / c.control_rate_hz;
   su.controller.ico.learning = false;
-  const std::string config = run.params.value("config", "learned");
+  const std::string config = run.params.config.value_or("learned");
   su.controller.bjc_enabled = config != "off";
   su.controller.rho1_initial = su.controller.bjc_enabled ? rec["params"]["rho1"].get<double>() : 0.0;
-  su.controller.ico.omega = run.params.value("omega", 1.0);
+  su.controller.ico.omega = run.params.omega.value_or(1.0);
   su.distance_m = c.distance_m;
   su.time_limit_s = c.time_limit_s;
   su.electrical = ctx.electrical;
@@ -120,7 +125,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   std::string rel;
   if (run.keep_series) {
     rel = seriesDir(run);
-    makeDirectories(ctx.out_dir + "/" + rel);
+    records::makeDirectories(ctx.out_dir + "/" + rel);
     su.timeseries_path = ctx.out_dir + "/" + rel + "/timeseries.csv";
     rec["series"] = rel;
   }
@@ -138,7 +143,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     if (e.contains("energy_by_group_ws")) rec["energy_by_group_ws"] = e["energy_by_group_ws"];
     if (e.contains("energy_by_leg_ws")) rec["energy_by_leg_ws"] = e["energy_by_leg_ws"];
   }
-  if (run.keep_series) writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
+  if (run.keep_series) records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
   return rec;
 }
 
@@ -266,12 +271,12 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   const std::string rel = seriesDir(run);
   const std::string dir = ctx.out_dir + "/" + rel;
-  makeDirectories(dir);
+  records::makeDirectories(dir);
   rec["series"] = rel;
   const std::string rate = formatNumber(c.control_rate_hz);
   Child emu = spawn(ctx.amos_exe,
                     {"emulate", "--pacing", "lockstep", "--control-rate", rate, "--obstacle",
-                     run.params["obstacle"].get<std::string>(), "--seed", std::to_string(run.seed), "--noise",
+                     run.params.obstacle, "--seed", std::to_string(run.seed), "--noise",
                      formatNumber(c.noise), "--log", dir + "/emulator.csv", "--description", ctx.description_path},
                     dir + "/emulate.stderr");
   std::string port = readOut(emu.out, wallNow() + 60, true);
@@ -284,8 +289,8 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   }
   const double rho1 = rec["params"]["rho1"].get<double>();
   Child bot = spawn(ctx.amos_exe,
-                    {"robot", "--port", port, "--c", formatNumber(run.params["c"].get<double>()), "--rho1",
-                     formatNumber(rho1), "--omega", formatNumber(run.params.value("omega", 1.0)), "--control-rate", rate,
+                    {"robot", "--port", port, "--c", formatNumber(run.params.c), "--rho1",
+                     formatNumber(rho1), "--omega", formatNumber(run.params.omega.value_or(1.0)), "--control-rate", rate,
                      "--duration", formatNumber(c.duration_s), "--log", dir + "/current.csv", "--json"},
                     dir + "/robot.stderr");
   const std::string botOut = readOut(bot.out, wallNow() + c.duration_s * 2 + 60, false);
@@ -301,7 +306,7 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     throw std::runtime_error("amos robot gave no JSON summary (exit status " + std::to_string(botStatus) + ", see " +
                              dir + "/robot.stderr)");
   }
-  writeFileAtomic(dir + "/robot.json", bj.dump(2) + "\n");
+  records::writeFileAtomic(dir + "/robot.json", bj.dump(2) + "\n");
   double lateral = 0;
   const auto [x0, x1] = trunkTravel(dir + "/emulator.csv", lateral);
   const double dist = x1 - x0;
@@ -329,15 +334,15 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
 double learnedRho1(const RunContext& ctx, const RunSpec& run) {
   if (ctx.cfg.rho1 >= 0) return ctx.cfg.rho1;
   if (!ctx.weights) throw std::runtime_error("no weights table and no fixed rho1");
-  return ctx.weights->lookup(run.params["h_m"].get<double>(), run.params["c"].get<double>());
+  return ctx.weights->lookup(run.params.h_m, run.params.c);
 }
 
 json executeRun(const RunContext& ctx, const RunSpec& run) {
   const double t0 = wallNow(), c0 = threadCpu();
   json rec = {{"key", run.key}, {"experiment", ctx.cfg.experiment}, {"kind", run.kind == "transfer" ? "trial" : run.kind},
-              {"params", run.params}};
+              {"params", run.params.toJson()}};
   if (run.kind != "learn") {
-    const bool off = run.params.value("config", "") == "off";
+    const bool off = run.params.config.value_or("") == "off";
     rec["params"]["rho1"] = off ? json(nullptr) : json(learnedRho1(ctx, run));
   }
   if (run.kind == "learn") rec = learnRecord(ctx, run, rec);

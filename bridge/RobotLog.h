@@ -11,7 +11,7 @@
 #include "bridge/Config.h"
 #include "robot/RobotIO.h"
 
-namespace amos::app {
+namespace amos::bridge {
 
 struct RobotLog {
   std::vector<double> t;                       // strictly increasing, finite
@@ -33,4 +33,4 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg);
 // [1 ms, 1 s] (control rates of 1..1000 Hz, as --control-rate).
 double logPeriod(const RobotLog& log, const std::string& path);
 
-}  // namespace amos::app
+}  // namespace amos::bridge

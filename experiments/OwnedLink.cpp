@@ -1,4 +1,4 @@
-#include "app/OwnedLink.h"
+#include "experiments/OwnedLink.h"
 
 #include <sys/stat.h>
 #include <unistd.h>

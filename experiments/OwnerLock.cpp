@@ -1,4 +1,4 @@
-#include "app/OwnerLock.h"
+#include "experiments/OwnerLock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/ResultsStore.h"
+#include "experiments/ResultsStore.h"
 
 namespace amos::app {
 namespace {

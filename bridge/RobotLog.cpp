@@ -1,4 +1,4 @@
-#include "app/RobotLog.h"
+#include "bridge/RobotLog.h"
 #include "common/PartialLine.h"
 #include "common/ReadFile.h"
 
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace amos::app {
+namespace amos::bridge {
 namespace {
 
 double parseNumber(const std::string& s, const std::string& where, const std::string& col, bool allow_nan) {
@@ -144,4 +144,4 @@ double logPeriod(const RobotLog& log, const std::string& path) {
   return hz >= 1 && std::fabs(hz * median - 1.0) < 0.005 ? 1.0 / hz : median;
 }
 
-}  // namespace amos::app
+}  // namespace amos::bridge

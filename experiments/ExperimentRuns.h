@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "app/Experiment.h"
-#include "app/Weights.h"
+#include "experiments/Experiment.h"
+#include "experiments/Weights.h"
 #include "energetics/ServoElectrical.h"
 #include "model/Description.h"
 

@@ -1,4 +1,4 @@
-#include "app/EnergyRuns.h"
+#include "experiments/EnergyRuns.h"
 #include "common/ReadFile.h"
 
 #include <cmath>
@@ -10,13 +10,21 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "app/Cli.h"
 #include "sim/TrialProgress.h"
 #include "sim/NeuralController.h"
 #include "control/Cpg.h"
 #include "model/Description.h"
 
 namespace amos::app {
+
+using sim::EnergyObserver;
+using sim::NeuralController;
+using sim::TrialController;
+using sim::TrialProgress;
+using sim::TrialResult;
+using sim::TrialSpec;
+using sim::runTrial;
+using sim::trialResultJson;
 namespace {
 
 // The neural controller; the reflex ends the trial only if asked, and is counted.

@@ -1,4 +1,4 @@
-#include "app/Progress.h"
+#include "experiments/Progress.h"
 
 #include "sim/Heartbeat.h"
 

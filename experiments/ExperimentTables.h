@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/Experiment.h"
-#include "app/Weights.h"
+#include "experiments/Experiment.h"
+#include "experiments/Weights.h"
 
 namespace amos::app {
 

@@ -1,4 +1,4 @@
-#include "app/AtomicFile.h"
+#include "records/AtomicFile.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
-namespace amos::app {
+namespace amos::records {
 
 std::string tempNameFor(const std::string& path) {
   static std::atomic<unsigned long> counter{0};
@@ -58,4 +58,4 @@ void PartFile::commit() {
     throw WriteError(path_ + ": cannot rename .part file into place: " + std::strerror(errno));
 }
 
-}  // namespace amos::app
+}  // namespace amos::records
