@@ -1,0 +1,102 @@
+// Where the energy goes: per joint group and per leg (energy records, else single trials).
+#include "reports/sections/Builders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "common/Plural.h"
+#include "reports/Gnuplot.h"
+#include "reports/SectionKit.h"
+
+namespace amos::reports {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Energy breakdown per joint group and per leg (energy records, else single trials).
+std::optional<Section> breakdownSection(const SectionInput& si) {
+  const Inputs& in = si.in;
+  Bundle& b = si.b;
+  Section s{"energy-breakdown", "Energy per joint group and per leg", "", "", {}, {}, {}, {}, {}, {}};
+  struct Cond {
+    std::string label;
+    std::vector<const json*> js;
+  };
+  std::vector<Cond> conds;
+  std::string source;
+  {
+    std::map<Condition, std::vector<const json*>> by;
+    nameConditionsIfSeveral(recordsOf(in, "energy", "trial"));
+    for (const Record* R : recordsOf(in, "energy", "trial"))
+      if (energyByGroupOf(R->j) && energyByLegOf(R->j)) by[conditionOf(*R)].push_back(&R->j);
+    for (const auto& [c, js] : by) conds.push_back({c.label(), js});
+    source = "the energy experiment's trials, mean over repetitions";
+  }
+  if (conds.empty()) {
+    for (const TrialOutput& t : in.trials)
+      if (energyByGroupOf(t.summary) && energyByLegOf(t.summary)) conds.push_back({t.label, {&t.summary}});
+    source = "single trials";
+  }
+  if (conds.empty()) {
+    s.notice = "no energy breakdown (energy_by_group_ws / energy_by_leg_ws) in any energy record or trial summary";
+    return s;
+  }
+  const std::vector<std::string> groups = {"TC", "CTr", "FTi", "BJ"}, legs = {"R0", "R1", "R2", "L0", "L1", "L2", "BJ"};
+  std::vector<std::vector<std::string>> rows;
+  Table tab{{"Condition"}, {}};
+  for (const auto& g : groups) tab.header.push_back(g + " [W·s]");
+  for (const auto& l : legs) tab.header.push_back((l == "BJ" ? std::string("BJ (leg view)") : "leg " + l) + " [W·s]");
+  const double nc = static_cast<double>(conds.size());
+  const double w = std::min(0.8 / nc, 0.25);
+  for (std::size_t c = 0; c < conds.size(); ++c) {
+    std::vector<std::string> trow = {conds[c].label};
+    for (int panel = 0; panel < 2; ++panel) {
+      const auto& parts = panel == 0 ? groups : legs;
+      for (std::size_t p = 0; p < parts.size(); ++p) {
+        std::vector<double> v;
+        for (const json* j : conds[c].js) {
+          const json* o = panel == 0 ? energyByGroupOf(*j) : energyByLegOf(*j);
+          if (o->contains(parts[p]) && (*o)[parts[p]].is_number()) v.push_back((*o)[parts[p]].get<double>());
+        }
+        const Stat st = stat(v);
+        const double x = static_cast<double>(p) + (static_cast<double>(c) - (nc - 1) / 2) * w;
+        rows.push_back({panel == 0 ? "group" : "leg", parts[p], std::to_string(p), conds[c].label, std::to_string(c), num(x),
+                        std::to_string(st.n), num(st.mean), num(st.sd)});
+        trow.push_back(pm(st, "%.1f"));
+      }
+    }
+    tab.rows.push_back(trow);
+  }
+  std::vector<int> nConds;
+  for (const Cond& c : conds) nConds.push_back(static_cast<int>(c.js.size()));
+  const std::string nBreak = nText(nConds, "trial", "bar");
+  std::ostringstream g;
+  g << "set multiplot layout 1,2 title \"Where the energy goes (mean ± SD; " << nBreak << ")\" font \",16\"\n"
+    << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset boxwidth " << num(w * 0.92) << "\nset key top right\n"
+    << "set title \"per joint group\"\nset xlabel \"joint group\"\n" << gaitTics(groups, "xtics") << "set xrange [-0.6:"
+    << groups.size() - 0.4 << "]\nplot ";
+  for (std::size_t c = 0; c < conds.size(); ++c)
+    g << (c ? ", \\\n     " : "") << "\"energy_breakdown.csv\" using (strcol(1) eq \"group\" && $5==" << c
+      << " ? $6 : NaN):8:" << gpZeroIfNaN(9) << " with boxerrorbars lt " << (c % 8) + 1 << " title \"" << gpString(conds[c].label)
+      << "\" noenhanced";
+  g << "\nset title \"per leg (BJ: the backbone joint)\"\nset xlabel \"leg\"\n" << gaitTics(legs, "xtics") << "set xrange [-0.6:"
+    << legs.size() - 0.4 << "]\nunset key\nplot ";
+  for (std::size_t c = 0; c < conds.size(); ++c)
+    g << (c ? ", \\\n     " : "") << "\"energy_breakdown.csv\" using (strcol(1) eq \"leg\" && $5==" << c
+      << " ? $6 : NaN):8:" << gpZeroIfNaN(9) << " with boxerrorbars lt " << (c % 8) + 1 << " notitle";
+  g << "\nunset multiplot\n";
+  s.figures.push_back(b.figure("energy_breakdown", "Energy per joint group and per leg", "",
+                               {{"energy_breakdown.csv", csvText({"panel", "part", "part_index", "condition", "condition_index",
+                                                                  "x", "n", "energy_mean_ws", "energy_sd_ws"},
+                                                                 rows)}},
+                               kDoubleColumnPx, 600, g.str()));
+  s.remarks.push_back(source == "single trials" ? "Runs: " + nBreak + "." : runsRemark(in, "energy", nBreak));
+  s.sentence = "Energy each joint group (TC, CTr, FTi, BJ) and each leg drew from the 5 V bus, from " + source +
+               ", mean with SD bars (a figure the paper does not have).";
+  s.tables.push_back(tab);
+  return s;
+}
+
+}  // namespace amos::reports
