@@ -9,6 +9,7 @@ add_library(amos_reports Inputs.cpp KeyFallback.cpp RunDedup.cpp Gnuplot.cpp Pro
             Sections.cpp Welch.cpp
             sections/SectionEnergy.cpp sections/SectionEnergySweep.cpp sections/SectionBreakdown.cpp
             sections/SectionHeatmap.cpp sections/SectionWeights.cpp sections/SectionComplex.cpp
-            sections/SectionLearning.cpp sections/SectionClimb.cpp sections/SectionValidation.cpp sections/SectionCpg.cpp)
+            sections/SectionLearning.cpp sections/SectionClimb.cpp sections/SectionValidation.cpp sections/SectionCpg.cpp
+            sections/SectionSummary.cpp)
 target_include_directories(amos_reports PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_reports PUBLIC amos_world amos_records nlohmann_json::nlohmann_json PRIVATE Boost::headers amos_common)

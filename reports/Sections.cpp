@@ -21,6 +21,8 @@ const std::vector<SectionEntry>& sectionTable() {
       {"climb", 7, climbSection},
       {"validation", 12, validationSection},
       {"fig6b", 1, cpgSection},
+      // Last to build (it reuses the others' computations), first on the pages.
+      {"summary", 0, summarySection},
   };
   return table;
 }

@@ -35,5 +35,6 @@ std::optional<Section> complexSection(const SectionInput& si);       // SectionC
 std::optional<Section> climbSection(const SectionInput& si);         // SectionClimb.cpp
 std::optional<Section> validationSection(const SectionInput& si);    // SectionValidation.cpp
 std::optional<Section> cpgSection(const SectionInput& si);           // SectionCpg.cpp
+std::optional<Section> summarySection(const SectionInput& si);       // SectionSummary.cpp
 
 }  // namespace amos::reports

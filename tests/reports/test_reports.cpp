@@ -26,6 +26,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "reports/Climb.h"
 #include "reports/ClimbPhases.h"
@@ -567,7 +568,7 @@ TEST(Report, MissingExperimentsGiveNoticesNotCrashes) {
   makeToyResults(t.path / "results", {"heatmap"});
   std::ostringstream log;
   const ReportResult r = makeReport(options({t.path / "results"}, t.path / "bundle"), log);
-  EXPECT_EQ(r.made, std::vector<std::string>{"fig12"});
+  EXPECT_EQ(r.made, (std::vector<std::string>{"summary", "fig12"}));
   EXPECT_GE(r.notices.size(), 8u);
   EXPECT_NE(log.str().find("Table 1"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("Fig. 8"), std::string::npos);
@@ -809,4 +810,96 @@ TEST(ClimbProfile, PlanFootprintsCoverTheLane) {
   ASSERT_EQ(hetero.plan.size(), 2u);
   EXPECT_DOUBLE_EQ(hetero.plan[0].pts[0].second, 0.0);  // left half: y from 0 to 1
   EXPECT_DOUBLE_EQ(hetero.plan[0].pts[1].second, 1.0);
+}
+
+// The summary page (issue #14): highest height climbed, ρ1* per cell, experiment 1's
+// convergence times and Table 1 with p-values, each with n and quick/full, at the top of the
+// pages and in summary.md; recomputed here from the toy process's values.
+namespace {
+void makeConvergence(const fs::path& dir, const std::vector<double>& times) {
+  std::ostringstream rec;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    rec << json({{"key", "h=0.080/c=0.03/rep=" + std::to_string(i)}, {"experiment", "convergence"}, {"kind", "learn"},
+                 {"params", {{"h_m", 0.08}, {"c", 0.03}, {"gait", "wave"}, {"rep", static_cast<int>(i)}}},
+                 {"outcome", "converged"}, {"converged", true}, {"rho1", 0.12 + 0.01 * static_cast<double>(i)},
+                 {"convergence_time_s", times[i]}})
+               .dump()
+        << "\n";
+  writeText(dir / "records.jsonl", rec.str());
+  writeText(dir / "manifest.json", json({{"experiment", "convergence"}, {"command", {"amos", "run", "convergence"}}}).dump(2));
+}
+std::string fmt(const char* f, double a, double b = 0) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+}  // namespace
+
+TEST(Report, SummaryListsTheHeadlineNumbers) {
+  TempDir t;
+  const Expected e = makeToyResults(t.path / "results", {"energy", "heatmap", "weights"});
+  makeConvergence(t.path / "conv", {1000, 1200, 1400});
+  std::ostringstream log;
+  const ReportResult r = makeReport(options({t.path / "results", t.path / "conv"}, t.path / "bundle"), log);
+  ASSERT_FALSE(r.made.empty());
+  EXPECT_EQ(r.made.front(), "summary");
+  const std::string sum = readText(t.path / "bundle" / "summary.md");
+  ASSERT_FALSE(sum.empty());
+  EXPECT_EQ(sum.find("not in these inputs"), std::string::npos) << sum;
+  // Highest height with a success per configuration and gait.
+  int cells = 0;
+  for (const char* cfg : {"learned", "learned-x5", "off"})
+    for (const char* g : {"wave", "fast-tripod"}) {
+      std::string want = "none climbed";
+      for (const char* h : {"2", "8", "14"}) {
+        const auto [n, ok] = e.heat.at(std::string(cfg) + "/" + h + "/" + g);
+        if (ok > 0) want = std::string(h) + " cm (" + std::to_string(ok) + "/" + std::to_string(n) + ")";
+      }
+      EXPECT_NE(sum.find("| " + want + " |"), std::string::npos) << cfg << " " << g << ": " << want << "\n" << sum;
+      ++cells;
+    }
+  EXPECT_EQ(cells, 6);
+  EXPECT_NE(sum.find("n = 4 trials per cell; full protocol (not --quick)"), std::string::npos) << sum;
+  // ρ1* per cell with its n.
+  int rhoCells = 0;
+  for (const auto& [k, v] : e.rho)
+    if (v.size() >= 2) {
+      const std::string want = fmt("%.4f ± %.4f", meanOf(v), sdOf(v)) + " (n = " + std::to_string(v.size()) + ")";
+      EXPECT_NE(sum.find(want), std::string::npos) << k << ": " << want << "\n" << sum;
+      ++rhoCells;
+    }
+  EXPECT_GE(rhoCells, 3);
+  // Experiment 1: 1000, 1200, 1400 s -> 1200 ± 200 s over 3 converged runs.
+  EXPECT_NE(sum.find("| wave | 8 | 3 | 3 | 1200 ± 200 (n = 3) |"), std::string::npos) << sum;
+  // Table 1 and its p-values, as in tables/table1.md and table1_tests.md.
+  EXPECT_NE(sum.find(readText(t.path / "bundle" / "tables" / "table1.md")), std::string::npos);
+  EXPECT_NE(sum.find(readText(t.path / "bundle" / "tables" / "table1_tests.md")), std::string::npos);
+  EXPECT_NE(sum.find("n = 3 trials per condition"), std::string::npos);
+  // At the top of both pages, linked, and in the manifest.
+  for (const auto& [page, summary, fig9] : std::vector<std::tuple<const char*, const char*, const char*>>{
+           {"index.html", "<h2 id=\"summary\">", "<h2 id=\"fig9\">"}, {"README.md", "## Summary", "## Fig. 9"}}) {
+    const std::string p = readText(t.path / "bundle" / page);
+    const auto at = p.find(summary);
+    ASSERT_NE(at, std::string::npos) << page;
+    ASSERT_NE(p.find(fig9), std::string::npos) << page;
+    EXPECT_LT(at, p.find(fig9)) << page;
+    EXPECT_NE(p.find("summary.md"), std::string::npos) << page;
+  }
+  const json m = json::parse(readText(t.path / "bundle" / "manifest.json"));
+  EXPECT_EQ(m["sections"][0]["id"], "summary");
+  EXPECT_NE(std::find(r.files.begin(), r.files.end(), "summary.md"), r.files.end());
+}
+
+TEST(Report, SummarySaysWhatIsNotInTheInputs) {
+  TempDir t;
+  makeToyResults(t.path / "quick", {"heatmap"}, 7, false, {{"command", {"amos", "run", "heatmap", "--quick"}}});
+  std::ostringstream log;
+  makeReport(options({t.path / "quick"}, t.path / "bundle"), log);
+  const std::string sum = readText(t.path / "bundle" / "summary.md");
+  EXPECT_NE(sum.find("quick run (amos run heatmap --quick), not the study's protocol"), std::string::npos) << sum;
+  for (const char* item : {"Learned weight ρ1* per (height, gait) cell (Fig. 9): not in these inputs",
+                           "Convergence times of experiment 1 (Fig. 8): not in these inputs",
+                           "Table 1: energy of a 1 m trial, with p-values: not in these inputs"})
+    EXPECT_NE(sum.find(item), std::string::npos) << item << "\n" << sum;
+  EXPECT_EQ(sum.find("Highest height climbed per gait and configuration (Fig. 12): not in these inputs"), std::string::npos);
 }
