@@ -1,4 +1,5 @@
-// Fig. 8: one learning run over time, its phases shaded (experiment "convergence" or amos learn --out).
+// Fig. 8: one learning run over time, its phases shaded (experiment "convergence" or amos learn --out),
+// and the distribution of experiment 1's convergence times (one point per run, mean ± SD).
 #include "reports/sections/Builders.h"
 
 #include <algorithm>
@@ -10,10 +11,47 @@
 #include "common/Plural.h"
 #include "reports/Gnuplot.h"
 #include "reports/SectionKit.h"
+#include "records/LearnAggregate.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// Fig. 8's second figure (issue #14, experiment 1): each run's convergence time as a point,
+// with the mean ± SD of the converged runs (records::aggregateLearning, as the summary).
+static void convergenceTimesFigure(const Inputs& in, Bundle& b, Section& s) {
+  const auto recs = recordsOf(in, "convergence", "learn");
+  std::vector<records::LearnRecord> runs;
+  std::vector<std::vector<std::string>> rows;
+  for (const Record* R : recs) {
+    runs.push_back(records::LearnRecord::fromJson(R->j));
+    const records::LearnRecord& L = runs.back();
+    if (!L.hasConverged() || !std::isfinite(L.convergence_time_s)) continue;
+    const double seed = R->param("seed");
+    rows.push_back({std::to_string(rows.size()), std::isfinite(seed) ? num(seed, "%.0f") : "–", num(L.convergence_time_s)});
+  }
+  if (rows.empty()) return;
+  const records::LearnCell c = records::aggregateLearning(runs);
+  const Stat& st = c.convergence_time_s;
+  const std::string n = "n = " + std::to_string(st.n) + " converged of " + amos::plural(c.n, "run");
+  std::ostringstream g;
+  g << "set title \"Convergence times of experiment 1 (mean ± SD; " << gpString(n) << ")\"\n"
+    << "set xlabel \"run\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\nset xrange [-0.6:" << rows.size() - 0.4
+    << "]\nset xtics 1\nset key outside top center horizontal\nMEAN = " << num(st.mean) << "\n";
+  if (st.hasSd()) g << "SD = " << num(st.sd) << "\n";
+  g << "plot \"fig8_times.csv\" using 1:3 with points pt 7 ps 1.6 lt 1 title \"one run\", \\\n"
+    << "     MEAN with lines lt 2 lw 2 title sprintf(\"mean %.0f s\", MEAN)";
+  if (st.hasSd())
+    g << ", \\\n     MEAN + SD with lines lt 2 dt 2 title sprintf(\"± SD %.0f s\", SD), \\\n"
+      << "     MEAN - SD with lines lt 2 dt 2 notitle";
+  g << "\n";
+  s.figures.push_back(b.figure("fig8_times", "Fig. 8: convergence times of experiment 1", "",
+                               {{"fig8_times.csv", csvText({"run", "seed", "convergence_time_s"}, rows)}}, kSingleColumnPx, 620,
+                               g.str()));
+  s.remarks.push_back("Second figure: the convergence time of each run of experiment 1 (simulated time until ρ1 last "
+                      "changed) and their mean ± SD: " + pm(st, "%.0f") + " s, " + n + "; " +
+                      (quickRun(in, "convergence") ? "a quick run (amos run convergence --quick)." : "not --quick."));
+}
 
 // Fig. 8: one learning run's time series.
 std::optional<Section> learningSection(const SectionInput& si) {
@@ -165,6 +203,7 @@ std::optional<Section> learningSection(const SectionInput& si) {
   s.sentence = "The learning run " + pick->label + " over time: ICO weight ρ1, predictive input x1, reflex input x0, the "
                "backbone joint's motor output and the raw ultrasonic signals, with the phases shaded (" + ph +
                "; boundaries from the data: the first and the last change of ρ1).";
+  convergenceTimesFigure(in, b, s);
   return s;
 }
 

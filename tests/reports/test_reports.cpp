@@ -903,3 +903,29 @@ TEST(Report, SummarySaysWhatIsNotInTheInputs) {
     EXPECT_NE(sum.find(item), std::string::npos) << item << "\n" << sum;
   EXPECT_EQ(sum.find("Highest height climbed per gait and configuration (Fig. 12): not in these inputs"), std::string::npos);
 }
+
+// Fig. 8's second figure: each run's convergence time of experiment 1, mean ± SD, n stated.
+TEST(Report, Fig8ShowsTheDistributionOfConvergenceTimes) {
+  TempDir t;
+  makeConvergence(t.path / "conv", {1000, 1200, 1400});
+  const fs::path& real = realRuns();
+  std::ostringstream log;
+  makeReport(options({t.path / "conv", real / "learn"}, t.path / "bundle"), log);
+  const auto csv = readCsvText(t.path / "bundle" / "figures" / "fig8_times.csv");
+  ASSERT_EQ(csv.size(), 4u);  // header + 3 runs
+  std::vector<double> times;
+  for (std::size_t i = 1; i < csv.size(); ++i) times.push_back(std::stod(csv[i][2]));
+  EXPECT_EQ(times, (std::vector<double>{1000, 1200, 1400}));
+  const std::string gp = readText(t.path / "bundle" / "figures" / "fig8_times.gp");
+  EXPECT_NE(gp.find("n = 3 converged of 3 runs"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("MEAN = 1200"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("SD = 200"), std::string::npos) << gp;
+  EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / "fig8_times.png"));
+  const std::string md = readText(t.path / "bundle" / "README.md");
+  EXPECT_NE(md.find("1200 ± 200 s, n = 3 converged of 3 runs; not --quick."), std::string::npos) << md;
+  EXPECT_NE(md.find("figures/fig8_times.png"), std::string::npos);
+  // Without convergence records, Fig. 8 is the time series alone.
+  makeReport(options({real / "learn"}, t.path / "bundle2"), log);
+  EXPECT_FALSE(fs::exists(t.path / "bundle2" / "figures" / "fig8_times.csv"));
+  EXPECT_TRUE(fs::exists(t.path / "bundle2" / "figures" / "fig8.csv"));
+}
