@@ -172,7 +172,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
                        (subgrids.count(d) ? "the grid of " + grid.dir : std::string("its configuration")));
     if (subgrids.count(d)) {  // the grid's parameters of the run (seed, obstacle, c...), whatever the run added
       const json& p = (*byKey[k])["params"];
-      for (const auto& [name, v] : runs[order[k]].params.items())
+      const json want = runs[order[k]].params.toJson();
+      for (const auto& [name, v] : want.items())
         if (!p.contains(name) || p[name] != v)
           throw UsageError("merge: " + d + " records '" + k + "' with other parameters than that run of the grid of " +
                            grid.dir + " (" + name + ": " + v.dump() + " vs " + (p.contains(name) ? p[name].dump() : "absent") +
