@@ -112,7 +112,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     if (shards[i].manifest.value("runs_total", 0L) > shards[gi].manifest.value("runs_total", 0L)) gi = i;
   const Shard& grid = shards[gi];
   const json& first = grid.manifest;
-  std::set<std::string> subgrids;  // dirs whose records must have the grid's parameters, checked below
+  std::map<std::string, std::string> subgrids;  // dir -> how its grid differs; its records are checked below
   for (const Shard& s : shards) {
     if (s.manifest.value("experiment", "") != first.value("experiment", ""))
       throw UsageError("merge: " + s.dir + " is experiment '" + s.manifest.value("experiment", "") + "', " +
@@ -125,7 +125,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
       if (!diff.empty())
         throw UsageError("merge: " + s.dir + " was made with a different configuration than " + grid.dir + " (" +
                          diff + ")");
-      subgrids.insert(s.dir);
+      subgrids[s.dir] = configDifferences(first.value("config", json::object()), s.manifest.value("config", json::object()));
     }
     if (s.manifest.value("git_commit", "") != first.value("git_commit", ""))
       std::cerr << "amos merge: warning: " << s.dir << " was made by commit " << s.manifest.value("git_commit", "")
@@ -169,7 +169,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   for (const auto& [k, d] : owner) {
     if (!order.count(k))
       throw UsageError("merge: " + d + " records '" + k + "', which is not a run of " +
-                       (subgrids.count(d) ? "the grid of " + grid.dir : std::string("its configuration")));
+                       (subgrids.count(d) ? "the grid of " + grid.dir + ": " + d +
+                                                " was made with a different configuration (" + subgrids[d] +
+                                                "), not a sub-grid of it"
+                                          : std::string("its configuration")));
     if (subgrids.count(d)) {  // the grid's parameters of the run (seed, obstacle, c...), whatever the run added
       const json& p = (*byKey[k])["params"];
       const json want = runs[order[k]].params.toJson();

@@ -67,7 +67,7 @@ find "$out" -type f \( -name '*.png' -o -name '*.gif' -o -name '*.pdf' \) -delet
 python3 - "$out" "$root" <<'PY'
 import json, os, re, sys
 out, root = sys.argv[1], sys.argv[2]
-volatile = {"amos_version", "version", "commit", "git_commit", "generator", "date", "created", "started", "finished", "host", "hostname",
+volatile = {"amos_version", "version", "commit", "git_commit", "generator", "date", "date_utc", "created", "started", "finished", "host", "hostname",
             "machine", "wall_s", "elapsed_s", "cpu_s", "real_time_factor", "cpu_real_time_factor", "peak_rss_mb",
             "wall_time_s", "breakdown_us_per_step", "time_stamp", "timestamp"}
 line_pat = re.compile(r"commit [0-9a-f]{7}|git_commit|[0-9]{4}-[0-9]{2}-[0-9]{2}[T ][0-9]{2}:[0-9]{2}|wall|elapsed|real.time|"
