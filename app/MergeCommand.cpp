@@ -69,8 +69,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   if (!parseOptions("merge", "OUT SHARD_DIR... | SHARD_DIR... --out OUT", o, args, vm,
                     "\nEvery SHARD_DIR must hold a manifest.json and records.jsonl of the same experiment and\n"
                     "configuration (config_hash), or of a sub-grid of the largest one: the same configuration\n"
-                    "but fewer heights, gaits, configs, obstacles or trials (amos run --heights 0.11 --gaits\n"
-                    "wave, or --trials 5 of a 20-trial grid), whose runs have the grid's keys and seeds.\n"
+                    "but fewer heights, gaits, configs, obstacles, omegas or trials (amos run --heights 0.11\n"
+                    "--gaits wave, or --trials 5 of a 20-trial grid), whose runs have the grid's keys and seeds.\n"
                     "A run key found twice, a missing run (unless --allow-incomplete) or an OUT that\n"
                     "already has results is refused (exit 2).\n"))
     return 0;
@@ -173,13 +173,16 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
                                                 " was made with a different configuration (" + subgrids[d] +
                                                 "), not a sub-grid of it"
                                           : std::string("its configuration")));
-    if (subgrids.count(d)) {  // the grid's parameters of the run (seed, obstacle, c...), whatever the run added
-      const json& p = (*byKey[k])["params"];
+    if (subgrids.count(d)) {  // the grid's parameters of the run (seed, c, h...), whatever the run added
+      const json p = byKey[k]->value("params", json::object());
       const json want = runs[order[k]].params.toJson();
       for (const auto& [name, v] : want.items())
-        if (!p.contains(name) || p[name] != v)
+        // The obstacle spec's {d} depends on the robot's trunk, which merge does not load (makeRuns
+        // with offset 0); the same configuration and description file give the same spec.
+        if (name != "obstacle" && (!p.is_object() || !p.contains(name) || p[name] != v))
           throw UsageError("merge: " + d + " records '" + k + "' with other parameters than that run of the grid of " +
-                           grid.dir + " (" + name + ": " + v.dump() + " vs " + (p.contains(name) ? p[name].dump() : "absent") +
+                           grid.dir + " (" + name + ": " + v.dump() + " vs " +
+                           (p.is_object() && p.contains(name) ? p[name].dump() : "absent") +
                            ")");
     }
   }

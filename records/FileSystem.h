@@ -1,3 +1,5 @@
+// Directories made as `mkdir -p` does and file checks, with errors that name the path: what
+// the results store and the commands share.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Checks that every report bundle committed under results/study/ regenerates from the
-committed records (issue #14): for each bundle, `amos report` is run again on the inputs its
+"""Checks that the records committed under results/study/ read back (each results directory
+through `amos merge`, which checks its manifest, every record and the grid's keys) and that
+every report bundle there regenerates from them (issue #14): for each bundle, `amos report` is run again on the inputs its
 manifest names, from the same relative paths, and the new bundle is compared with the
 committed one file by file.
 
@@ -14,8 +15,8 @@ What "identical" means: every text file (Markdown, HTML, CSV, JSON, gnuplot scri
 compared byte for byte, except the one "made by amos X (commit Y)" line of README.md,
 index.html and manifest.json, which names the binary that made the bundle and so differs
 for every commit. PNG and PDF files are rasterised or embedded with the system's fonts, so
-they are compared by their presence and, for PNG, their pixel size; their bytes are compared
-too and a difference is reported, not failed. Exit 0 when all bundles match, 1 otherwise.
+they are compared by their presence and, for PNG, their pixel size (GIF and MP4 animations
+by presence); their bytes are compared too and a difference is reported, not failed. Exit 0 when all bundles match, 1 otherwise.
 """
 import json
 import os
@@ -24,7 +25,7 @@ import subprocess
 import sys
 import tempfile
 
-GENERATOR = re.compile(r"amos [0-9][^ ]* \(commit [0-9a-f]+(-dirty)?\)")
+GENERATOR = re.compile(r"amos [0-9][^ ]* \(commit [^)]*\)")  # also "(commit unknown)" outside git
 GENERATOR_LINE = re.compile(r'^(Made by |<p>Made by |  "generator": )')
 
 
@@ -55,6 +56,19 @@ def bundles(tree):
             continue
         found.append((name, [entry.split(":", 1)[0] for entry in m["inputs"]]))
     return found
+
+
+def results_dirs(tree):
+    """The amos run results directories in tree/results/study."""
+    study = os.path.join(tree, "results", "study")
+    out = []
+    for name in sorted(os.listdir(study)):
+        manifest = os.path.join(study, name, "manifest.json")
+        if os.path.isfile(manifest):
+            with open(manifest, encoding="utf-8") as f:
+                if json.load(f).get("format") == "amos-results-1":
+                    out.append(name)
+    return out
 
 
 def files(top):
@@ -93,13 +107,18 @@ def compare(committed, made):
                 problems.append(f"{f}: PNG size {png_size(da)} committed, {png_size(db)} regenerated")
             else:
                 notes.append(f"{f}: same size, other pixels (fonts of this system)")
-        elif f.endswith(".pdf"):
+        elif f.endswith((".pdf", ".gif", ".mp4")):
             if not db:
                 problems.append(f + ": empty when regenerated")
             else:
                 notes.append(f"{f}: other bytes (fonts of this system)")
-        elif normalised(da) != normalised(db):
-            problems.append(f + ": differs")
+        else:
+            try:
+                same = normalised(da) == normalised(db)
+            except UnicodeDecodeError:
+                same = False
+            if not same:
+                problems.append(f + ": differs")
     return problems, notes
 
 
@@ -120,6 +139,17 @@ def main():
             print(f"check_study_bundles: no report bundle in results/study of {where}", file=sys.stderr)
             return 1
         failed = False
+        # The records pass the readers' checks: amos merge reads each results directory as a
+        # resume or a report would (manifest fields, every record line, keys of the grid).
+        for name in results_dirs(tree):
+            run = subprocess.run([amos, "merge", os.path.join(tmp, "read", name), f"results/study/{name}",
+                                  "--allow-incomplete"], cwd=tree, capture_output=True, text=True)
+            if run.returncode != 0:
+                print(f"results/study/{name}: its records do not read back ({run.returncode}):\n{run.stderr}",
+                      file=sys.stderr)
+                failed = True
+            else:
+                print(f"results/study/{name}: records read back ({run.stdout.strip()})")
         for name, inputs in found:
             out = os.path.join(tmp, "made", name)
             run = subprocess.run([amos, "report", *inputs, "--out", out], cwd=tree,

@@ -31,7 +31,8 @@ std::string withN(const std::string& cell, int n) {
 
 std::string missing(const std::string& what, const std::string& why) { return what + ": not in these inputs (" + why + ")."; }
 
-// Fig. 12: per configuration and gait the highest height with at least one success.
+// Fig. 12: per configuration and gait the highest height climbed, by the study's headline
+// criterion (a success rate above 0.5).
 bool highestClimbed(const Inputs& in, Section& s) {
   const std::string what = "Highest height climbed per gait and configuration (Fig. 12)";
   const auto recs = recordsOf(in, "heatmap", "trial");
@@ -52,7 +53,7 @@ bool highestClimbed(const Inputs& in, Section& s) {
         if (it == hc.by.at(cfg).end()) continue;
         ns.push_back(it->second.n);
         if (cell == "–") cell = "none climbed";
-        if (it->second.ok > 0)
+        if (2 * it->second.ok > it->second.n)
           cell = heightCm(h) + " cm (" + std::to_string(it->second.ok) + "/" + std::to_string(it->second.n) + ")";
       }
       row.push_back(cell);
@@ -60,8 +61,8 @@ bool highestClimbed(const Inputs& in, Section& s) {
     t.rows.push_back(row);
   }
   s.tables.push_back(t);
-  s.table_notes.push_back(what + ": the highest obstacle height h with at least one successful trial, with its "
-                          "successes/trials; " + nText(ns, "trial", "cell") + "; " + protocol(in, "heatmap") + ".");
+  s.table_notes.push_back(what + ": the highest obstacle height h climbed with a success rate above 0.5 (the "
+                          "study's criterion), with its successes/trials; " + nText(ns, "trial", "cell") + "; " + protocol(in, "heatmap") + ".");
   return true;
 }
 

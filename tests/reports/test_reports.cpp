@@ -846,14 +846,14 @@ TEST(Report, SummaryListsTheHeadlineNumbers) {
   const std::string sum = readText(t.path / "bundle" / "summary.md");
   ASSERT_FALSE(sum.empty());
   EXPECT_EQ(sum.find("not in these inputs"), std::string::npos) << sum;
-  // Highest height with a success per configuration and gait.
+  // Highest height climbed (success rate above 0.5) per configuration and gait.
   int cells = 0;
   for (const char* cfg : {"learned", "learned-x5", "off"})
     for (const char* g : {"wave", "fast-tripod"}) {
       std::string want = "none climbed";
       for (const char* h : {"2", "8", "14"}) {
         const auto [n, ok] = e.heat.at(std::string(cfg) + "/" + h + "/" + g);
-        if (ok > 0) want = std::string(h) + " cm (" + std::to_string(ok) + "/" + std::to_string(n) + ")";
+        if (2 * ok > n) want = std::string(h) + " cm (" + std::to_string(ok) + "/" + std::to_string(n) + ")";
       }
       EXPECT_NE(sum.find("| " + want + " |"), std::string::npos) << cfg << " " << g << ": " << want << "\n" << sum;
       ++cells;

@@ -262,6 +262,24 @@ TEST(Merge, SubGridsMergeIntoTheGridAndItResumes) {
   r = runAmos({"merge", t.path() + "/m4", grid, fewer, "--allow-incomplete"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("with other parameters than that run of the grid of " + grid), std::string::npos) << r.err;
+  // a record without parameters: refused with a message, not an abort
+  text = readFile(outside + "/records.jsonl");
+  json rec = json::parse(text.substr(0, text.find('\n')));
+  rec.erase("params");
+  rec["key"] = "h=0.050/c=0.03/config=off/rep=0";
+  writeFile(outside + "/records.jsonl", rec.dump() + "\n");
+  r = runAmos({"merge", t.path() + "/m5", grid, outside, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("with other parameters than that run of the grid of " + grid), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" vs absent)"), std::string::npos) << r.err;
+
+  // an obstacle with {d} (the face's distance from the trunk's front, which merge does not load)
+  const std::string dgrid = t.path() + "/dgrid", dcol = t.path() + "/dcol";
+  ASSERT_EQ(runAmos(heatmap(dgrid, "0.02,0.03", "wave", "off", "1", {"--shard", "0/2", "--obstacle", "step:h={h},d={d}"}))
+                .exit_code, 0);
+  ASSERT_EQ(runAmos(heatmap(dcol, "0.03", "wave", "off", "1", {"--obstacle", "step:h={h},d={d}"})).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m6", dgrid, dcol});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(Run, BadExperimentFileOrGridGetsAClearError) {

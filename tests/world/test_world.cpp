@@ -149,7 +149,7 @@ TEST(ObstacleTable, HelpListsEveryKindAsBefore) {
 }
 
 TEST(ObstacleTable, ShortLabelsOfTheReportAsBefore) {
-  // reports/Report.cpp's shortObstacle before the table.
+  // The report's shortObstacle (reports/Report.cpp) before the table.
   EXPECT_EQ(shortObstacleLabel("step:h=0.08,d=0.5"), "box 8 cm");
   EXPECT_EQ(shortObstacleLabel("pen:h=0.06"), "box 6 cm");
   EXPECT_EQ(shortObstacleLabel("hetero:left=0.04,right=0.08"), "hetero 4/8 cm");
