@@ -42,33 +42,29 @@ def committed_tree(root, tmp):
     return tmp
 
 
-def bundles(tree):
-    """(name, inputs) of each bundle in tree/results/study, inputs as the manifest lists them."""
+def manifests(tree, fmt):
+    """(name, manifest) of each directory of tree/results/study whose manifest.json has format fmt."""
     study = os.path.join(tree, "results", "study")
     found = []
     for name in sorted(os.listdir(study)):
-        manifest = os.path.join(study, name, "manifest.json")
-        if not os.path.isfile(manifest):
-            continue
-        with open(manifest, encoding="utf-8") as f:
-            m = json.load(f)
-        if m.get("format") != "amos-report-1":
-            continue
-        found.append((name, [entry.split(":", 1)[0] for entry in m["inputs"]]))
+        path = os.path.join(study, name, "manifest.json")
+        if os.path.isfile(path):
+            with open(path, encoding="utf-8") as f:
+                m = json.load(f)
+            if m.get("format") == fmt:
+                found.append((name, m))
     return found
+
+
+def bundles(tree):
+    """(name, inputs) of each bundle in tree/results/study, inputs as the manifest lists them."""
+    return [(name, [entry.split(":", 1)[0] for entry in m["inputs"]])
+            for name, m in manifests(tree, "amos-report-1")]
 
 
 def results_dirs(tree):
     """The amos run results directories in tree/results/study."""
-    study = os.path.join(tree, "results", "study")
-    out = []
-    for name in sorted(os.listdir(study)):
-        manifest = os.path.join(study, name, "manifest.json")
-        if os.path.isfile(manifest):
-            with open(manifest, encoding="utf-8") as f:
-                if json.load(f).get("format") == "amos-results-1":
-                    out.append(name)
-    return out
+    return [name for name, _ in manifests(tree, "amos-results-1")]
 
 
 def files(top):
