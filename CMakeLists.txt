@@ -50,6 +50,8 @@ add_subdirectory(common)
 add_subdirectory(world)
 add_subdirectory(robot)
 add_subdirectory(records)
+add_subdirectory(plot)
+add_subdirectory(render)
 # app needs sim and experiments (a build directory configured before they existed keeps
 # the old list).
 foreach(needed sim experiments)

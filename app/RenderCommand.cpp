@@ -1,5 +1,5 @@
 // amos render: an animation (GIF, or MP4 through ffmpeg) of one trial's time series, side and
-// top view over its obstacle; the drawing is in reports/ (docs/reports.md).
+// top view over its obstacle; the drawing is in render/ (docs/reports.md).
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -7,9 +7,9 @@
 
 #include "app/Cli.h"
 #include "model/Description.h"
-#include "reports/Animation.h"
-#include "reports/AnimationFile.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
+#include "render/Animation.h"
+#include "render/AnimationFile.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "common/Plural.h"
@@ -126,7 +126,7 @@ int renderCommand(const std::vector<std::string>& args) {
   if (!ts.skipped_partial.empty()) std::cerr << "amos render: note: " << ts.skipped_partial << "\n";
   reports::Animation anim;
   try {
-    anim = reports::makeAnimation(trial, ts, g, profile, ao, format, "render.gif");
+    anim = reports::makeAnimation(trial.label, trial.summary, ts, g, profile, ao, format, "render.gif");
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("render: ") + e.what());
   }

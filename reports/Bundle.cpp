@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/Report.h"
 
 namespace amos::reports {

@@ -1,84 +1,19 @@
 #include "reports/Inputs.h"
 #include "reports/RunDedup.h"
-#include "common/ReadFile.h"
 #include "common/Plural.h"
 #include "records/JsonFields.h"
 #include "world/Gaits.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace amos::reports {
 namespace fs = std::filesystem;
 namespace {
-
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string readWhole(const std::string& path) {
-  // Summaries and manifests are JSON, but time series and records are line files: the
-  // larger limit for all (report inputs are what amos itself wrote).
-  try {
-    return readFileLimited(path, kLineFileLimit);
-  } catch (const std::runtime_error& e) {
-    throw InputError(e.what());
-  }
-}
-
-// Splits on newlines; `complete` tells whether the text ended with one.
-std::vector<std::string> splitLines(const std::string& text, bool* complete) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t nl = text.find('\n', start);
-    if (nl == std::string::npos) {
-      lines.push_back(text.substr(start));
-      *complete = false;
-      return lines;
-    }
-    std::string l = text.substr(start, nl - start);
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    lines.push_back(l);
-    start = nl + 1;
-  }
-  *complete = true;
-  return lines;
-}
-
-std::vector<std::string> splitCommas(const std::string& line) {
-  std::vector<std::string> f;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return f;
-    start = comma + 1;
-  }
-}
-
-bool parseNumber(const std::string& s, double* out) {
-  if (s.empty() || s == "nan" || s == "NaN" || s == "-nan") {
-    *out = kNaN;
-    return true;
-  }
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') return false;
-  *out = v;
-  return true;
-}
-
-int lineOfOffset(const std::string& text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
 
 bool isFile(const fs::path& p) {
   std::error_code ec;
@@ -99,70 +34,6 @@ nlohmann::json readJsonIfExists(const fs::path& p) {
 }
 
 }  // namespace
-
-int CsvTable::index(const std::string& name) const {
-  const auto it = col.find(name);
-  if (it == col.end()) throw InputError(path + ":1: missing column " + name);
-  return it->second;
-}
-
-CsvTable readCsv(const std::string& path, const std::vector<std::string>& text_columns) {
-  CsvTable t;
-  t.path = path;
-  const std::string text = readWhole(path);
-  bool complete = true;
-  std::vector<std::string> lines = splitLines(text, &complete);
-  if (lines.empty() || lines[0].empty()) throw InputError(path + ":1: empty file (no header line)");
-  if (!complete && lines.size() > 1) {
-    t.skipped_partial = path + ":" + std::to_string(lines.size()) + ": last line has no newline (an interrupted write); skipped";
-    lines.pop_back();
-  } else if (!complete) {
-    throw InputError(path + ":1: header line without newline (an interrupted write)");
-  }
-  t.header = splitCommas(lines[0]);
-  std::vector<bool> isText(t.header.size(), false);
-  for (std::size_t i = 0; i < t.header.size(); ++i) {
-    if (t.header[i].empty()) throw InputError(path + ":1: column " + std::to_string(i + 1) + " has an empty name");
-    if (t.col.count(t.header[i])) throw InputError(path + ":1: column " + t.header[i] + " appears twice");
-    t.col[t.header[i]] = static_cast<int>(i);
-    isText[i] = std::find(text_columns.begin(), text_columns.end(), t.header[i]) != text_columns.end();
-    if (isText[i]) t.text[t.header[i]];
-  }
-  for (std::size_t li = 1; li < lines.size(); ++li) {
-    const std::string& line = lines[li];
-    const std::string where = path + ":" + std::to_string(li + 1);
-    if (line.empty()) {
-      if (li + 1 == lines.size()) break;
-      throw InputError(where + ": empty line");
-    }
-    const std::vector<std::string> f = splitCommas(line);
-    if (f.size() != t.header.size())
-      throw InputError(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(t.header.size()));
-    std::vector<double> row(f.size(), kNaN);
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      if (isText[i]) {
-        t.text[t.header[i]].push_back(f[i]);
-        continue;
-      }
-      if (!parseNumber(f[i], &row[i])) throw InputError(where + ": column " + t.header[i] + ": '" + f[i] + "' is not a number");
-    }
-    t.rows.push_back(std::move(row));
-    t.lines.push_back(static_cast<int>(li + 1));
-  }
-  return t;
-}
-
-nlohmann::json readJsonFile(const std::string& path) {
-  const std::string text = readWhole(path);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ":" + std::to_string(lineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0)) + ": not valid JSON (" +
-                     e.what() + ")");
-  } catch (const nlohmann::json::exception& e) {  // out_of_range: 1e400 (found by fuzzing)
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
-}
 
 double Record::param(const std::string& name) const {
   return records::numberOr(records::objectOrEmpty(j, "params"), name.c_str());

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 
 namespace amos::reports {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "common/Plural.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "world/Gaits.h"
 #include "world/Obstacles.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/Inputs.h"
 #include "reports/Section.h"
 

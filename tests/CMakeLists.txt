@@ -11,6 +11,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/records/CMakeLists.txt)
   add_subdirectory(records)
 endif()
+# render/: the side profiles and climb phases, in-process (amos_render has no Simbody).
+add_subdirectory(render)
 # Across modules: the amos executable run as a subprocess on bad input (cli), and the
 # fuzz targets (fuzz: seeds and crash regressions replayed as GoogleTests in every build;
 # the libFuzzer executables only with clang and -DAMOS_FUZZ=ON, see scripts/fuzz.sh).

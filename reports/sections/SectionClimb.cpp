@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "common/Plural.h"
-#include "reports/Gnuplot.h"
-#include "reports/Animation.h"
-#include "reports/Climb.h"
-#include "reports/RobotPose.h"
+#include "plot/Gnuplot.h"
+#include "render/Animation.h"
+#include "render/Climb.h"
+#include "render/RobotPose.h"
 #include "reports/SectionKit.h"
 
 namespace amos::reports {
@@ -26,7 +26,7 @@ static void climbAnimation(const TrialOutput& trial, const CsvTable& ts, const R
   ao.width = 640, ao.height = 480;
   const double span = ts.rows.back()[0] - ts.rows.front()[0];
   ao.speed = std::max(1.0, std::ceil(span / 30));
-  const Animation a = makeAnimation(trial, ts, g, prof, ao, AnimationFormat::kGif, "climb_animation.gif");
+  const Animation a = makeAnimation(trial.label, trial.summary, ts, g, prof, ao, AnimationFormat::kGif, "climb_animation.gif");
   b.write("figures/climb_animation.gp", a.script);
   runGnuplot(o.gnuplot, (b.root() / "figures").string(), "climb_animation.gp");
   if (!fs::is_regular_file(b.root() / "figures" / "climb_animation.gif"))
@@ -80,7 +80,7 @@ std::optional<Section> climbSection(const SectionInput& si) {
   if (!prof.known) s.remarks.push_back("Obstacle kind '" + prof.kind + "' has no side profile here; the robot is drawn alone.");
   const CsvTable ts = readCsv(pick->dir + "/timeseries.csv");
   if (!ts.skipped_partial.empty()) s.remarks.push_back(ts.skipped_partial);
-  ClimbPicture pic = makeClimbPicture(*pick, ts, g, prof);
+  ClimbPicture pic = makeClimbPicture(pick->label, pick->summary, ts, g, prof);
   for (const auto& n : pic.notices) s.remarks.push_back("Note: " + n + ".");
   s.figures.push_back(b.figure("climb", "The robot climbing, side view", "", {{"climb.csv", pic.csv}}, pic.width, pic.height,
                                pic.script_body));

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "common/Plural.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/SectionKit.h"
 #include "world/Gaits.h"
 

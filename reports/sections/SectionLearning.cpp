@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "common/Plural.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/SectionKit.h"
 #include "records/LearnAggregate.h"
 

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "common/Plural.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/SectionKit.h"
 
 namespace amos::reports {

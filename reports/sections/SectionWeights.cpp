@@ -10,7 +10,7 @@
 #include "common/Plural.h"
 #include "records/JsonFields.h"
 #include "records/LearnAggregate.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 #include "reports/SectionKit.h"
 #include "reports/sections/Builders.h"
 

@@ -1,7 +1,8 @@
-// The readers of result files that `amos report` uses (reports::readCsv for time series,
-// learning curves and tables; reports::readJsonFile for summaries and manifests). The
-// input is written to a scratch file. The first byte chooses the text columns.
-#include "reports/Inputs.h"
+// The readers of result files that `amos report` and `amos render` use (plot/:
+// reports::readCsv for time series, learning curves and tables; reports::readJsonFile for
+// summaries and manifests). The input is written to a scratch file. The first byte chooses the
+// text columns.
+#include "plot/SeriesCsv.h"
 #include "tests/fuzz/FuzzUtil.h"
 
 using namespace amos;

@@ -28,8 +28,6 @@
 #include <sstream>
 #include <tuple>
 
-#include "reports/Climb.h"
-#include "reports/ClimbPhases.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "reports/Welch.h"
@@ -766,50 +764,6 @@ TEST(Report, MalformedCpgRhythmNamesFileAndRow) {
   writeText(t.path / "cpg" / "cpg_rhythm.json", R"({"rows": []})");
   EXPECT_THROW(makeReport(options({t.path / "cpg"}, t.path / "bundle"), log), amos::reports::InputError);
   EXPECT_FALSE(fs::exists(t.path / "bundle"));
-}
-
-TEST(ClimbProfile, ArenaTerracesAheadAndBehindAsTheModelBuildsThem) {
-  const amos::reports::ObstacleProfile p = amos::reports::obstacleProfile("arena:h=0.05,d=0.75,levels=3", 0.215);
-  ASSERT_TRUE(p.known);
-  ASSERT_EQ(p.polygons.size(), 6u);
-  EXPECT_NEAR(p.face_x, 0.965, 1e-12);
-  EXPECT_NEAR(p.height, 0.05, 1e-12);
-  double top = 0, far = 0;
-  for (const auto& poly : p.polygons)
-    for (const auto& [x, z] : poly.pts) top = std::max(top, z), far = std::max(far, x);
-  EXPECT_NEAR(top, 0.15, 1e-12);             // three levels of 5 cm
-  EXPECT_NEAR(far, 0.965 + 2.0 + 10.0, 1e-9);  // the last level is the 10 m plateau
-}
-
-TEST(ClimbPhase, FollowsTheInstantsOfTheClimb) {
-  ClimbInstants c;
-  EXPECT_EQ(climbPhase(c, 0), "walking");  // no obstacle
-  c.obstacle = true;
-  EXPECT_EQ(climbPhase(c, 50), "approach");  // never came near the face
-  c.approach = 10, c.top = 20, c.over = 30;
-  const std::vector<std::pair<std::size_t, std::string>> expect = {
-      {0, "approach"}, {9, "approach"}, {10, "lean"}, {19, "lean"}, {20, "climb"}, {29, "climb"}, {30, "over"}, {99, "over"}};
-  for (const auto& [row, phase] : expect) EXPECT_EQ(climbPhase(c, row), phase) << row;
-  c.over = ClimbInstants::kNever;
-  EXPECT_EQ(climbPhase(c, 99), "climb");
-  c.top = ClimbInstants::kNever;
-  EXPECT_EQ(climbPhase(c, 99), "lean");
-}
-
-TEST(ClimbProfile, PlanFootprintsCoverTheLane) {
-  const ObstacleProfile step = obstacleProfile("step:h=0.1,d=0.5,length=2", 0.215);
-  ASSERT_EQ(step.plan.size(), 1u);
-  EXPECT_DOUBLE_EQ(step.plan[0].pts[0].first, 0.715);
-  EXPECT_DOUBLE_EQ(step.plan[0].pts[2].first, 2.715);
-  EXPECT_DOUBLE_EQ(step.plan[0].pts[0].second, -1.0);
-  EXPECT_DOUBLE_EQ(step.plan[0].pts[1].second, 1.0);
-  const ObstacleProfile carpet = obstacleProfile("carpet:h=0.11,run=0.06", 0.215);
-  ASSERT_EQ(carpet.plan.size(), 2u);
-  EXPECT_TRUE(carpet.plan[0].secondary);  // the drape, lighter
-  const ObstacleProfile hetero = obstacleProfile("hetero:left=0.05,right=0.1", 0.215);
-  ASSERT_EQ(hetero.plan.size(), 2u);
-  EXPECT_DOUBLE_EQ(hetero.plan[0].pts[0].second, 0.0);  // left half: y from 0 to 1
-  EXPECT_DOUBLE_EQ(hetero.plan[0].pts[1].second, 1.0);
 }
 
 // The summary page (issue #14): highest height climbed, ρ1* per cell, experiment 1's

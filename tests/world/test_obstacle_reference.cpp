@@ -18,7 +18,7 @@
 
 #include "experiments/Weights.h"
 #include "model/Obstacles.h"
-#include "reports/Climb.h"
+#include "render/Climb.h"
 
 namespace {
 

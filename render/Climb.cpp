@@ -1,16 +1,16 @@
-#include "reports/Climb.h"
+#include "render/Climb.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "reports/ClimbPhases.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
+#include "render/ClimbPhases.h"
 
 namespace amos::reports {
 
-ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, const RobotGeometry& g,
-                              const ObstacleProfile& profile) {
+ClimbPicture makeClimbPicture(const std::string& label, const nlohmann::json& summary, const CsvTable& ts,
+                              const RobotGeometry& g, const ObstacleProfile& profile) {
   ClimbPicture pic;
   const std::size_t n = ts.rows.size();
   if (n < 2) throw InputError(ts.path + ": fewer than 2 rows; nothing to draw");
@@ -101,8 +101,8 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
          << " back clip\n";
   }
   const std::string obstacle =
-      trial.summary.is_object() && trial.summary.contains("obstacle") && trial.summary["obstacle"].is_string()
-          ? trial.summary["obstacle"].get<std::string>()
+      summary.is_object() && summary.contains("obstacle") && summary["obstacle"].is_string()
+          ? summary["obstacle"].get<std::string>()
           : "unknown";
   body << "set multiplot layout " << nrows << "," << cols << " title \"" << gpString("One trial (n = 1), obstacle " + obstacle)
        << "; left legs dark, right legs light\" noenhanced font \",16\"\n";
@@ -120,7 +120,7 @@ ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, cons
   }
   body << "unset multiplot\n";
   pic.csv = csvText({"panel", "part", "x1_m", "z1_m", "x2_m", "z2_m"}, rows);
-  pic.caption = "Side view of one trial (n = 1; " + trial.label + ", obstacle " + obstacle + ") at t = " + times;
+  pic.caption = "Side view of one trial (n = 1; " + label + ", obstacle " + obstacle + ") at t = " + times;
   pic.script_body = body.str();
   return pic;
 }

@@ -1,4 +1,4 @@
-#include "reports/Animation.h"
+#include "render/Animation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "reports/ClimbPhases.h"
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
+#include "render/ClimbPhases.h"
 #include "common/Plural.h"
 
 namespace amos::reports {
@@ -91,8 +91,9 @@ FramePlan planFrames(const CsvTable& ts, const AnimationOptions& o) {
   return P;
 }
 
-Animation makeAnimation(const TrialOutput& trial, const CsvTable& ts, const RobotGeometry& g, const ObstacleProfile& profile,
-                        const AnimationOptions& o, AnimationFormat f, const std::string& output) {
+Animation makeAnimation(const std::string& label, const nlohmann::json& summary, const CsvTable& ts, const RobotGeometry& g,
+                        const ObstacleProfile& profile, const AnimationOptions& o, AnimationFormat f,
+                        const std::string& output) {
   requirePoseColumns(ts);
   const FramePlan plan = planFrames(ts, o);
   Animation A;
@@ -102,8 +103,8 @@ Animation makeAnimation(const TrialOutput& trial, const CsvTable& ts, const Robo
   A.times = plan.times;
   if (!profile.known) A.notices.push_back("obstacle kind '" + profile.kind + "' has no drawing here; the robot is drawn alone");
   const ClimbInstants climb = findClimbInstants(ts, g, profile);
-  const std::string obstacle = trial.summary.is_object() && trial.summary.contains("obstacle") && trial.summary["obstacle"].is_string()
-                                   ? trial.summary["obstacle"].get<std::string>()
+  const std::string obstacle = summary.is_object() && summary.contains("obstacle") && summary["obstacle"].is_string()
+                                   ? summary["obstacle"].get<std::string>()
                                    : "none";
 
   // One scale for both views (equal axes): plot areas placed in screen coordinates, stacked
@@ -121,7 +122,7 @@ Animation makeAnimation(const TrialOutput& trial, const CsvTable& ts, const Robo
   };
 
   std::ostringstream s;
-  s << "# " << output << ": amos render of " << trial.label << " (obstacle " << obstacle << "), " << amos::plural(A.frames, "frame") << " at "
+  s << "# " << output << ": amos render of " << label << " (obstacle " << obstacle << "), " << amos::plural(A.frames, "frame") << " at "
     << num(o.fps) << " fps, speed x" << num(o.speed) << ", simulated " << fmt("%.3f", plan.t0) << " - " << fmt("%.3f", plan.t1)
     << " s.\n# Re-run alone: gnuplot THIS_FILE (the frames are the data blocks $R below).\n";
   if (f == AnimationFormat::kGif)

@@ -4,12 +4,13 @@
 #pragma once
 
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "reports/Climb.h"
-#include "reports/Inputs.h"
-#include "reports/RobotPose.h"
+#include "plot/SeriesCsv.h"
+#include "render/Climb.h"
+#include "render/RobotPose.h"
 
 namespace amos::reports {
 
@@ -47,8 +48,10 @@ struct Animation {
   std::vector<std::string> phases;   // the phase of each frame
   std::vector<std::string> notices;
 };
+// label: the trial as the script names it; summary: its summary.json (null when absent).
 // `output`: the GIF's file name, relative to where gnuplot runs (MP4: unused).
-Animation makeAnimation(const TrialOutput& trial, const CsvTable& ts, const RobotGeometry& g, const ObstacleProfile& profile,
-                        const AnimationOptions& o, AnimationFormat f, const std::string& output);
+Animation makeAnimation(const std::string& label, const nlohmann::json& summary, const CsvTable& ts, const RobotGeometry& g,
+                        const ObstacleProfile& profile, const AnimationOptions& o, AnimationFormat f,
+                        const std::string& output);
 
 }  // namespace amos::reports

@@ -2,12 +2,13 @@
 // the body poses of its timeseries.csv over the side profile of its obstacle.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "reports/Inputs.h"
-#include "reports/RobotPose.h"
+#include "plot/SeriesCsv.h"
+#include "render/RobotPose.h"
 #include "world/Obstacles.h"
 
 namespace amos::reports {
@@ -28,7 +29,8 @@ struct ClimbPicture {
   std::string caption;      // which trial, which instants
   std::vector<std::string> notices;
 };
-ClimbPicture makeClimbPicture(const TrialOutput& trial, const CsvTable& ts, const RobotGeometry& g,
-                              const ObstacleProfile& profile);
+// label: the trial as the caption names it; summary: its summary.json (null when absent).
+ClimbPicture makeClimbPicture(const std::string& label, const nlohmann::json& summary, const CsvTable& ts,
+                              const RobotGeometry& g, const ObstacleProfile& profile);
 
 }  // namespace amos::reports

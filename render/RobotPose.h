@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/Inputs.h"
+#include "plot/SeriesCsv.h"
 
 namespace amos::reports {
 

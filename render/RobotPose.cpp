@@ -1,4 +1,4 @@
-#include "reports/RobotPose.h"
+#include "render/RobotPose.h"
 
 namespace amos::reports {
 namespace {

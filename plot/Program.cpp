@@ -1,4 +1,4 @@
-#include "reports/Program.h"
+#include "plot/Program.h"
 
 #include <fcntl.h>
 

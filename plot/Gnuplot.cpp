@@ -1,4 +1,4 @@
-#include "reports/Gnuplot.h"
+#include "plot/Gnuplot.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "reports/Program.h"
+#include "plot/Program.h"
 #include "world/Gaits.h"
 
 namespace amos::reports {

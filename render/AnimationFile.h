@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "reports/Animation.h"
+#include "render/Animation.h"
 
 namespace amos::reports {
 

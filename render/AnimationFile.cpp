@@ -1,4 +1,4 @@
-#include "reports/AnimationFile.h"
+#include "render/AnimationFile.h"
 
 #include <stdlib.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "reports/Gnuplot.h"
-#include "reports/Program.h"
+#include "plot/Gnuplot.h"
+#include "plot/Program.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "reports/ClimbPhases.h"
+#include "render/ClimbPhases.h"
 
 #include <algorithm>
 #include <cmath>

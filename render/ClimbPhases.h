@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "reports/Climb.h"
-#include "reports/RobotPose.h"
+#include "render/Climb.h"
+#include "render/RobotPose.h"
 
 namespace amos::reports {
 
