@@ -23,6 +23,7 @@
 #include "records/FileSystem.h"
 #include "sim/Learning.h"
 #include "records/LearnRecord.h"
+#include "records/TrialRecord.h"
 
 extern char** environ;
 
@@ -49,8 +50,9 @@ double wallNow() {
 
 std::string seriesDir(const RunSpec& run) { return "series/" + run.key; }
 
-json numOrNull(const json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key] : json(nullptr);
+// A summary's energy figure: NaN (written as null) when absent or not a number.
+double figureOf(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
 json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
@@ -131,18 +133,28 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   }
   const EnergyRunResult r = runEnergyTrial(su);
   const json& s = r.summary;
-  for (const char* k : {"outcome", "reason", "time_s", "distance_m", "lateral_m", "speed_m_s", "max_pitch_deg",
-                        "max_roll_deg", "control_steps", "reflex_periods", "max_bj_deg"})
-    if (s.contains(k)) rec[k] = s[k];
-  rec["energy_ws"] = numOrNull(s, "energy_ws");
-  rec["mean_current_a"] = numOrNull(s, "mean_current_a");
-  rec["mean_power_w"] = numOrNull(s, "mean_power_w");
-  rec["specific_resistance"] = numOrNull(s, "specific_resistance");
+  records::TrialRecord t;  // the trial record's fields (records/TrialRecord.h), from the trial's summary
+  t.outcome = s["outcome"].get<std::string>();
+  t.reason = s["reason"].get<std::string>();
+  t.time_s = s["time_s"].get<double>();
+  t.distance_m = s["distance_m"].get<double>();
+  t.lateral_m = s["lateral_m"].get<double>();
+  t.speed_m_s = s["speed_m_s"].get<double>();
+  t.max_pitch_deg = s["max_pitch_deg"].get<double>();
+  t.max_roll_deg = s["max_roll_deg"].get<double>();
+  t.control_steps = s["control_steps"].get<long>();
+  t.reflex_periods = s["reflex_periods"].get<long>();
+  t.max_bj_deg = s["max_bj_deg"].get<double>();
+  t.energy_ws = figureOf(s, "energy_ws");
+  t.mean_current_a = figureOf(s, "mean_current_a");
+  t.mean_power_w = figureOf(s, "mean_power_w");
+  t.specific_resistance = figureOf(s, "specific_resistance");
   if (s.contains("energetics")) {
     const json& e = s["energetics"];
-    if (e.contains("energy_by_group_ws")) rec["energy_by_group_ws"] = e["energy_by_group_ws"];
-    if (e.contains("energy_by_leg_ws")) rec["energy_by_leg_ws"] = e["energy_by_leg_ws"];
+    if (e.contains("energy_by_group_ws")) t.energy_by_group_ws = records::breakdownFromJson(e["energy_by_group_ws"]);
+    if (e.contains("energy_by_leg_ws")) t.energy_by_leg_ws = records::breakdownFromJson(e["energy_by_leg_ws"]);
   }
+  t.writeTo(rec);
   if (run.keep_series) records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
   return rec;
 }
@@ -312,20 +324,22 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const double dist = x1 - x0;
   const std::string stop = bj.value("stop", "");
   const bool linkOk = stop == "duration";
-  rec["outcome"] = !linkOk ? "link-failed" : dist >= c.distance_m ? "success" : "ended";
-  rec["reason"] = !linkOk ? "amos robot stopped by " + stop + ": " + bj.value("message", "")
-                          : dist >= c.distance_m ? "the trunk advanced the goal distance on the emulated robot"
-                                                 : "duration over before the goal distance";
-  rec["time_s"] = c.duration_s;
-  rec["distance_m"] = dist;
-  rec["lateral_m"] = lateral;
-  rec["link"] = bj.value("link", json::object());
+  records::TrialRecord t;  // the trial record's fields (records/TrialRecord.h)
+  t.outcome = !linkOk ? "link-failed" : dist >= c.distance_m ? "success" : "ended";
+  t.reason = !linkOk ? "amos robot stopped by " + stop + ": " + bj.value("message", "")
+                     : dist >= c.distance_m ? "the trunk advanced the goal distance on the emulated robot"
+                                            : "duration over before the goal distance";
+  t.time_s = c.duration_s;
+  t.distance_m = dist;
+  t.lateral_m = lateral;
+  t.link = bj.value("link", json::object());
   if (bj.contains("log_summary")) {
     const json& ls = bj["log_summary"];
-    rec["energy_ws"] = numOrNull(ls, "energy_ws");
-    rec["mean_current_a"] = numOrNull(ls, "mean_current_a");
-    rec["mean_power_w"] = numOrNull(ls, "mean_power_w");
+    t.energy_ws = figureOf(ls, "energy_ws");
+    t.mean_current_a = figureOf(ls, "mean_current_a");
+    t.mean_power_w = figureOf(ls, "mean_power_w");
   }
+  t.writeTo(rec);
   return rec;
 }
 

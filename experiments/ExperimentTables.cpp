@@ -12,6 +12,7 @@
 #include "records/JsonFields.h"
 #include "records/LearnAggregate.h"
 #include "records/LearnRecord.h"
+#include "records/TrialRecord.h"
 #include "records/Stats.h"
 
 namespace amos::app {
@@ -31,6 +32,7 @@ using records::countOr0;
 using records::isTrue;
 using records::numberOr;
 using records::textOr;
+using records::valueOrNaN;
 const json& paramsOf(const json& r) { return records::objectOrEmpty(r, "params"); }
 
 // Groups records by a cell id, in first-seen order of the ids produced by `order`.
@@ -196,9 +198,9 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
       std::map<std::string, int> n;
       std::vector<double> ts;
       for (const json* r : rs) {
-        const std::string o = textOr(*r, "outcome");
-        ++n[o];
-        if (o == "success") ts.push_back(numberOr(*r, "time_s"));
+        const records::TrialRecord t = records::TrialRecord::fromJson(*r);
+        ++n[t.outcome.value_or("")];
+        if (t.succeeded()) ts.push_back(valueOrNaN(t.time_s));
       }
       const double sr = double(n["success"]) / double(rs.size());
       if (std::isfinite(numberOr(p, "h_m")) && std::isfinite(numberOr(p, "c")))  // (NaN is no map key)
@@ -252,11 +254,12 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
       std::vector<double> en, eps, t, pw;
       int succ = 0, refl = 0;
       for (const json* r : rs) {
-        if (textOr(*r, "outcome") == "success") ++succ;
-        if (numberOr(*r, "reflex_periods", 0) > 0) ++refl;
-        for (auto [k, v] : {std::pair<const char*, std::vector<double>*>{"energy_ws", &en},
-                            {"specific_resistance", &eps}, {"time_s", &t}, {"mean_power_w", &pw}})
-          if (std::isfinite(numberOr(*r, k))) v->push_back(numberOr(*r, k));
+        const records::TrialRecord tr = records::TrialRecord::fromJson(*r);
+        if (tr.succeeded()) ++succ;
+        if (tr.reflex_periods.value_or(0) > 0) ++refl;
+        for (auto [f, v] : {std::pair<const std::optional<double>*, std::vector<double>*>{&tr.energy_ws, &en},
+                            {&tr.specific_resistance, &eps}, {&tr.time_s, &t}, {&tr.mean_power_w, &pw}})
+          if (std::isfinite(valueOrNaN(*f))) v->push_back(**f);
       }
       const records::Stats E = records::stats(en), X = records::stats(eps), T = records::stats(t);
       const double em = E.mean, es = E.sd, xm = X.mean, xs = X.sd, tm = T.mean, tsd = T.sd;
@@ -279,13 +282,13 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
   for (const std::string& id : g.order)
     for (const json* r : g.by.at(id)) {
       const json& p = paramsOf(*r);
-      static const json kNoLink = json::object();
-      const json& link = r->contains("link") ? (*r)["link"] : kNoLink;
-      csv << (*r)["key"].get<std::string>() << ',' << textOr(*r, "outcome") << ',' << num(numberOr(p, "h_m")) << ','
-          << gaitOf(p) << ',' << num(numberOr(p, "c")) << ',' << num(numberOr(p, "rho1")) << ',' << num(numberOr(*r, "distance_m"))
-          << ',' << num(numberOr(*r, "lateral_m")) << ',' << num(numberOr(*r, "time_s")) << ',' << countOr0(link, "cycles") << ','
-          << countOr0(link, "valid") << ',' << countOr0(link, "skipped") << ',' << num(numberOr(*r, "energy_ws")) << ','
-          << num(numberOr(*r, "mean_current_a")) << '\n';
+      const records::TrialRecord t = records::TrialRecord::fromJson(*r);
+      const json link = t.link.value_or(json::object());
+      csv << (*r)["key"].get<std::string>() << ',' << t.outcome.value_or("") << ',' << num(numberOr(p, "h_m")) << ','
+          << gaitOf(p) << ',' << num(numberOr(p, "c")) << ',' << num(numberOr(p, "rho1")) << ',' << num(valueOrNaN(t.distance_m))
+          << ',' << num(valueOrNaN(t.lateral_m)) << ',' << num(valueOrNaN(t.time_s)) << ',' << countOr0(link, "cycles") << ','
+          << countOr0(link, "valid") << ',' << countOr0(link, "skipped") << ',' << num(valueOrNaN(t.energy_ws)) << ','
+          << num(valueOrNaN(t.mean_current_a)) << '\n';
     }
   write("tables/transfer.csv", csv.str(), out);
   return out;

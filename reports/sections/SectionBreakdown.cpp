@@ -10,6 +10,7 @@
 #include "common/Plural.h"
 #include "reports/Gnuplot.h"
 #include "reports/SectionKit.h"
+#include "records/TrialRecord.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -22,21 +23,25 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
   Section s{"energy-breakdown", "Energy per joint group and per leg", "", "", {}, {}, {}, {}, {}, {}};
   struct Cond {
     std::string label;
-    std::vector<const json*> js;
+    std::vector<records::TrialRecord> js;  // records, or trial summaries read as one (their energetics.*)
   };
   std::vector<Cond> conds;
   std::string source;
   {
-    std::map<Condition, std::vector<const json*>> by;
+    std::map<Condition, std::vector<records::TrialRecord>> by;
     nameConditionsIfSeveral(recordsOf(in, "energy", "trial"));
-    for (const Record* R : recordsOf(in, "energy", "trial"))
-      if (energyByGroupOf(R->j) && energyByLegOf(R->j)) by[conditionOf(*R)].push_back(&R->j);
+    for (const Record* R : recordsOf(in, "energy", "trial")) {
+      records::TrialRecord t = records::TrialRecord::fromJson(R->j);
+      if (t.energy_by_group_ws && t.energy_by_leg_ws) by[conditionOf(*R)].push_back(std::move(t));
+    }
     for (const auto& [c, js] : by) conds.push_back({c.label(), js});
     source = "the energy experiment's trials, mean over repetitions";
   }
   if (conds.empty()) {
-    for (const TrialOutput& t : in.trials)
-      if (energyByGroupOf(t.summary) && energyByLegOf(t.summary)) conds.push_back({t.label, {&t.summary}});
+    for (const TrialOutput& o : in.trials) {
+      records::TrialRecord t = records::TrialRecord::fromJson(o.summary);
+      if (t.energy_by_group_ws && t.energy_by_leg_ws) conds.push_back({o.label, {std::move(t)}});
+    }
     source = "single trials";
   }
   if (conds.empty()) {
@@ -56,9 +61,10 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
       const auto& parts = panel == 0 ? groups : legs;
       for (std::size_t p = 0; p < parts.size(); ++p) {
         std::vector<double> v;
-        for (const json* j : conds[c].js) {
-          const json* o = panel == 0 ? energyByGroupOf(*j) : energyByLegOf(*j);
-          if (o->contains(parts[p]) && (*o)[parts[p]].is_number()) v.push_back((*o)[parts[p]].get<double>());
+        for (const records::TrialRecord& t : conds[c].js) {
+          const std::map<std::string, double>& o = panel == 0 ? *t.energy_by_group_ws : *t.energy_by_leg_ws;
+          const auto it = o.find(parts[p]);
+          if (it != o.end() && !std::isnan(it->second)) v.push_back(it->second);  // (a null entry reads NaN)
         }
         const Stat st = stat(v);
         const double x = static_cast<double>(p) + (static_cast<double>(c) - (nc - 1) / 2) * w;

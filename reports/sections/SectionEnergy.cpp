@@ -11,6 +11,7 @@
 #include "common/Plural.h"
 #include "reports/Gnuplot.h"
 #include "reports/Welch.h"
+#include "records/TrialRecord.h"
 
 namespace amos::reports {
 
@@ -18,14 +19,15 @@ EnergyTable energyTable(const Inputs& in) {
   EnergyTable e;
   const auto recs = recordsOf(in, "energy", "trial");
   nameConditionsIfSeveral(recs);
-  std::map<Condition, std::vector<const Record*>> by;
+  std::map<Condition, std::vector<records::TrialRecord>> by;  // the trial records (records/TrialRecord.h)
   int& noEnergy = e.noEnergy;
   for (const Record* R : recs) {
-    if (std::isnan(energyWsOf(R->j))) {
+    records::TrialRecord t = records::TrialRecord::fromJson(R->j);
+    if (std::isnan(records::valueOrNaN(t.energy_ws))) {
       ++noEnergy;
       continue;
     }
-    by[conditionOf(*R)].push_back(R);
+    by[conditionOf(*R)].push_back(std::move(t));
   }
   if (by.empty()) {
     e.notice = recs.empty() ? "no records of experiment \"energy\" (amos run energy) among the inputs"
@@ -47,11 +49,11 @@ EnergyTable energyTable(const Inputs& in) {
   for (const auto& [cond, rs] : by) {
     std::vector<double> e, eps;
     int ok = 0;
-    for (const Record* R : rs) {
-      e.push_back(energyWsOf(R->j));
-      const double x = specificResistanceOf(R->j);
+    for (const records::TrialRecord& t : rs) {
+      e.push_back(*t.energy_ws);
+      const double x = records::valueOrNaN(t.specific_resistance);
       if (std::isfinite(x)) eps.push_back(x);
-      ok += R->outcome == "success";
+      ok += t.succeeded();
     }
     const Stat se = stat(e), sx = stat(eps);
     md.rows.push_back({cond.label(), std::to_string(se.n), std::to_string(ok), pm(se, "%.1f"), pm(sx, "%.2f")});

@@ -10,7 +10,7 @@
 #include "common/Plural.h"
 #include "reports/Gnuplot.h"
 #include "reports/SectionKit.h"
-#include "records/JsonFields.h"
+#include "records/TrialRecord.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -33,8 +33,9 @@ std::optional<Section> energySweepSection(const SectionInput& si) {
     if (at != std::string::npos) run = std::atof(spec.c_str() + at + 4);
     const double w = std::isnan(R->param("omega")) ? 1.0 : R->param("omega");
     auto& v = by[{w, run}];
-    const double vals[3] = {energyWsOf(R->j), specificResistanceOf(R->j),
-                            records::numberOr(R->j, "time_s")};
+    const records::TrialRecord t = records::TrialRecord::fromJson(R->j);
+    const double vals[3] = {records::valueOrNaN(t.energy_ws), records::valueOrNaN(t.specific_resistance),
+                            records::valueOrNaN(t.time_s)};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(vals[k])) v[k].push_back(vals[k]);
     runs.insert(run);

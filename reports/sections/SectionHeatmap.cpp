@@ -10,6 +10,7 @@
 #include "common/Plural.h"
 #include "reports/Gnuplot.h"
 #include "reports/SectionKit.h"
+#include "records/TrialRecord.h"
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -29,7 +30,7 @@ HeatmapCells heatmapCells(const std::vector<const Record*>& recs) {
     const double hr = std::round(h * 1e5) / 1e5;
     HeatmapCell& c = by[cfg][{hr, g}];
     ++c.n;
-    c.ok += R->outcome == "success";
+    c.ok += records::TrialRecord::fromJson(R->j).succeeded();
     heights.insert(hr);
     gaitSet.insert(g);
   }
