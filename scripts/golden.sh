@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Characterisation outputs of one amos binary, for refactorings that must not change
 # behaviour (#15): every command's --help, short trials over each obstacle kind and gait,
-# refused specs, short learning runs, tiny experiment runs, energy-study, the CPG rhythm and
+# refused specs, short learning runs, tiny experiment runs (energy too), energy-study, the CPG rhythm and
 # report bundles (robot, log, validate and emulate are covered by tests/bridge). Usage:
 #   scripts/golden.sh AMOS OUTDIR        # writes OUTDIR (replaced)
 #   diff -r OUT_BEFORE OUT_AFTER         # must print nothing
@@ -57,6 +57,11 @@ run run-heatmap run heatmap --quick --heights 0.04 --gaits wave --trials 2 --rho
 run run-complex run complex --quick --obstacles step8 --trials 1 --time-limit 30 --jobs 2 \
   --out "$out/run-complex.d"
 run cpg cpg --c-step 0.01 --json --out "$out/cpg.d"
+# The trial records of experiment 6 (records/TrialRecord.h), its tables and sections. (Not
+# transfer: amos robot's current log runs on the wall clock, so its energy differs run to run.)
+run run-energy run energy --quick --obstacles carpet11,none --omegas 1 --trials 1 --rho1 0.3 --time-limit 4 \
+  --series first --jobs 2 --out "$out/run-energy.d"
+run report-energy report "$out/run-energy.d" --out "$out/report-energy.d"
 run energy-study energy-study --rho1 0.3 --reps 1 --time-limit 20 --json --out "$out/energy-study.d"
 run report report "$out/run-weights.d" "$out/run-heatmap.d" "$out/run-complex.d" "$out/trial-step_h_0.08.d" "$out/cpg.d" \
   --out "$out/report.d"
