@@ -2,7 +2,8 @@
 // Fig. 9 (reports/) aggregate the same records the same way (records/LearnAggregate.h):
 // before records/, a diverged run entered the bundle's mean but not the table's, and a
 // one-run cell had SD 0 in the table and NaN in the bundle. Also: weights.json keeps being
-// readable, old (sd 0) and new (sd null), the shipped table included.
+// readable, old (sd 0) and new (sd null), the shipped table included; the transfer and energy
+// tables read the trial record (records/TrialRecord.h), old spellings included.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -173,4 +174,39 @@ TEST(Agreement, EnergyTableOfOneTrialShowsNoSd) {
     EXPECT_TRUE(next != std::string::npos && md[next] != '|') << "a dangling ± in\n" << md;
   }
   EXPECT_EQ(md.find("± 0"), std::string::npos) << md;
+}
+
+// The run's transfer table reads the trial record (records/TrialRecord.h): the link counters,
+// the energy figures, and nothing made up where a field is absent, null or mistyped.
+TEST(Agreement, TransferTableReadsTheTrialRecord) {
+  const json params = {{"h_m", 0.05}, {"gait", "wave"}, {"c", 0.03}, {"rho1", 0.3}, {"rep", 0}};
+  const json ok = {{"key", "h=0.050/c=0.03/rep=0"}, {"experiment", "transfer"}, {"kind", "trial"}, {"params", params},
+                   {"outcome", "ended"}, {"distance_m", 0.057}, {"lateral_m", 0.003}, {"time_s", 3.0},
+                   {"link", {{"cycles", 81}, {"valid", 80}, {"skipped", 1}, {"bytes_received", 2673}}},
+                   {"energy_ws", 163.5}, {"mean_current_a", 11.0}};
+  const json odd = {{"key", "h=0.050/c=0.03/rep=1"}, {"experiment", "transfer"}, {"kind", "trial"}, {"params", params},
+                    {"outcome", "link-failed"}, {"distance_m", "far"}, {"time_s", 3.0}, {"link", 7},
+                    {"energy_ws", nullptr}};
+  const amos::app::ExperimentConfig cfg = amos::app::loadExperiment(amos::app::experimentFilePath("transfer"), true);
+  std::string csv;
+  for (const auto& [rel, text] : amos::app::tableFiles(cfg, {odd, ok}))
+    if (rel == "tables/transfer.csv") csv = text;
+  EXPECT_EQ(csv,
+            "key,outcome,h_m,gait,c,rho1,distance_m,lateral_m,time_s,cycles,valid,skipped,energy_ws,mean_current_a\n"
+            "h=0.050/c=0.03/rep=0,ended,0.05,wave,0.03,0.3,0.057,0.003,3,81,80,1,163.5,11\n"
+            "h=0.050/c=0.03/rep=1,link-failed,0.05,wave,0.03,0.3,,,3,0,0,0,,\n");
+}
+
+// The run's energy table reads a trial's energy under its old spelling too, as the bundle's
+// Table 1 always did (one reader of the trial record for both).
+TEST(Agreement, EnergyTableReadsTheOldSpelling) {
+  const json rec = {{"key", "obstacle=carpet/c=0.03/omega=1/rep=0"}, {"experiment", "energy"}, {"kind", "trial"},
+                    {"params", {{"obstacle_name", "carpet"}, {"obstacle", "carpet:h=0.11"}, {"gait", "wave"}, {"c", 0.03},
+                                {"omega", 1.0}, {"rho1", 0.28}, {"rep", 0}}},
+                    {"outcome", "success"}, {"energy_Ws", 2171.0}, {"reflex_periods", 3}};
+  const amos::app::ExperimentConfig cfg = amos::app::loadExperiment(amos::app::experimentFilePath("energy"), true);
+  std::string csv;
+  for (const auto& [rel, text] : amos::app::tableFiles(cfg, {rec}))
+    if (rel == "tables/energy.csv") csv = text;
+  EXPECT_NE(csv.find("carpet,\"carpet:h=0.11\",wave,0.03,1,0.28,1,1,1,2171,"), std::string::npos) << csv;
 }
