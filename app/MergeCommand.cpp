@@ -2,7 +2,8 @@
 // the shards of one experiment (`amos run --shard K/N`), or sub-grids of it (`--heights`,
 // `--gaits`, fewer `--trials`: a column run first), into one, refusing directories made with
 // different configurations and runs recorded twice; recomputes the tables (and the weights
-// table) from the joined records.
+// table) from the joined records. A learning experiment's directory run with a smaller
+// budget (time_limit_s) joins too, less its runs that used that budget up (--time-limit).
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "records/FileSystem.h"
+#include "records/LearnRecord.h"
 #include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
 #include "common/Plural.h"
@@ -30,6 +32,18 @@ namespace {
 json withoutGridSelection(json config) {
   for (const char* k : {"heights_m", "gaits", "configs", "obstacles", "trials", "omegas"}) config.erase(k);
   return config;
+}
+
+// A learning run's simulated-time budget (config.time_limit_s); 0 if absent.
+double budgetOf(const json& manifest) {
+  if (!manifest.contains("config") || !manifest["config"].is_object()) return 0;
+  const json& c = manifest["config"];
+  return c.contains("time_limit_s") && c["time_limit_s"].is_number() ? c["time_limit_s"].get<double>() : 0;
+}
+
+std::string dataFingerprint(const json& manifest, const char* file) {
+  const json& d = manifest.contains("data") && manifest["data"].is_object() ? manifest["data"] : json::object();
+  return d.contains(file) && d[file].is_object() ? d[file].value("fnv1a", "") : "";
 }
 
 bool sameDataFiles(const json& a, const json& b) {
@@ -53,7 +67,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   std::vector<std::string> positional, args;
   for (size_t i = 0; i < argsIn.size(); ++i) {
     const std::string& a = argsIn[i];
-    if (a == "--out" && i + 1 < argsIn.size()) {
+    if ((a == "--out" || a == "--time-limit") && i + 1 < argsIn.size()) {
       args.push_back(a), args.push_back(argsIn[++i]);
     } else if (!a.empty() && a[0] == '-') {
       args.push_back(a);
@@ -64,13 +78,21 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   po::options_description o("merge options");
   o.add_options()
       ("out", po::value<std::string>(), "merged results directory (else the first directory given)")
-      ("allow-incomplete", "write the merge even if runs of the experiment are missing (manifest complete: false)");
+      ("allow-incomplete", "write the merge even if runs of the experiment are missing (manifest complete: false)")
+      ("time-limit", po::value<double>(), "learning experiments: the merged directory's simulated-time budget [s] "
+                                          "(default: the grid's); inputs run with a smaller one lose their runs "
+                                          "that used it up, to run again on resume");
   po::variables_map vm;
   if (!parseOptions("merge", "OUT SHARD_DIR... | SHARD_DIR... --out OUT", o, args, vm,
                     "\nEvery SHARD_DIR must hold a manifest.json and records.jsonl of the same experiment and\n"
                     "configuration (config_hash), or of a sub-grid of the largest one: the same configuration\n"
                     "but fewer heights, gaits, configs, obstacles, omegas or trials (amos run --heights 0.11\n"
                     "--gaits wave, or --trials 5 of a 20-trial grid), whose runs have the grid's keys and seeds.\n"
+                    "A learning experiment's directory (weights, complex, convergence) run with a smaller\n"
+                    "budget (time_limit_s) than the merge's (--time-limit S, else the grid's) joins too: its\n"
+                    "records that ended before the budget (converged, diverged) are taken, those that used it\n"
+                    "up (not-converged) left out, to run again when OUT resumes as the grid at S. A budget is\n"
+                    "never reduced: an input with a larger one than the merge's is refused.\n"
                     "A run key found twice, a missing run (unless --allow-incomplete) or an OUT that\n"
                     "already has results is refused (exit 2).\n"))
     return 0;
@@ -106,30 +128,79 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     s.records = rf.records;
     shards.push_back(std::move(s));
   }
-  // The grid is the largest directory's; the others are its shards or sub-grids of it.
+  // The grid is the largest directory's (of equal ones, learning: the largest budget's); the
+  // others are its shards or sub-grids of it.
+  ExperimentConfig kindOf;
+  kindOf.experiment = shards.front().manifest.value("experiment", "");
+  const bool learning = kindOf.kind() == "learn";
   size_t gi = 0;
-  for (size_t i = 1; i < shards.size(); ++i)
-    if (shards[i].manifest.value("runs_total", 0L) > shards[gi].manifest.value("runs_total", 0L)) gi = i;
+  for (size_t i = 1; i < shards.size(); ++i) {
+    const long n = shards[i].manifest.value("runs_total", 0L), g = shards[gi].manifest.value("runs_total", 0L);
+    if (n > g || (learning && n == g && budgetOf(shards[i].manifest) > budgetOf(shards[gi].manifest))) gi = i;
+  }
   const Shard& grid = shards[gi];
   const json& first = grid.manifest;
+  // The merge's learning budget: --time-limit raises the grid's, never lowers it.
+  const double gridBudget = budgetOf(first);
+  double budget = gridBudget;
+  if (vm.count("time-limit")) {
+    budget = vm["time-limit"].as<double>();
+    if (!learning)
+      throw UsageError("merge: --time-limit raises the budget of learning runs (weights, complex, convergence); " +
+                       grid.dir + " holds " + first.value("experiment", "") + " runs");
+    if (!(budget > 0 && budget <= 1e6)) throw UsageError("merge: --time-limit must be in (0, 1e6] s");
+    if (budget < gridBudget)
+      throw UsageError("merge: --time-limit " + formatNumber(budget) + " is below the budget of " + grid.dir + " (" +
+                       formatNumber(gridBudget) + " s): a learning budget is never reduced");
+  }
   std::map<std::string, std::string> subgrids;  // dir -> how its grid differs; its records are checked below
+  std::set<std::string> selection;              // dirs of fewer cells or trials than the grid
+  std::map<std::string, double> smaller;        // dir -> its budget, below the merge's
   for (const Shard& s : shards) {
     if (s.manifest.value("experiment", "") != first.value("experiment", ""))
       throw UsageError("merge: " + s.dir + " is experiment '" + s.manifest.value("experiment", "") + "', " +
                        grid.dir + " is '" + first.value("experiment", "") + "'");
+    if (learning && budgetOf(s.manifest) > budget)
+      throw UsageError("merge: " + s.dir + " was run with a learning budget of " + formatNumber(budgetOf(s.manifest)) +
+                       " s, more than the merge's " + formatNumber(budget) + " s (" +
+                       (vm.count("time-limit") ? std::string("--time-limit") : "the budget of the grid, " + grid.dir) +
+                       "): a budget is never reduced (its runs that used it up have no record of a smaller one); "
+                       "give --time-limit " + formatNumber(budgetOf(s.manifest)) + " to raise the others' to it");
+    if (learning && budgetOf(s.manifest) < budget) smaller[s.dir] = budgetOf(s.manifest);
     if (s.manifest.value("config_hash", "") != first.value("config_hash", "")) {
-      const json a = withoutGridSelection(first.value("config", json::object()));
-      const json b = withoutGridSelection(s.manifest.value("config", json::object()));
+      json a = withoutGridSelection(first.value("config", json::object()));
+      json b = withoutGridSelection(s.manifest.value("config", json::object()));
+      if (learning) a.erase("time_limit_s"), b.erase("time_limit_s");  // the budgets: above
       std::string diff = configDifferences(a, b);
       if (diff.empty() && !sameDataFiles(first, s.manifest)) diff = "the robot or electrical data files differ";
       if (!diff.empty())
         throw UsageError("merge: " + s.dir + " was made with a different configuration than " + grid.dir + " (" +
                          diff + ")");
-      subgrids[s.dir] = configDifferences(first.value("config", json::object()), s.manifest.value("config", json::object()));
+      json fa = first.value("config", json::object()), fb = s.manifest.value("config", json::object());
+      subgrids[s.dir] = configDifferences(fa, fb);
+      if (learning) fa.erase("time_limit_s"), fb.erase("time_limit_s");
+      if (!configDifferences(fa, fb).empty()) selection.insert(s.dir);
     }
     if (s.manifest.value("git_commit", "") != first.value("git_commit", ""))
       std::cerr << "amos merge: warning: " << s.dir << " was made by commit " << s.manifest.value("git_commit", "")
                 << ", " << grid.dir << " by " << first.value("git_commit", "") << "\n";
+  }
+  // A smaller budget's input gives the records that ended before it (LearnRecord::endedBeforeBudget):
+  // the merge's budget would end those runs in the same way; the others run again on resume.
+  std::map<std::string, size_t> leftOut;
+  for (Shard& s : shards) {
+    if (!smaller.count(s.dir)) continue;
+    std::vector<json> taken;
+    for (json& r : s.records)
+      if (records::LearnRecord::fromJson(r).endedBeforeBudget()) taken.push_back(std::move(r));
+    const size_t left = s.records.size() - taken.size();
+    s.records = std::move(taken);
+    std::cerr << "amos merge: took " << amos::plural(s.records.size(), "record") << " of " << s.dir << ", "
+              << (left == 0 ? "none used up its " + formatNumber(smaller[s.dir]) + " s budget\n"
+                            : "left out " + std::to_string(left) + " that used up its " + formatNumber(smaller[s.dir]) +
+                                  " s budget: " + (left == 1 ? "it runs" : "they run") + " again at " +
+                                  formatNumber(budget) + " s when " + out + " resumes\n");
+    leftOut[s.dir] = left;
   }
   // Each run once (docs/results.md): a record found again, identical, in another directory
   // (a merged directory and one of its shards) counts once; a different record of the same
@@ -162,6 +233,16 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     validate(cfg);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(firstManifest + ": config: " + e.what());
+  }
+  json m = first;
+  if (budget != gridBudget) {  // the grid's configuration at the merge's budget, and its hash as amos run makes it
+    const std::string desc = dataFingerprint(first, "description"), el = dataFingerprint(first, "electrical");
+    if (configHashOf(cfg, desc, el) != first.value("config_hash", ""))
+      throw std::runtime_error("merge: " + firstManifest + ": its config_hash is not the one this amos computes for "
+                               "its config; cannot raise its budget");
+    cfg.time_limit_s = budget;
+    m["config"]["time_limit_s"] = budget;
+    m["config_hash"] = configHashOf(cfg, desc, el);
   }
   const std::vector<RunSpec> runs = makeRuns(cfg, 0);
   std::map<std::string, size_t> order;
@@ -207,15 +288,25 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     for (const json* r : all) text += r->dump() + "\n";
     records::writeFileAtomic(out + "/records.jsonl", text);
   }
-  // Kept time series: copied.
-  for (const Shard& s : shards)
-    if (fs::exists(s.dir + "/series"))
-      fs::copy(s.dir + "/series", out + "/series", fs::copy_options::recursive | fs::copy_options::skip_existing);
+  // Kept time series: copied; of a smaller budget's input only those of the records taken.
+  const auto copyOptions = fs::copy_options::recursive | fs::copy_options::skip_existing;
+  for (const Shard& s : shards) {
+    if (!fs::exists(s.dir + "/series")) continue;
+    if (!smaller.count(s.dir)) {
+      fs::copy(s.dir + "/series", out + "/series", copyOptions);
+      continue;
+    }
+    for (const json& r : s.records) {
+      const std::string rel = r.contains("series") && r["series"].is_string() ? r["series"].get<std::string>() : "";
+      if (rel.rfind("series/", 0) != 0 || rel.find("..") != std::string::npos || !fs::exists(s.dir + "/" + rel)) continue;
+      fs::create_directories(out + "/" + rel);
+      fs::copy(s.dir + "/" + rel, out + "/" + rel, copyOptions);
+    }
+  }
   std::vector<json> recs;
   for (const json* r : all) recs.push_back(*r);
   writeTables(out, cfg, recs);
 
-  json m = first;
   std::string started = first.value("started", ""), finished;
   json from = json::array();
   json seeds = json::object();
@@ -226,9 +317,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     from.push_back({{"dir", s.dir}, {"shard", field("shard")}, {"records", s.records.size()},
                     {"started", field("started")}, {"finished", field("finished")},
                     {"complete", s.manifest.value("complete", false)}, {"config_hash", field("config_hash")},
-                    {"subgrid", subgrids.count(s.dir) > 0}, {"machine", field("machine")},
+                    {"subgrid", selection.count(s.dir) > 0}, {"machine", field("machine")},
                     {"amos_version", field("amos_version")}, {"git_commit", field("git_commit")},
                     {"sessions", s.manifest.value("sessions", json::array())}});
+    if (smaller.count(s.dir)) from.back()["time_limit_s"] = smaller[s.dir], from.back()["left_out"] = leftOut[s.dir];
     if (s.manifest.contains("seeds") && s.manifest["seeds"].contains("runs"))
       for (const auto& [k, v] : s.manifest["seeds"]["runs"].items()) seeds[k] = v;
   }

@@ -15,7 +15,12 @@ using nlohmann::json;
 
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path) {
-  return records::fnv1aHex(cfg.hash() + ":" + records::fileHash(description_path) + ":" + records::fileHash(electrical_path));
+  return configHashOf(cfg, records::fileHash(description_path), records::fileHash(electrical_path));
+}
+
+std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
+                         const std::string& electrical_fnv1a) {
+  return records::fnv1aHex(cfg.hash() + ":" + description_fnv1a + ":" + electrical_fnv1a);
 }
 
 json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,

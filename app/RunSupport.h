@@ -14,6 +14,9 @@ namespace amos::app {
 // weights table was found, but with its fingerprint) and the robot and electrical data files.
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path);
+// The same from the data files' fingerprints (a manifest's data.description/electrical.fnv1a).
+std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
+                         const std::string& electrical_fnv1a);
 
 nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                            const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,

@@ -24,6 +24,12 @@ struct LearnRecord {
   bool diverged() const { return outcome == "diverged"; }
   // Did not diverge, and converged by its outcome (or, in records of other writers, its flag).
   bool hasConverged() const { return !diverged() && (outcome == "converged" || converged); }
+  // Ended by the learner itself, not by its simulated-time budget: converged (looked at
+  // before the budget in every period) or diverged. A run is determined by its seed and
+  // parameters and the budget only ends it, so such a record is the one a run with any
+  // larger budget writes too; a not-converged one used its budget up (sim/Learning.cpp), and
+  // anything else is not known to be (amos merge --time-limit runs both again).
+  bool endedBeforeBudget() const { return outcome == "converged" || outcome == "diverged"; }
 
   // Sets these fields in `record` (a NaN convergence time as null).
   void writeTo(nlohmann::json& record) const;
