@@ -282,6 +282,101 @@ TEST(Merge, SubGridsMergeIntoTheGridAndItResumes) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// A learning grid run at a budget of 60 s simulated joins the grid at 120 s (merge --time-limit):
+// its run that converged before 60 s is taken, the one that used the 60 s up left out; the
+// merged directory resumes at 120 s running only that one, and ends with the records,
+// learning curves and tables of one uninterrupted run at 120 s. A budget is never reduced.
+TEST(Merge, SmallerLearningBudgetJoinsWithoutItsRunsThatUsedItUp) {
+  TempDir t;
+  auto weights = [](const std::string& out, const std::string& heights, const std::string& budget,
+                    std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"run", "weights", "--heights", heights, "--gaits", "fast-tripod", "--trials", "1",
+                                  "--convergence-time", "30", "--episode-limit", "30", "--obstacle",
+                                  "step:h={h},d=0.3", "--series", "all", "--jobs", "2", "--time-limit", budget,
+                                  "--out", out};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  // h = 2 cm: no reflex, converged after 30 s; 10 cm: rho1 still changing at 60 s, converged later
+  const std::string small = t.path() + "/b60", ref = t.path() + "/b120", merged = t.path() + "/merged";
+  const std::string low = "h=0.020/c=0.18/rep=0", high = "h=0.100/c=0.18/rep=0";
+  ASSERT_EQ(runAmos(weights(small, "0.02,0.10", "60")).exit_code, 0);
+  ASSERT_EQ(runAmos(weights(ref, "0.02,0.10", "120")).exit_code, 0);
+  std::map<std::string, json> at60 = byKey(records(small)), at120 = byKey(records(ref));
+  ASSERT_EQ(at60[low]["outcome"], "converged");
+  ASSERT_EQ(at60[high]["outcome"], "not-converged");
+  ASSERT_EQ(at120[high]["outcome"], "converged") << "the 10 cm run must profit from the larger budget";
+  ASSERT_LT(at60[low]["time_s"].get<double>(), 60.0);
+
+  Result r = runAmos({"merge", merged, small, "--time-limit", "120"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("1 of 2 runs is missing (first: " + high + ")"), std::string::npos) << r.err;
+  r = runAmos({"merge", merged, small, "--time-limit", "120", "--allow-incomplete"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("amos merge: took 1 record of " + small + ", left out 1 that used up its 60 s budget: it runs "
+                       "again at 120 s when " + merged + " resumes"),
+            std::string::npos) << r.err;
+  const json m = json::parse(readFile(merged + "/manifest.json"));
+  EXPECT_EQ(m["config"]["time_limit_s"], 120.0);
+  EXPECT_EQ(m["config_hash"], json::parse(readFile(ref + "/manifest.json"))["config_hash"]);
+  EXPECT_EQ(m["records"], 1);
+  EXPECT_EQ(m["merged_from"][0]["time_limit_s"], 60.0);
+  EXPECT_EQ(m["merged_from"][0]["left_out"], 1);
+  EXPECT_EQ(m["merged_from"][0]["subgrid"], false);
+  EXPECT_FALSE(std::filesystem::exists(merged + "/series/" + high)) << "the left-out run's curve is written again";
+  r = runAmos(weights(merged, "0.02,0.10", "120"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 already done, 1 to run"), std::string::npos) << r.err;
+  EXPECT_EQ(byKey(records(merged)), at120);
+  for (const std::string& f : {"series/" + low + "/learning.csv", "series/" + high + "/learning.csv",
+                               std::string("weights.json"), std::string("tables/weights.csv")})
+    EXPECT_EQ(readFile(merged + "/" + f), readFile(ref + "/" + f)) << f;
+  EXPECT_EQ(json::parse(readFile(merged + "/manifest.json"))["complete"], true);
+
+  // Without --time-limit, of two equal grids the larger budget's is the grid: the 120 s
+  // directory holding only the 10 cm run, and the 60 s one giving the 2 cm run.
+  const std::string part = t.path() + "/b120part";
+  std::filesystem::copy(ref, part, std::filesystem::copy_options::recursive);
+  std::filesystem::remove(part + "/records.jsonl");
+  for (const json& rec : records(ref))
+    if (rec["key"] == high) writeFile(part + "/records.jsonl", rec.dump() + "\n");
+  r = runAmos({"merge", t.path() + "/m2", small, part});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("left out 1 that used up its 60 s budget"), std::string::npos) << r.err;
+  EXPECT_EQ(byKey(records(t.path() + "/m2")), at120);
+
+  // refused: a budget below the grid's, an input above the merge's budget, a budget with
+  // another difference, --time-limit for trials
+  r = runAmos({"merge", t.path() + "/m3", ref, "--time-limit", "60"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--time-limit 60 is below the budget of " + ref + " (120 s): a learning budget is never reduced"),
+            std::string::npos) << r.err;
+  const std::string column = t.path() + "/col120", noisy = t.path() + "/noisy60";
+  ASSERT_EQ(runAmos(weights(column, "0.02", "120")).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m4", column, small, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(column + " was run with a learning budget of 120 s, more than the merge's 60 s (the budget of "
+                       "the grid, " + small + "): a budget is never reduced"),
+            std::string::npos) << r.err;
+  r = runAmos({"merge", t.path() + "/m4", column, small, "--allow-incomplete", "--time-limit", "90"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("more than the merge's 90 s (--time-limit)"), std::string::npos) << r.err;
+  ASSERT_EQ(runAmos(weights(noisy, "0.02", "60", {"--noise", "0.03"})).exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m5", ref, noisy, "--allow-incomplete"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(noisy + " was made with a different configuration than " + ref + " (noise: 0.02 vs 0.03)"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(t.path() + "/m3") || std::filesystem::exists(t.path() + "/m4") ||
+               std::filesystem::exists(t.path() + "/m5"));
+  const std::string trials = t.path() + "/heatmap";
+  ASSERT_EQ(runAmos({"run", "heatmap", "--heights", "0.02", "--gaits", "wave", "--configs", "off", "--trials", "1",
+                     "--time-limit", "2", "--rho1", "0.1", "--energy-resolution", "period", "--out", trials})
+                .exit_code, 0);
+  r = runAmos({"merge", t.path() + "/m6", trials, "--time-limit", "4"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--time-limit raises the budget of learning runs"), std::string::npos) << r.err;
+}
+
 TEST(Run, BadExperimentFileOrGridGetsAClearError) {
   TempDir t;
   auto expect2 = [&](std::vector<std::string> args, const std::string& what) {
