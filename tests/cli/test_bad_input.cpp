@@ -340,6 +340,10 @@ const std::vector<BadInput>& cases() {
       {"MergeOutMissingValue", {"merge", "{tmp}/res_w", "--out"}, 2, "--out"},
       {"MergeAllowIncompleteWithValue", {"merge", "{case}/m", "{tmp}/res_half", "--allow-incomplete=1"}, 2, "--allow-incomplete"},
       {"MergeUnknownOption", {"merge", "{case}/m", "{tmp}/res_w", "--bogus"}, 2, "--bogus"},
+      {"MergeTimeLimitNotANumber", {"merge", "{case}/m", "{tmp}/res_w", "--time-limit", "x"}, 2, "--time-limit"},
+      {"MergeTimeLimitMissingValue", {"merge", "{case}/m", "{tmp}/res_w", "--time-limit"}, 2, "--time-limit"},
+      {"MergeTimeLimitZero", {"merge", "{case}/m", "{tmp}/res_w", "--time-limit", "0"}, 2, "(0, 1e6]"},
+      {"MergeTimeLimitBelowTheGrids", {"merge", "{case}/m", "{tmp}/res_w", "--time-limit=1"}, 2, "never reduced"},
       // ---- amos report
       {"ReportNoResults", {"report", "--out", "{case}/b"}, 2, "RESULTS"},
       {"ReportNoOut", {"report", "{tmp}/res_w"}, 2, "--out"},
