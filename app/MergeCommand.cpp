@@ -11,6 +11,7 @@
 #include <set>
 
 #include "records/AtomicFile.h"
+#include "records/SameRun.h"
 #include "app/Cli.h"
 #include "experiments/OwnerLock.h"
 #include "experiments/Experiment.h"
@@ -202,9 +203,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
                                   formatNumber(budget) + " s when " + out + " resumes\n");
     leftOut[s.dir] = left;
   }
-  // Each run once (docs/results.md): a record found again, identical, in another directory
-  // (a merged directory and one of its shards) counts once; a different record of the same
-  // run is a conflict.
+  // Each run once (docs/results.md): a record found again, identical apart from its timings
+  // (records/SameRun.h), in another directory (a merged directory and one of its shards, a
+  // run computed twice) counts once, the first one kept; a different record of the same run
+  // is a conflict.
   std::map<std::string, std::string> owner;  // key -> dir
   std::map<std::string, const json*> byKey;
   std::map<std::pair<std::string, std::string>, long> again;  // (dir, first dir) -> identical records
@@ -214,7 +216,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
       const std::string k = r["key"].get<std::string>();
       if (owner.count(k)) {
         if (owner[k] == s.dir) continue;  // within one file the first record of a run counts, as in amos run
-        if (*byKey[k] != r)
+        if (!records::sameRun(*byKey[k], r))
           throw UsageError("merge: run '" + k + "' is recorded differently in " + owner[k] + "/records.jsonl and " +
                            s.dir + "/records.jsonl (overlapping runs of two sessions?); remove one");
         ++again[{s.dir, owner[k]}];

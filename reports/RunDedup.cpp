@@ -1,5 +1,6 @@
 #include "reports/RunDedup.h"
 #include "common/Plural.h"
+#include "records/SameRun.h"
 
 #include <algorithm>
 #include <map>
@@ -33,7 +34,7 @@ void dedupRuns(Inputs& in) {
         continue;
       }
       const Record& F = in.results[it->second.dir].records[it->second.rec];
-      if (F.j != R.j)
+      if (!records::sameRun(F.j, R.j))
         throw InputError(R.where() + ": run '" + R.key + "' of experiment " + R.experiment +
                          " is recorded differently in " + F.where() +
                          " (results of two configurations or sessions); give only one of them");

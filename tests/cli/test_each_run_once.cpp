@@ -65,6 +65,35 @@ TEST(EachRunOnce, MergeAndReportCountARunOnceWhateverTheyAreGiven) {
   }
 }
 
+// The same run computed in two sessions (a 5-trial directory and the 20-trial run that
+// repeats its first runs) has other timings but the same results: counted once, the first
+// kept (records/SameRun.h).
+TEST(EachRunOnce, ARunComputedTwiceMergesOnceWhateverItsTimings) {
+  TempDir t;
+  const std::string d = t.path();
+  for (const char* dir : {"/first", "/again"}) {
+    const RunResult r = runAmos({"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1",
+                                 "--time-limit", "2", "--jobs", "1", "--out", d + dir},
+                                120.0);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const RunResult m = runAmos({"merge", d + "/merged", d + "/first", d + "/again"}, 60.0);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.err.find("amos merge: note: 1 record of " + d + "/again is also in " + d + "/first (identical)"),
+            std::string::npos)
+      << m.err;
+  EXPECT_EQ(readFile(d + "/merged/records.jsonl"), readFile(d + "/first/records.jsonl"));
+  // A changed result is still a conflict.
+  std::string changed = readFile(d + "/again/records.jsonl");
+  const size_t at = changed.find("\"rho1\":");
+  ASSERT_NE(at, std::string::npos);
+  changed.insert(at + 7, "1");
+  writeFile(d + "/again/records.jsonl", changed);
+  const RunResult c = runAmos({"merge", d + "/conflict", d + "/first", d + "/again"}, 60.0);
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_NE(c.err.find("recorded differently"), std::string::npos) << c.err;
+}
+
 TEST(PartialLastLine, ValidateSkipsACutLastRecordWithAWarning) {
   TempDir t;
   const std::string ok = readFile(std::string(AMOS_DATA_DIR) + "/../tests/fuzz/corpus/robot_log/robot_wave.csv");

@@ -2,7 +2,7 @@
 # over converged, not-converged and diverged runs, the trial record, the hasher and the field readers
 # in-process (records_tests); the run's table and the bundle's Fig. 9 from the same records
 # (records_agreement_tests: app/ and reports/, gnuplot at run time).
-add_executable(records_tests test_stats.cpp test_learn_aggregate.cpp test_hash_fields.cpp test_trial_record.cpp)
+add_executable(records_tests test_stats.cpp test_learn_aggregate.cpp test_hash_fields.cpp test_trial_record.cpp test_same_run.cpp)
 target_link_libraries(records_tests PRIVATE amos_records GTest::gtest_main)
 gtest_discover_tests(records_tests TEST_PREFIX "records." DISCOVERY_TIMEOUT 30)
 

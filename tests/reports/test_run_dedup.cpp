@@ -99,6 +99,22 @@ TEST(RunDedup, ConflictingRecordsOfOneRunAreAnErrorNamingBothFiles) {
       << e;
 }
 
+TEST(RunDedup, ARunComputedTwiceCountsOnceWhateverItsTimings) {
+  Scratch s;
+  json first = record("k0", 0.1), again = record("k0", 0.1);
+  first["wall_s"] = 391.8, first["cpu_s"] = 240.2;
+  again["wall_s"] = 1200.5, again["cpu_s"] = 310.0;  // the same run in another session
+  const fs::path a = resultsDir(s.path, "a", {first});
+  const fs::path b = resultsDir(s.path, "b", {again, record("k1", 0.2)});
+  const Inputs in = readInputs({a.string(), b.string()});
+  EXPECT_EQ(recordCount(in), 2u);
+  ASSERT_EQ(in.results[0].records.size(), 1u);
+  EXPECT_EQ(in.results[0].records[0].j["wall_s"], 391.8);  // the first one read is kept
+  ASSERT_EQ(in.notes.size(), 1u);
+  EXPECT_NE(in.notes[0].find(b.string() + ": 1 record is also in " + (a / "records.jsonl").string()), std::string::npos)
+      << in.notes[0];
+}
+
 TEST(RunDedup, RepeatedKeyInOneFileCountsTheFirst) {
   Scratch s;
   const fs::path a = resultsDir(s.path, "a", {record("k0", 0.1), record("k0", 0.9)});
