@@ -655,7 +655,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     ::unlink((d + "/res_nomanifest/manifest.json").c_str());
     {  // the same run, recorded with another result
       nlohmann::json other = nlohmann::json::parse(records.substr(0, records.find('\n')));
-      other["wall_s"] = other.value("wall_s", 0.0) + 1;
+      other["time_s"] = other.value("time_s", 0.0) + 1;  // not wall_s: timings aside, a run is the same (records/SameRun.h)
       dir("res_conflict", manifest, other.dump() + "\n");
     }
     dir("res_recdir", manifest, "");
