@@ -17,6 +17,7 @@
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "records/FileSystem.h"
+#include "records/JsonFields.h"
 #include "records/LearnRecord.h"
 #include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
@@ -37,14 +38,12 @@ json withoutGridSelection(json config) {
 
 // A learning run's simulated-time budget (config.time_limit_s); 0 if absent.
 double budgetOf(const json& manifest) {
-  if (!manifest.contains("config") || !manifest["config"].is_object()) return 0;
-  const json& c = manifest["config"];
-  return c.contains("time_limit_s") && c["time_limit_s"].is_number() ? c["time_limit_s"].get<double>() : 0;
+  return records::numberOr(records::objectOrEmpty(manifest, "config"), "time_limit_s", 0);
 }
 
+// The manifest's fingerprint of a data file (data.FILE.fnv1a); "" if absent.
 std::string dataFingerprint(const json& manifest, const char* file) {
-  const json& d = manifest.contains("data") && manifest["data"].is_object() ? manifest["data"] : json::object();
-  return d.contains(file) && d[file].is_object() ? d[file].value("fnv1a", "") : "";
+  return records::textOr(records::objectOrEmpty(records::objectOrEmpty(manifest, "data"), file), "fnv1a");
 }
 
 bool sameDataFiles(const json& a, const json& b) {
