@@ -69,6 +69,28 @@ std::string selfExe() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
+// The table's lookup clamps to the nearest cell: say how many (h, c) points of the grid it
+// does not cover (a table whose grid is still being filled), with the first one's reason.
+void warnUncoveredCells(const std::string& experiment, const WeightsTable& t, const std::string& path,
+                        const std::vector<RunSpec>& runs) {
+  std::set<std::pair<double, double>> points, outside;
+  std::string first;
+  for (const RunSpec& r : runs) {
+    if (!points.insert({r.params.h_m, r.params.c}).second) continue;
+    if (const std::string why = t.outsideCells(r.params.h_m, r.params.c); !why.empty()) {
+      if (outside.empty()) {
+        std::ostringstream os;
+        os << "h = " << r.params.h_m << " m, c = " << r.params.c << ": " << why;
+        first = os.str();
+      }
+      outside.insert({r.params.h_m, r.params.c});
+    }
+  }
+  if (outside.empty()) return;
+  std::cerr << "amos run " << experiment << ": warning: " << path << " does not cover " << outside.size() << " of the "
+            << points.size() << " (h, c) points of this grid; they take the nearest cell's value (" << first << ")\n";
+}
+
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args);
@@ -213,6 +235,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("run: obstacle: ") + e.what());
   }
+  if (ctx.weights) warnUncoveredCells(cfg.experiment, *ctx.weights, cfg.weights_file, all);
   std::string shardText;
   std::vector<RunSpec> slice = all;
   if (vm.count("shard")) {

@@ -82,9 +82,11 @@ int trialCommand(const std::vector<std::string>& args) {
       if (vm.count(k)) throw UsageError(std::string("trial: --") + k + " needs --controller neural");
   control::ControllerConfig ccfg = neural ? controllerConfigFromOptions(vm, "trial") : control::ControllerConfig{};
   std::string rho1Source = vm.count("rho1") ? "--rho1" : vm.count("rho1-file") ? "--rho1-file" : "";
-  if (neural && rho1Source.empty() && ccfg.bjc_enabled)  // default: the learned-weights table
+  if (neural && rho1Source.empty() && ccfg.bjc_enabled) {  // default: the learned-weights table
     rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", vm["obstacle"].as<std::string>());
-  else if (vm.count("weights"))
+    if (rho1Source.find(": the nearest cell's value)") != std::string::npos)
+      std::cerr << "amos trial: warning: rho1 from " << rho1Source << "; give --rho1 or a table that covers it\n";
+  } else if (vm.count("weights"))
     throw UsageError("trial: --weights is only used with --bjc ico and neither --rho1 nor --rho1-file");
 
   TrialSpec spec;

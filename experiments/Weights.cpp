@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -134,15 +135,31 @@ void saveWeights(const std::string& path, const WeightsTable& t) { records::writ
 
 std::string WeightsTable::outsideCells(double h_m, double c) const {
   double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;
+  std::map<double, std::pair<double, double>> rowC;  // h -> the row's c range
   for (const WeightsCell& cell : cells) {
     hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
     cLo = std::min(cLo, cell.c), cHi = std::max(cHi, cell.c);
+    auto [it, fresh] = rowC.try_emplace(cell.h_m, cell.c, cell.c);
+    if (!fresh) it->second = {std::min(it->second.first, cell.c), std::max(it->second.second, cell.c)};
   }
   const double tol = 1e-9;
-  if (h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol) return "";
   std::ostringstream os;
-  os << "outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi;
-  return os.str();
+  if (!(h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol)) {
+    os << "outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi;
+    return os.str();
+  }
+  // Inside the ranges, a table with some gaits learned at some heights only (a grid being
+  // filled) still clamps in c within the rows around h: name the row that lacks c.
+  auto above = rowC.lower_bound(h_m - tol);
+  std::vector<std::map<double, std::pair<double, double>>::const_iterator> around = {above};
+  if (above->first > h_m + tol) around.push_back(std::prev(above));
+  for (const auto& row : around)
+    if (c < row->second.first - tol || c > row->second.second + tol) {
+      os << "the table's row h = " << row->first << " m holds c " << row->second.first << ".." << row->second.second
+         << " only";
+      return os.str();
+    }
+  return "";
 }
 
 std::string defaultWeightsPath() { return model::dataDir() + "/learned_weights.json"; }
@@ -172,6 +189,8 @@ std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& 
   cfg.rho1_initial = t.lookup(h, cfg.c);
   std::ostringstream os;
   os << path << " at h = " << h << " m, c = " << cfg.c;
+  if (const std::string outside = t.outsideCells(h, cfg.c); !outside.empty())
+    os << " (" << outside << ": the nearest cell's value)";
   return os.str();
 }
 

@@ -35,8 +35,9 @@ struct WeightsTable {
   // range), then linear in h between the two rows around h (clamped). Throws
   // std::runtime_error if the table has no cells.
   double lookup(double h_m, double c) const;
-  // "" when (h, c) lies within the stored cells' ranges of h and c; else why lookup() falls
-  // back to the nearest cell ("outside the table's cells, h 0.11..0.11 m, c 0.03..0.03").
+  // "" when (h, c) lies within the stored cells' ranges of h and c and within the c range of
+  // the rows around h; else why lookup() falls back to the nearest cell ("outside the table's
+  // cells, h 0.11..0.11 m, c 0.03..0.03", "the table's row h = 0.08 m holds c 0.03..0.03 only").
   std::string outsideCells(double h_m, double c) const;
 
   nlohmann::json toJson() const;
@@ -66,7 +67,8 @@ namespace amos::app {
 // The default rho1 of a trial with --bjc ico and neither --rho1 nor --rho1-file: the
 // table `weights_file` (or, when empty, data/learned_weights.json if it exists) at the
 // obstacle's height and the configuration's c. Sets cfg.rho1_initial and returns where the
-// value came from ("0 (no learned-weights table at ...)" when there is none). A given
+// value came from ("0 (no learned-weights table at ...)" when there is none; outsideCells'
+// reason in parentheses when the table does not cover the point). A given
 // weights_file that cannot be read, or an obstacle without a height, throws
 // std::runtime_error.
 std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& weights_file,

@@ -446,6 +446,20 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
   }
   const json m = json::parse(readFile(h + "/manifest.json"));
   EXPECT_EQ(m["data"]["weights"]["fnv1a"], amos::records::fileHash(w + "/weights.json"));
+  EXPECT_EQ(r.err.find("does not cover"), std::string::npos) << r.err;
+  // a grid (or a trial) the table does not cover says so: the lookup takes the nearest cell
+  r = runAmos({"run", "heatmap", "--heights", "0.08", "--gaits", "wave,fast-tripod", "--configs", "learned", "--trials",
+               "1", "--weights", w + "/weights.json", "--list"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("does not cover 1 of the 2 (h, c) points of this grid"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("c = 0.18: outside the table's cells"), std::string::npos) << r.err;
+  r = runAmos({"trial", "--weights", w + "/weights.json", "--gait", "fast-tripod", "--obstacle", "step:h=0.08,d=0.3",
+               "--time-limit", "0.5", "--energy-resolution", "period", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("amos trial: warning: rho1 from"), std::string::npos) << r.err;
+  EXPECT_NE(json::parse(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1))["rho1_source"].get<std::string>().find(
+                "the nearest cell's value"),
+            std::string::npos);
 }
 
 // --quick end to end (label long): the weights experiment's small grid.

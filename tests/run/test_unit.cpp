@@ -226,6 +226,18 @@ TEST(Weights, SaysWhenALookupLiesOutsideTheCells) {
   EXPECT_EQ(t.outsideCells(0.08, 0.03), "");
   EXPECT_EQ(t.outsideCells(0.15, 0.03), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.03");
   EXPECT_NE(t.outsideCells(0.08, 0.18), "");
+  // A grid being filled: every gait at 5 cm, wave alone at 11 cm. Inside the table's ranges,
+  // a c that a row around h lacks is named, as the lookup clamps it to that row's wave cell.
+  WeightsCell fast;
+  fast.h_m = 0.05, fast.c = 0.18, fast.mean = 0.0;
+  t.cells.push_back(fast);
+  EXPECT_EQ(t.outsideCells(0.05, 0.18), "");
+  EXPECT_EQ(t.outsideCells(0.05, 0.10), "");
+  EXPECT_EQ(t.outsideCells(0.11, 0.03), "");
+  EXPECT_EQ(t.outsideCells(0.08, 0.03), "");
+  EXPECT_EQ(t.outsideCells(0.11, 0.18), "the table's row h = 0.11 m holds c 0.03..0.03 only");
+  EXPECT_EQ(t.outsideCells(0.08, 0.18), "the table's row h = 0.11 m holds c 0.03..0.03 only");
+  EXPECT_EQ(t.outsideCells(0.15, 0.18), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.18");
 }
 
 TEST(Weights, InterpolatesLinearlyInHAndCAndClampsOutside) {
