@@ -76,7 +76,7 @@ void warnUncoveredCells(const std::string& experiment, const WeightsTable& t, co
   std::set<std::pair<double, double>> points, outside;
   std::string first;
   for (const RunSpec& r : runs) {
-    if (!points.insert({r.params.h_m, r.params.c}).second) continue;
+    if (r.params.h_m <= 0 || !points.insert({r.params.h_m, r.params.c}).second) continue;  // h 0: no reflex
     if (const std::string why = t.outsideCells(r.params.h_m, r.params.c); !why.empty()) {
       if (outside.empty()) {
         std::ostringstream os;

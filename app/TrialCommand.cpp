@@ -82,11 +82,8 @@ int trialCommand(const std::vector<std::string>& args) {
       if (vm.count(k)) throw UsageError(std::string("trial: --") + k + " needs --controller neural");
   control::ControllerConfig ccfg = neural ? controllerConfigFromOptions(vm, "trial") : control::ControllerConfig{};
   std::string rho1Source = vm.count("rho1") ? "--rho1" : vm.count("rho1-file") ? "--rho1-file" : "";
-  if (neural && rho1Source.empty() && ccfg.bjc_enabled) {  // default: the learned-weights table
-    rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", vm["obstacle"].as<std::string>());
-    if (rho1Source.find(": the nearest cell's value)") != std::string::npos)
-      std::cerr << "amos trial: warning: rho1 from " << rho1Source << "; give --rho1 or a table that covers it\n";
-  } else if (vm.count("weights"))
+  const bool tableRho1 = neural && rho1Source.empty() && ccfg.bjc_enabled;  // default: the learned-weights table
+  if (!tableRho1 && vm.count("weights"))
     throw UsageError("trial: --weights is only used with --bjc ico and neither --rho1 nor --rho1-file");
 
   TrialSpec spec;
@@ -115,6 +112,11 @@ int trialCommand(const std::vector<std::string>& args) {
     model::makeTerrain(so.obstacle, desc.trunk.length / 2);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("trial: --obstacle: ") + e.what());
+  }
+  if (tableRho1) {  // after the obstacle's check: the lookup needs its height
+    rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", so.obstacle);
+    if (rho1Source.find(": the nearest cell's value)") != std::string::npos)
+      std::cerr << "amos trial: warning: rho1 from " << rho1Source << "; give --rho1 or a table that covers it\n";
   }
   std::string outDir;
   if (vm.count("out")) {

@@ -189,7 +189,8 @@ std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& 
   cfg.rho1_initial = t.lookup(h, cfg.c);
   std::ostringstream os;
   os << path << " at h = " << h << " m, c = " << cfg.c;
-  if (const std::string outside = t.outsideCells(h, cfg.c); !outside.empty())
+  // Without an obstacle (h = 0) no reflex fires for rho1 to scale: nothing to warn of.
+  if (const std::string outside = h > 0 ? t.outsideCells(h, cfg.c) : ""; !outside.empty())
     os << " (" << outside << ": the nearest cell's value)";
   return os.str();
 }

@@ -462,6 +462,22 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
             std::string::npos);
 }
 
+// The shipped table (issue #14) is the default: the README's example climbs the 8 cm step.
+TEST(ShippedTable, IsTheDefaultAndTheReadmeExampleClimbs8cm) {
+  const std::string shipped = std::string(AMOS_DATA_DIR) + "/learned_weights.json";
+  const amos::app::WeightsTable table = amos::app::loadWeights(shipped);
+  EXPECT_EQ(table.outsideCells(0.08, 0.03), "");
+  const Result r = runAmos({"trial", "--gait", "wave", "--obstacle", "step:h=0.08", "--time-limit", "180", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json s = json::parse(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1));
+  EXPECT_NE(s["rho1_source"].get<std::string>().find("learned_weights.json at h = 0.08 m, c = 0.03"), std::string::npos)
+      << s["rho1_source"];
+  EXPECT_DOUBLE_EQ(s["rho1"].get<double>(), table.lookup(0.08, 0.03));
+  EXPECT_GT(s["rho1"].get<double>(), 0.05);
+  EXPECT_EQ(s["at_obstacle"], "climbed") << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
 // --quick end to end (label long): the weights experiment's small grid.
 TEST(Quick, WeightsEndToEnd) {
   TempDir t;
