@@ -10,7 +10,7 @@
 add_library(amos_reports Inputs.cpp KeyFallback.cpp RunDedup.cpp Report.cpp Bundle.cpp PathNames.cpp Pages.cpp Section.cpp
             SectionKit.cpp Sections.cpp Welch.cpp
             sections/SectionEnergy.cpp sections/SectionEnergySweep.cpp sections/SectionBreakdown.cpp
-            sections/SectionHeatmap.cpp sections/SectionWeights.cpp sections/SectionComplex.cpp
+            sections/SectionHeatmap.cpp sections/SectionWeights.cpp sections/SectionComplex.cpp sections/SectionTransfer.cpp
             sections/SectionLearning.cpp sections/SectionClimb.cpp sections/SectionValidation.cpp sections/SectionCpg.cpp
             sections/SectionSummary.cpp)
 target_include_directories(amos_reports PUBLIC ${CMAKE_SOURCE_DIR})

@@ -14,6 +14,7 @@ const std::vector<SectionEntry>& sectionTable() {
       {"energy-sweep", 10, energySweepSection},
       {"energy-breakdown", 11, breakdownSection},
       {"fig12", 6, heatmapSection},
+      {"transfer", 6, transferSection},  // after Fig. 12, whose wave column it compares with
       {"fig9", 3, fig9Section},
       {"fig10", 4, fig10Section},
       {"fig8", 2, learningSection},

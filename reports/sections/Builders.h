@@ -32,6 +32,7 @@ std::optional<Section> fig9Section(const SectionInput& si);          // SectionW
 std::optional<Section> fig10Section(const SectionInput& si);         // SectionWeights.cpp
 std::optional<Section> learningSection(const SectionInput& si);      // SectionLearning.cpp
 std::optional<Section> complexSection(const SectionInput& si);       // SectionComplex.cpp
+std::optional<Section> transferSection(const SectionInput& si);      // SectionTransfer.cpp (none without its records)
 std::optional<Section> climbSection(const SectionInput& si);         // SectionClimb.cpp
 std::optional<Section> validationSection(const SectionInput& si);    // SectionValidation.cpp
 std::optional<Section> cpgSection(const SectionInput& si);           // SectionCpg.cpp

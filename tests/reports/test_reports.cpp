@@ -172,6 +172,20 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
              {"converged", true},
              {"rho1", 0.3 + U(-0.05, 0.05)}});
   }
+  if (experiments.count("transfer")) {
+    // Per height: 3 runs, the first `wins` of them reach the goal; at 12 cm the last run's link failed.
+    for (const auto& [h, wins] : std::vector<std::pair<double, int>>{{0.06, 3}, {0.08, 2}, {0.12, 0}})
+      for (int rep = 0; rep < 3; ++rep) {
+        const bool ok = rep < wins, lost = h > 0.1 && rep == 2;
+        put({{"key", "h=" + std::to_string(h) + "/c=0.03/rep=" + std::to_string(rep)},
+             {"experiment", "transfer"},
+             {"kind", "trial"},
+             {"params", {{"h_m", h}, {"c", 0.03}, {"gait", "wave"}, {"rho1", 2 * h}, {"rep", rep}}},
+             {"outcome", lost ? "link-failed" : ok ? "success" : "ended"},
+             {"distance_m", ok ? 1.3 : 0.6 + 0.1 * rep},
+             {"link", {{"cycles", 100}, {"valid", lost ? 50 : 98}}}});
+      }
+  }
   writeText(dir / "records.jsonl", rec.str());
   json manifest = json({{"experiment", "toy"},
                                          {"version", "amos toy"},
@@ -882,4 +896,38 @@ TEST(Report, Fig8ShowsTheDistributionOfConvergenceTimes) {
   makeReport(options({real / "learn"}, t.path / "bundle2"), log);
   EXPECT_FALSE(fs::exists(t.path / "bundle2" / "figures" / "fig8_times.csv"));
   EXPECT_TRUE(fs::exists(t.path / "bundle2" / "figures" / "fig8.csv"));
+}
+
+// Experiment 5: success rate, distance and link per height on the emulated robot, next to
+// Fig. 12 A's wave column; a bundle without transfer records has no such section.
+TEST(Report, TransferSectionCountsSuccessesPerHeightBesideTheModelsWaveColumn) {
+  TempDir t;
+  const Expected e = makeToyResults(t.path / "results", {"heatmap", "transfer"},
+                                    7, false, {{"config", {{"control_rate_hz", 27}}}});
+  std::ostringstream log;
+  makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  const auto csv = readCsvText(t.path / "bundle" / "figures" / "transfer.csv");
+  ASSERT_EQ(csv.size(), 4u) << readText(t.path / "bundle" / "figures" / "transfer.csv");
+  // h_cm, n, successes, success_rate, distance_mean_m, distance_sd_m, rho1, valid_cycle_fraction, model_success_rate
+  EXPECT_EQ(csv[1][0], "6");
+  EXPECT_EQ(csv[1][2], "3");
+  EXPECT_EQ(csv[2][2], "2");
+  EXPECT_NEAR(std::stod(csv[2][3]), 2.0 / 3, 1e-4);
+  EXPECT_NEAR(std::stod(csv[2][4]), (1.3 + 1.3 + 0.8) / 3, 1e-4);
+  EXPECT_NEAR(std::stod(csv[2][6]), 0.16, 1e-9);
+  EXPECT_EQ(csv[3][2], "0");
+  EXPECT_NEAR(std::stod(csv[3][7]), (98 + 98 + 50) / 300.0, 1e-4);
+  EXPECT_EQ(csv[1][8], "NaN");  // the toy heatmap has no 6 cm row
+  const auto [n8, ok8] = e.heat.at("learned/8/wave");
+  EXPECT_NEAR(std::stod(csv[2][8]), static_cast<double>(ok8) / n8, 1e-4);
+  const std::string md = readText(t.path / "bundle" / "README.md");
+  EXPECT_NE(md.find("at 27 Hz over a serial link"), std::string::npos) << md;
+  EXPECT_NE(md.find("not the real robot"), std::string::npos);
+  EXPECT_NE(md.find("1 run(s) ended with a failed link"), std::string::npos);
+  EXPECT_NE(md.find("n = 3 runs per height"), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / "transfer.png"));
+  makeToyResults(t.path / "heat", {"heatmap"});
+  makeReport(options({t.path / "heat"}, t.path / "bundle3"), log);
+  EXPECT_FALSE(fs::exists(t.path / "bundle3" / "figures" / "transfer.csv"));
+  EXPECT_EQ(readText(t.path / "bundle3" / "README.md").find("Experiment 5"), std::string::npos);
 }

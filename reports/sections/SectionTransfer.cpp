@@ -1,0 +1,128 @@
+// Experiment 5: the ρ1 learned in simulation on the robot over the serial link (experiment
+// "transfer": amos robot against amos emulate, the Simbody model behind the real robot's
+// protocol), success rate and distance per obstacle height.
+#include "reports/sections/Builders.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "plot/Gnuplot.h"
+#include "records/TrialRecord.h"
+#include "reports/SectionKit.h"
+
+namespace amos::reports {
+using nlohmann::json;
+
+namespace {
+
+struct TransferCell {
+  int n = 0, ok = 0, link_failed = 0;
+  std::vector<double> distance, rho1;
+  double cycles = 0, valid = 0;  // summed over the runs' link counters
+};
+
+// The manifest's config value of the experiment's directory, NaN when absent.
+double configNumber(const Inputs& in, const std::string& key) {
+  for (const ResultsDir& r : in.results)
+    for (const Record& R : r.records)
+      if (R.experiment == "transfer" && r.manifest.is_object() && r.manifest.contains("config") &&
+          r.manifest["config"].is_object() && r.manifest["config"].contains(key) && r.manifest["config"][key].is_number())
+        return r.manifest["config"][key].get<double>();
+  return kNaN;
+}
+
+}  // namespace
+
+std::optional<Section> transferSection(const SectionInput& si) {
+  const Inputs& in = si.in;
+  const auto recs = recordsOf(in, "transfer", "trial");
+  if (recs.empty()) return std::nullopt;  // no transfer run among the inputs: not this bundle's experiment
+  Section s{"transfer", "Experiment 5: the learned weights on the emulated robot over the serial link", "", "", {}, {}, {},
+            {}, {}, {}};
+  std::map<double, TransferCell> by;
+  for (const Record* R : recs) {
+    const double h = R->param("h_m");
+    if (std::isnan(h)) throw InputError(R->where() + ": transfer record without params.h_m");
+    TransferCell& c = by[std::round(h * 1e5) / 1e5];
+    const records::TrialRecord t = records::TrialRecord::fromJson(R->j);
+    ++c.n;
+    c.ok += t.succeeded();
+    c.link_failed += t.outcome && *t.outcome == "link-failed";
+    if (t.distance_m && std::isfinite(*t.distance_m)) c.distance.push_back(*t.distance_m);
+    if (const double r = R->param("rho1"); std::isfinite(r)) c.rho1.push_back(r);
+    if (t.link && t.link->is_object()) {  // tolerant: a counter of another type counts as absent
+      const json& l = *t.link;
+      const bool counted = l.contains("cycles") && l["cycles"].is_number() && l.contains("valid") && l["valid"].is_number();
+      if (counted && std::isfinite(l["cycles"].get<double>()) && std::isfinite(l["valid"].get<double>())) {
+        c.cycles += l["cycles"].get<double>();
+        c.valid += l["valid"].get<double>();
+      }
+    }
+  }
+  // The same heights' wave trials of Fig. 12 A (10 Hz, learned weights), when in the bundle.
+  std::map<double, std::pair<int, int>> model;  // h -> (successes, n)
+  for (const Record* R : recordsOf(in, "heatmap", "trial"))
+    if (R->paramText("gait") == "wave" && (R->paramText("config").empty() || R->paramText("config") == "learned")) {
+      auto& m = model[std::round(R->param("h_m") * 1e5) / 1e5];
+      m.first += records::TrialRecord::fromJson(R->j).succeeded();
+      ++m.second;
+    }
+  Table tab{{"h [cm]", "runs", "successes", "success rate", "distance [m] (mean ± SD)", "ρ1", "valid link cycles"}, {}};
+  if (!model.empty()) tab.header.push_back("Fig. 12 A, wave (10 Hz model)");
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> ns;
+  int linkFailed = 0;
+  for (const auto& [h, c] : by) {
+    const double rate = static_cast<double>(c.ok) / c.n;
+    const Stat d = stat(c.distance), r = stat(c.rho1);
+    const auto m = model.find(h);
+    const double modelRate = m == model.end() ? kNaN : static_cast<double>(m->second.first) / m->second.second;
+    rows.push_back({heightCm(h), std::to_string(c.n), std::to_string(c.ok), num(rate, "%.4f"), num(d.mean), num(d.sd),
+                    num(r.mean), num(c.cycles > 0 ? c.valid / c.cycles : kNaN, "%.4f"), num(modelRate, "%.4f")});
+    std::vector<std::string> trow = {heightCm(h),
+                                     std::to_string(c.n),
+                                     std::to_string(c.ok),
+                                     num(rate, "%.2f"),
+                                     pm(d, "%.3f"),
+                                     num(r.mean, "%.4f"),
+                                     c.cycles > 0 ? num(100 * c.valid / c.cycles, "%.1f") + " %" : "–"};
+    if (!model.empty())
+      trow.push_back(m == model.end() ? "–"
+                                      : num(modelRate, "%.2f") + " (" + std::to_string(m->second.first) + "/" +
+                                            std::to_string(m->second.second) + ")");
+    tab.rows.push_back(trow);
+    ns.push_back(c.n);
+    linkFailed += c.link_failed;
+  }
+  const std::string n5 = nText(ns, "run", "height");
+  const double rate = configNumber(in, "control_rate_hz");
+  const std::string hz = std::isfinite(rate) ? num(rate) + " Hz" : "the experiment's control rate";
+  std::ostringstream g;
+  g << "set title \"Transfer to the emulated robot at " << gpString(hz) << " (" << gpString(n5) << ")\"\n"
+    << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"success rate\"\nset yrange [0:1.12]\nset ytics 0.2\n"
+    << "set key top right\nset xtics 1\nset xrange [" << num(100 * by.begin()->first - 0.5) << ":"
+    << num(100 * by.rbegin()->first + 0.5) << "]\n"
+    << "plot \"transfer.csv\" using 1:4 with linespoints lt 1 pt 7 title \"amos robot ↔ amos emulate\", \\\n"
+    << "     \"\" using 1:4:(sprintf(\"%d/%d\", $3, $2)) with labels offset 0,0.8 font \",12\" notitle";
+  if (!model.empty()) g << ", \\\n     \"\" using 1:9 with linespoints lt 3 pt 5 dt 2 title \"Fig. 12 A, wave (10 Hz model)\"";
+  g << "\n";
+  s.figures.push_back(si.b.figure("transfer", "Experiment 5: success rate on the emulated robot", "",
+                                  {{"transfer.csv", csvText({"h_cm", "n", "successes", "success_rate", "distance_mean_m",
+                                                             "distance_sd_m", "rho1", "valid_cycle_fraction",
+                                                             "model_success_rate"},
+                                                            rows)}},
+                                  kDoubleColumnPx, 560, g.str()));
+  s.sentence = "The weights learned in simulation at 10 Hz (ρ1 from the learned-weights table at each height) run by "
+               "`amos robot` at " + hz + " over a serial link (a pty) to `amos emulate`, which answers in the real "
+               "robot's protocol from the Simbody model: an emulation of the transfer to AMOS II, not the real robot. "
+               "A run succeeds when the trunk gets the goal distance ahead within the run's time.";
+  s.remarks.push_back(runsRemark(in, "transfer", n5));
+  if (linkFailed > 0)
+    s.remarks.push_back(std::to_string(linkFailed) + " run(s) ended with a failed link (outcome link-failed); they count as "
+                        "unsuccessful.");
+  s.tables.push_back(tab);
+  return s;
+}
+
+}  // namespace amos::reports
