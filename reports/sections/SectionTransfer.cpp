@@ -101,7 +101,7 @@ std::optional<Section> transferSection(const SectionInput& si) {
   std::ostringstream g;
   g << "set title \"Transfer to the emulated robot at " << gpString(hz) << " (" << gpString(n5) << ")\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"success rate\"\nset yrange [0:1.12]\nset ytics 0.2\n"
-    << "set key top right\nset xtics 1\nset xrange [" << num(100 * by.begin()->first - 0.5) << ":"
+    << "set key bottom left\nset xtics 1\nset xrange [" << num(100 * by.begin()->first - 0.5) << ":"
     << num(100 * by.rbegin()->first + 0.5) << "]\n"
     << "plot \"transfer.csv\" using 1:4 with linespoints lt 1 pt 7 title \"amos robot ↔ amos emulate\", \\\n"
     << "     \"\" using 1:4:(sprintf(\"%d/%d\", $3, $2)) with labels offset 0,0.8 font \",12\" notitle";

@@ -6,14 +6,14 @@ W = 1050; H = 650  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig10.".fmt
-set title "Time until ρ_1 stopped changing (mean ± SD; n = 2–5 converged runs per bar)"
+set title "Time until ρ_1 stopped changing (mean ± SD; n = 5 converged runs per bar)"
 set xlabel "obstacle height h [cm]"
 set ylabel "convergence time [s]"
 set yrange [0:*]
 set key outside top center horizontal maxrows 2
 set boxwidth 0.122667
-set xtics ("2" 0, "5" 1, "8" 2, "11" 3)
-set xrange [-0.6:3.6]
+set xtics ("2" 0, "5" 1, "8" 2, "11" 3, "14" 4)
+set xrange [-0.6:4.6]
 plot "fig10.csv" using ($4==0 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 1 title "wave", \
      "fig10.csv" using ($4==1 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 2 title "tetrapod", \
      "fig10.csv" using ($4==2 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 3 title "caterpillar", \
