@@ -114,8 +114,9 @@ int trialCommand(const std::vector<std::string>& args) {
     throw UsageError(std::string("trial: --obstacle: ") + e.what());
   }
   if (tableRho1) {  // after the obstacle's check: the lookup needs its height
-    rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", so.obstacle);
-    if (rho1Source.find(": the nearest cell's value)") != std::string::npos)
+    std::string uncovered;
+    rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", so.obstacle, &uncovered);
+    if (!uncovered.empty())
       std::cerr << "amos trial: warning: rho1 from " << rho1Source << "; give --rho1 or a table that covers it\n";
   }
   std::string outDir;

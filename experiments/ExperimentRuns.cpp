@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -22,6 +23,8 @@
 #include "experiments/EnergyRuns.h"
 #include "records/FileSystem.h"
 #include "sim/Learning.h"
+#include "sim/TrialJudge.h"
+#include "experiments/TrunkTravel.h"
 #include "records/LearnRecord.h"
 #include "records/TrialRecord.h"
 
@@ -257,28 +260,6 @@ std::string lastLine(const std::string& s) {
   return s.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
-// First and last trunk x of the emulator's ground-truth log.
-std::pair<double, double> trunkTravel(const std::string& path, double& lateral) {
-  std::ifstream in(path);
-  std::string header, line, first, last;
-  std::getline(in, header);
-  while (std::getline(in, line))
-    if (!line.empty()) (first.empty() ? first : last) = line, last = line;
-  std::vector<std::string> cols;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  auto col = [&](const std::string& row, const std::string& name) {
-    std::stringstream rs(row);
-    std::string v;
-    for (size_t i = 0; std::getline(rs, v, ','); ++i)
-      if (i < cols.size() && cols[i] == name) return std::stod(v);
-    throw std::runtime_error(path + ": no column " + name);
-  };
-  if (first.empty()) throw std::runtime_error(path + ": the emulator logged no request");
-  lateral = col(last, "y_m") - col(first, "y_m");
-  return {col(first, "x_m"), col(last, "x_m")};
-}
-
 json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   const std::string rel = seriesDir(run);
@@ -319,19 +300,22 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
                              dir + "/robot.stderr)");
   }
   records::writeFileAtomic(dir + "/robot.json", bj.dump(2) + "\n");
-  double lateral = 0;
-  const auto [x0, x1] = trunkTravel(dir + "/emulator.csv", lateral);
-  const double dist = x1 - x0;
+  const TrunkTravel path = trunkTravel(dir + "/emulator.csv", c.distance_m);
+  const double lane = sim::TrialRules{}.lane_half_width_m;  // the heatmap's lane
   const std::string stop = bj.value("stop", "");
   const bool linkOk = stop == "duration";
   records::TrialRecord t;  // the trial record's fields (records/TrialRecord.h)
-  t.outcome = !linkOk ? "link-failed" : dist >= c.distance_m ? "success" : "ended";
+  std::ostringstream strayed;
+  strayed << "the trunk left the lane sideways (" << path.max_lateral_m << " m > " << lane << " m) "
+          << (path.reached ? "before the goal distance" : "and did not reach the goal distance");
+  t.outcome = !linkOk ? "link-failed" : path.max_lateral_m > lane ? "left-lane" : path.reached ? "success" : "ended";
   t.reason = !linkOk ? "amos robot stopped by " + stop + ": " + bj.value("message", "")
-                     : dist >= c.distance_m ? "the trunk advanced the goal distance on the emulated robot"
-                                            : "duration over before the goal distance";
+             : path.max_lateral_m > lane ? strayed.str()
+             : path.reached              ? "the trunk advanced the goal distance on the emulated robot, within the lane"
+                                         : "duration over before the goal distance";
   t.time_s = c.duration_s;
-  t.distance_m = dist;
-  t.lateral_m = lateral;
+  t.distance_m = path.distance_m;
+  t.lateral_m = path.lateral_m;
   t.link = bj.value("link", json::object());
   if (bj.contains("log_summary")) {
     const json& ls = bj["log_summary"];

@@ -142,6 +142,7 @@ std::string WeightsTable::outsideCells(double h_m, double c) const {
     auto [it, fresh] = rowC.try_emplace(cell.h_m, cell.c, cell.c);
     if (!fresh) it->second = {std::min(it->second.first, cell.c), std::max(it->second.second, cell.c)};
   }
+  if (cells.empty()) return "the table has no cells";
   const double tol = 1e-9;
   std::ostringstream os;
   if (!(h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol)) {
@@ -151,8 +152,9 @@ std::string WeightsTable::outsideCells(double h_m, double c) const {
   // Inside the ranges, a table with some gaits learned at some heights only (a grid being
   // filled) still clamps in c within the rows around h: name the row that lacks c.
   auto above = rowC.lower_bound(h_m - tol);
+  if (above == rowC.end()) --above;  // (the range check above keeps h within the rows; rounding aside)
   std::vector<std::map<double, std::pair<double, double>>::const_iterator> around = {above};
-  if (above->first > h_m + tol) around.push_back(std::prev(above));
+  if (above->first > h_m + tol && above != rowC.begin()) around.push_back(std::prev(above));
   for (const auto& row : around)
     if (c < row->second.first - tol || c > row->second.second + tol) {
       os << "the table's row h = " << row->first << " m holds c " << row->second.first << ".." << row->second.second
@@ -173,7 +175,7 @@ double obstacleHeight(const std::string& spec) { return world::lookupHeight(spec
 namespace amos::app {
 
 std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& weights_file,
-                             const std::string& obstacle) {
+                             const std::string& obstacle, std::string* uncovered) {
   const std::string path = weights_file.empty() ? defaultWeightsPath() : weights_file;
   if (weights_file.empty()) {
     std::ifstream probe(path);
@@ -190,8 +192,10 @@ std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& 
   std::ostringstream os;
   os << path << " at h = " << h << " m, c = " << cfg.c;
   // Without an obstacle (h = 0) no reflex fires for rho1 to scale: nothing to warn of.
-  if (const std::string outside = h > 0 ? t.outsideCells(h, cfg.c) : ""; !outside.empty())
+  if (const std::string outside = h > 0 ? t.outsideCells(h, cfg.c) : ""; !outside.empty()) {
     os << " (" << outside << ": the nearest cell's value)";
+    if (uncovered) *uncovered = outside;
+  }
   return os.str();
 }
 

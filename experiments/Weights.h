@@ -68,10 +68,10 @@ namespace amos::app {
 // table `weights_file` (or, when empty, data/learned_weights.json if it exists) at the
 // obstacle's height and the configuration's c. Sets cfg.rho1_initial and returns where the
 // value came from ("0 (no learned-weights table at ...)" when there is none; outsideCells'
-// reason in parentheses when the table does not cover the point). A given
-// weights_file that cannot be read, or an obstacle without a height, throws
+// reason in parentheses when the table does not cover the point, and in *uncovered if given).
+// A given weights_file that cannot be read, or an obstacle without a height, throws
 // std::runtime_error.
 std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& weights_file,
-                             const std::string& obstacle);
+                             const std::string& obstacle, std::string* uncovered = nullptr);
 
 }  // namespace amos::app

@@ -181,7 +181,7 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
              {"experiment", "transfer"},
              {"kind", "trial"},
              {"params", {{"h_m", h}, {"c", 0.03}, {"gait", "wave"}, {"rho1", 2 * h}, {"rep", rep}}},
-             {"outcome", lost ? "link-failed" : ok ? "success" : "ended"},
+             {"outcome", lost ? "link-failed" : ok ? "success" : h == 0.08 ? "left-lane" : "ended"},
              {"distance_m", ok ? 1.3 : 0.6 + 0.1 * rep},
              {"link", {{"cycles", 100}, {"valid", lost ? 50 : 98}}}});
       }
@@ -924,6 +924,8 @@ TEST(Report, TransferSectionCountsSuccessesPerHeightBesideTheModelsWaveColumn) {
   EXPECT_NE(md.find("at 27 Hz over a serial link"), std::string::npos) << md;
   EXPECT_NE(md.find("not the real robot"), std::string::npos);
   EXPECT_NE(md.find("1 run(s) ended with a failed link"), std::string::npos);
+  EXPECT_NE(md.find("1 run(s) left the lane"), std::string::npos);
+  EXPECT_NE(md.find("without having left the lane"), std::string::npos);
   EXPECT_NE(md.find("n = 3 runs per height"), std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / "transfer.png"));
   makeToyResults(t.path / "heat", {"heatmap"});

@@ -467,7 +467,8 @@ TEST(ShippedTable, IsTheDefaultAndTheReadmeExampleClimbs8cm) {
   const std::string shipped = std::string(AMOS_DATA_DIR) + "/learned_weights.json";
   const amos::app::WeightsTable table = amos::app::loadWeights(shipped);
   EXPECT_EQ(table.outsideCells(0.08, 0.03), "");
-  const Result r = runAmos({"trial", "--gait", "wave", "--obstacle", "step:h=0.08", "--time-limit", "180", "--json"});
+  const Result r = runAmos(
+      {"trial", "--gait", "wave", "--obstacle", "step:h=0.08", "--time-limit", "180", "--energy-resolution", "period", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json s = json::parse(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1));
   EXPECT_NE(s["rho1_source"].get<std::string>().find("learned_weights.json at h = 0.08 m, c = 0.03"), std::string::npos)

@@ -13,6 +13,7 @@
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "experiments/ResultsStore.h"
+#include "experiments/TrunkTravel.h"
 #include "experiments/Weights.h"
 #include "model/Description.h"
 
@@ -447,4 +448,30 @@ TEST(Config, GridSizeAndHeightTemplateAreChecked) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("obstacle: 'step:h=0.15,d={d}' has no {h}"), std::string::npos) << e.what();
   }
+}
+
+// Experiment 5's judge: the goal distance reached, and the largest sideways offset until then.
+TEST(TrunkTravel, GoalAndLaneFromTheEmulatorsLog) {
+  const std::string p = tempPath("emulator.csv");
+  std::ofstream(p) << "request,x_m,y_m,z_m\n1,0.10,0.20,0.1\n2,0.60,0.50,0.1\n3,1.35,0.10,0.2\n4,2.00,-1.80,0.2\n";
+  TrunkTravel t = trunkTravel(p, 1.2);
+  EXPECT_TRUE(t.reached);
+  EXPECT_NEAR(t.distance_m, 1.90, 1e-12);
+  EXPECT_NEAR(t.lateral_m, -2.00, 1e-12);
+  EXPECT_NEAR(t.max_lateral_m, 0.30, 1e-12);  // until the goal: the later 2 m sideways do not count
+  t = trunkTravel(p, 5.0);
+  EXPECT_FALSE(t.reached);
+  EXPECT_NEAR(t.max_lateral_m, 2.00, 1e-12);  // never reached: over the whole log
+  std::ofstream(p) << "request,x_m\n1,0.1\n";
+  EXPECT_THROW(trunkTravel(p, 1.2), std::runtime_error);
+  std::ofstream(p) << "request,x_m,y_m\n1,0.1,abc\n";
+  try {
+    trunkTravel(p, 1.2);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p + ": x_m or y_m is not a number"), std::string::npos) << e.what();
+  }
+  std::ofstream(p) << "request,x_m,y_m\n";
+  EXPECT_THROW(trunkTravel(p, 1.2), std::runtime_error);
+  std::filesystem::remove(p);
 }
