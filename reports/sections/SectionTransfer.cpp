@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "plot/Gnuplot.h"
+#include "records/JsonFields.h"
 #include "records/TrialRecord.h"
 #include "reports/SectionKit.h"
 
@@ -26,14 +27,10 @@ struct TransferCell {
 // The config value of the first results directory holding records of `experiment`, NaN when
 // absent (the transfer's runs are pooled; their rate is the experiment file's).
 double configNumber(const Inputs& in, const std::string& experiment, const std::string& key) {
-  for (const ResultsDir& r : in.results) {
-    const bool holds = std::any_of(r.records.begin(), r.records.end(),
-                                   [&](const Record& R) { return R.experiment == experiment; });
-    const json& m = r.manifest;
-    if (holds && m.is_object() && m.contains("config") && m["config"].is_object() && m["config"].contains(key) &&
-        m["config"][key].is_number())
-      return m["config"][key].get<double>();
-  }
+  for (const ResultsDir& r : in.results)
+    if (std::any_of(r.records.begin(), r.records.end(), [&](const Record& R) { return R.experiment == experiment; }))
+      if (const double v = records::numberOr(records::objectOrEmpty(r.manifest, "config"), key.c_str()); !std::isnan(v))
+        return v;
   return kNaN;
 }
 
@@ -57,13 +54,9 @@ std::optional<Section> transferSection(const SectionInput& si) {
     c.left_lane += t.outcome && *t.outcome == "left-lane";
     if (t.distance_m && std::isfinite(*t.distance_m)) c.distance.push_back(*t.distance_m);
     if (const double r = R->param("rho1"); std::isfinite(r)) c.rho1.push_back(r);
-    if (t.link && t.link->is_object()) {  // tolerant: a counter of another type counts as absent
-      const json& l = *t.link;
-      const bool counted = l.contains("cycles") && l["cycles"].is_number() && l.contains("valid") && l["valid"].is_number();
-      if (counted && std::isfinite(l["cycles"].get<double>()) && std::isfinite(l["valid"].get<double>())) {
-        c.cycles += l["cycles"].get<double>();
-        c.valid += l["valid"].get<double>();
-      }
+    if (t.link) {  // tolerant: a counter of another type counts as absent
+      const double cycles = records::numberOr(*t.link, "cycles"), valid = records::numberOr(*t.link, "valid");
+      if (std::isfinite(cycles) && std::isfinite(valid)) c.cycles += cycles, c.valid += valid;
     }
   }
   // The same heights' wave trials of Fig. 12 A (learned weights), when in the bundle.
