@@ -15,6 +15,7 @@
 #include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
+#include "common/DataDir.h"
 #include "experiments/EnergyRuns.h"
 #include "records/FileSystem.h"
 #include "energetics/EnergyAccumulator.h"
@@ -140,8 +141,8 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
                         {"command", "amos trial --gait wave --distance 1 --time-limit 600 --control-rate " + std::to_string(rate)},
                         {"date_utc", utcNow()},
                         {"version", versionString()},
-                        {"parameters", {{"file", paramPath}, {"fnv1a64", records::fileHash(paramPath)}, {"prior_quiescent_current_a", ep.quiescent_current_a}}},
-                        {"description", {{"file", model::defaultDescriptionPath()}, {"fnv1a64", records::fileHash(model::defaultDescriptionPath())}}},
+                        {"parameters", {{"file", amos::recordedDataPath(paramPath)}, {"fnv1a64", records::fileHash(paramPath)}, {"prior_quiescent_current_a", ep.quiescent_current_a}}},
+                        {"description", {{"file", amos::recordedDataPath(model::defaultDescriptionPath())}, {"fnv1a64", records::fileHash(model::defaultDescriptionPath())}}},
                         {"energy_resolution", "step"},
                         {"fit", fitJson(fit)}};
   if (fit.iq_a >= 0) {

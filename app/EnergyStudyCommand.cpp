@@ -17,6 +17,7 @@
 #include "experiments/Experiment.h"
 #include "records/FileSystem.h"
 #include "app/ResolveWeights.h"
+#include "common/DataDir.h"
 #include "experiments/ResultsStore.h"
 #include "experiments/Weights.h"
 #include "common/Plural.h"
@@ -134,9 +135,9 @@ int energyStudyCommand(const std::vector<std::string>& args) {
   nlohmann::json study = {{"format", "amos-energy-study/1"},
                           {"experiment", "experiments.md sec. 6 (paper Table 1, Fig. 14), on the Simbody model"},
                           {"version", versionString()},
-                          {"parameters", {{"file", paramPath}, {"fnv1a64", records::fileHash(paramPath)},
+                          {"parameters", {{"file", amos::recordedDataPath(paramPath)}, {"fnv1a64", records::fileHash(paramPath)},
                                           {"quiescent_current_a", ep.quiescent_current_a}}},
-                          {"description", {{"file", model::defaultDescriptionPath()},
+                          {"description", {{"file", amos::recordedDataPath(model::defaultDescriptionPath())},
                                            {"fnv1a64", records::fileHash(model::defaultDescriptionPath())}}},
                           {"setup", {{"gait", "wave"}, {"c", control::gaitByName("wave")}, {"rho1", rho1}, {"rho1_source", rho1Source},
                                      {"control_rate_hz", rate}, {"noise", noise}, {"seeds", reps},

@@ -1,6 +1,7 @@
 #include "app/RunSupport.h"
 
 #include "app/Cli.h"
+#include "common/DataDir.h"
 #include "experiments/ResultsStore.h"
 #include "experiments/Weights.h"
 #include "records/Hash.h"
@@ -28,19 +29,21 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
                  const std::string& shard, const std::vector<std::string>& args, const std::string& started) {
   json seeds = json::object();
   for (const RunSpec& r : slice) seeds[r.key] = r.seed;
+  json config = cfg.toJson();
+  config["weights_file"] = amos::recordedDataPath(cfg.weights_file);
   json command = json::array({"amos", "run"});
   for (const std::string& a : args) command.push_back(a);
   return {{"format", "amos-results-1"},
           {"experiment", cfg.experiment},
           {"amos_version", versionString()},
           {"git_commit", gitCommit()},
-          {"config", cfg.toJson()},
+          {"config", config},
           {"config_hash", hash},
-          {"data", {{"description", {{"path", description_path}, {"fnv1a", records::fileHash(description_path)}}},
-                    {"electrical", {{"path", electrical_path}, {"fnv1a", records::fileHash(electrical_path)}}},
+          {"data", {{"description", {{"path", amos::recordedDataPath(description_path)}, {"fnv1a", records::fileHash(description_path)}}},
+                    {"electrical", {{"path", amos::recordedDataPath(electrical_path)}, {"fnv1a", records::fileHash(electrical_path)}}},
                     {"weights", cfg.weights_file.empty()
                                     ? json(nullptr)
-                                    : json{{"path", cfg.weights_file}, {"fnv1a", cfg.weights_fingerprint}}}}},
+                                    : json{{"path", amos::recordedDataPath(cfg.weights_file)}, {"fnv1a", cfg.weights_fingerprint}}}}},
           {"seeds", {{"experiment", cfg.seed},
                      {"rule", "run seed = splitmix64(FNV-1a(\"SEED/EXPERIMENT/KEY\")) mod (2^31 - 1) + 1"},
                      {"runs", seeds}}},

@@ -4,7 +4,9 @@
 
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #ifndef AMOS_SOURCE_DATA_DIR
 #define AMOS_SOURCE_DATA_DIR "data"
@@ -36,6 +38,18 @@ std::string dataDir() {
     return std::string(AMOS_SOURCE_DATA_DIR);
   }();
   return found;
+}
+
+std::string recordedDataPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::weakly_canonical(dataDir(), ec);
+  if (ec || path.empty()) return path;
+  const fs::path file = fs::weakly_canonical(path, ec);
+  if (ec) return path;
+  const fs::path rel = file.lexically_relative(dir);
+  if (rel.empty() || *rel.begin() == "..") return path;
+  return (fs::path("data") / rel).generic_string();
 }
 
 }  // namespace amos

@@ -11,6 +11,11 @@ namespace amos {
 // out) if it holds amos2.json; the source tree's data/ the build was configured from.
 std::string dataDir();
 
+// How a data file's path is written into records and manifests: a file inside dataDir() as
+// "data/REL" (the data directory's own name in the source tree), so that records made in one
+// checkout or install do not carry that machine's directories; any other path as given.
+std::string recordedDataPath(const std::string& path);
+
 // Where the installed layout is looked for, for the running executable ("" if unknown).
 std::string installedDataDir();
 

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/DataDir.h"
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "experiments/ResultsStore.h"
@@ -195,6 +196,18 @@ TEST(Config, HashCoversEveryValueButNotTheWeightsPath) {
   EXPECT_NE(a.hash(), b.hash());
   // JSON round trip (the manifest) keeps it
   EXPECT_EQ(ExperimentConfig::fromJson(a.toJson(), "m").hash(), a.hash());
+}
+
+// Manifests name the shipped data files as data/REL, not by this checkout's directories, so
+// that committed records carry no machine's paths; other files keep the path they were given.
+TEST(Manifest, DataFilesAreRecordedRelativeToTheDataDirectory) {
+  const std::string dir = amos::dataDir();
+  EXPECT_EQ(amos::recordedDataPath(dir + "/amos2.json"), "data/amos2.json");
+  EXPECT_EQ(amos::recordedDataPath(dir + "/experiments/../learned_weights.json"), "data/learned_weights.json");
+  EXPECT_EQ(amos::recordedDataPath(dir + "/calibration/energy_fit.json"), "data/calibration/energy_fit.json");
+  EXPECT_EQ(amos::recordedDataPath("/tmp/my/weights.json"), "/tmp/my/weights.json");
+  EXPECT_EQ(amos::recordedDataPath(dir + "/../README.md"), dir + "/../README.md");
+  EXPECT_EQ(amos::recordedDataPath(""), "");
 }
 
 TEST(Config, RelativeWeightsFileIsBesideTheExperimentFile) {
