@@ -120,7 +120,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     os << wp << " at h = " << obstacleH << " m, c = " << c;
     // The lookup clamps to the nearest cell: say so when the table holds nothing near here.
     if (const std::string outside = t.outsideCells(obstacleH, c); !outside.empty()) {
-      os << " (" << outside << ": the nearest cell's value)";
+      os << " (" << outside << kUncoveredNote << ")";
       std::cerr << "amos energy-study: warning: " << os.str() << "; give --rho1 or a table that covers it\n";
     }
     rho1Source = os.str();

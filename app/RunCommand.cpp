@@ -69,28 +69,17 @@ std::string selfExe() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
-// The table's lookup clamps to the nearest cell: say how many (h, c) points of the grid it
-// does not cover (a table whose grid is still being filled), with the first one's reason.
+// The table's lookup falls back to the nearest cells: say how many (h, c) points of the grid
+// it does not cover (a table whose grid is still being filled), with the first one's reason.
 void warnUncoveredCells(const std::string& experiment, const WeightsTable& t, const std::string& path,
                         const std::vector<RunSpec>& runs) {
-  std::set<std::pair<double, double>> points, outside;
-  std::string first;
-  for (const RunSpec& r : runs) {
-    if (r.params.h_m <= 0 || !points.insert({r.params.h_m, r.params.c}).second) continue;  // h 0: no reflex
-    if (const std::string why = t.outsideCells(r.params.h_m, r.params.c); !why.empty()) {
-      if (outside.empty()) {
-        std::ostringstream os;
-        os << "h = " << r.params.h_m << " m, c = " << r.params.c << ": " << why;
-        first = os.str();
-      }
-      outside.insert({r.params.h_m, r.params.c});
-    }
-  }
-  if (outside.empty()) return;
-  std::cerr << "amos run " << experiment << ": warning: " << path << " does not cover " << outside.size() << " of the "
-            << points.size() << " (h, c) points of this grid; they take the nearest cell's value (" << first << ")\n";
+  std::vector<std::pair<double, double>> points;
+  for (const RunSpec& r : runs) points.push_back({r.params.h_m, r.params.c});
+  const WeightsTable::Coverage cov = t.coverage(points);
+  if (cov.uncovered == 0) return;
+  std::cerr << "amos run " << experiment << ": warning: " << path << " does not cover " << cov.uncovered << " of the "
+            << cov.points << " (h, c) points of this grid; they take the nearest cells' values (" << cov.first << ")\n";
 }
-
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -134,36 +135,64 @@ WeightsTable loadWeights(const std::string& path) {
 void saveWeights(const std::string& path, const WeightsTable& t) { records::writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
 
 std::string WeightsTable::outsideCells(double h_m, double c) const {
-  double hLo = 1e9, hHi = -1e9, cLo = 1e9, cHi = -1e9;
-  std::map<double, std::pair<double, double>> rowC;  // h -> the row's c range
+  if (cells.empty()) return "the table has no cells";
+  double hLo = 1e9, hHi = -1e9;
+  std::map<double, std::set<double>> rows;  // h -> the row's c values
+  std::set<double> allC;
   for (const WeightsCell& cell : cells) {
     hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
-    cLo = std::min(cLo, cell.c), cHi = std::max(cHi, cell.c);
-    auto [it, fresh] = rowC.try_emplace(cell.h_m, cell.c, cell.c);
-    if (!fresh) it->second = {std::min(it->second.first, cell.c), std::max(it->second.second, cell.c)};
+    rows[cell.h_m].insert(cell.c);
+    allC.insert(cell.c);
   }
-  if (cells.empty()) return "the table has no cells";
-  const double tol = 1e-9;
+  const double tol = 1e-9, cLo = *allC.begin(), cHi = *allC.rbegin();
   std::ostringstream os;
   if (!(h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol)) {
     os << "outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi;
     return os.str();
   }
   // Inside the ranges, a table with some gaits learned at some heights only (a grid being
-  // filled) still clamps in c within the rows around h: name the row that lacks c.
-  auto above = rowC.lower_bound(h_m - tol);
-  if (above == rowC.end()) --above;  // (the range check above keeps h within the rows; rounding aside)
-  std::vector<std::map<double, std::pair<double, double>>::const_iterator> around = {above};
-  if (above->first > h_m + tol && above != rowC.begin()) around.push_back(std::prev(above));
-  for (const auto& row : around)
-    if (c < row->second.first - tol || c > row->second.second + tol) {
-      os << "the table's row h = " << row->first << " m holds c " << row->second.first << ".." << row->second.second
-         << " only";
+  // filled) still clamps in c within the rows around h, or interpolates across a gait the
+  // row lacks: name the row.
+  auto above = rows.lower_bound(h_m - tol);
+  if (above == rows.end()) --above;  // (the range check above keeps h within the rows; rounding aside)
+  std::vector<decltype(above)> around = {above};
+  if (above->first > h_m + tol && above != rows.begin()) around.push_back(std::prev(above));
+  for (const auto& row : around) {
+    const std::set<double>& cs = row->second;
+    if (c < *cs.begin() - tol || c > *cs.rbegin() + tol) {
+      os << "the table's row h = " << row->first << " m holds c " << *cs.begin() << ".." << *cs.rbegin() << " only";
       return os.str();
     }
+    // The row's two c values around c, and a c of other rows strictly between them.
+    const auto hi = cs.lower_bound(c - tol);
+    if (std::abs(*hi - c) <= tol) continue;  // the row holds c itself
+    const double lo = *std::prev(hi);
+    for (auto m = allC.upper_bound(lo + tol); m != allC.end() && *m < *hi - tol; ++m)
+      if (!cs.count(*m)) {
+        os << "the table's row h = " << row->first << " m lacks c " << *m << " (it interpolates between c " << lo
+           << " and " << *hi << ")";
+        return os.str();
+      }
+  }
   return "";
 }
 
+WeightsTable::Coverage WeightsTable::coverage(const std::vector<std::pair<double, double>>& points) const {
+  Coverage cov;
+  std::set<std::pair<double, double>> seen;
+  for (const auto& [h, c] : points) {
+    if (h <= 0 || !seen.insert({h, c}).second) continue;  // h 0: no reflex for rho1 to scale
+    ++cov.points;
+    if (const std::string why = outsideCells(h, c); !why.empty()) {
+      if (cov.uncovered++ == 0) {
+        std::ostringstream os;
+        os << "h = " << h << " m, c = " << c << ": " << why;
+        cov.first = os.str();
+      }
+    }
+  }
+  return cov;
+}
 std::string defaultWeightsPath() { return model::dataDir() + "/learned_weights.json"; }
 
 double obstacleHeight(const std::string& spec) { return world::lookupHeight(spec); }
@@ -193,7 +222,7 @@ std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& 
   os << path << " at h = " << h << " m, c = " << cfg.c;
   // Without an obstacle (h = 0) no reflex fires for rho1 to scale: nothing to warn of.
   if (const std::string outside = h > 0 ? t.outsideCells(h, cfg.c) : ""; !outside.empty()) {
-    os << " (" << outside << ": the nearest cell's value)";
+    os << " (" << outside << kUncoveredNote << ")";
     if (uncovered) *uncovered = outside;
   }
   return os.str();

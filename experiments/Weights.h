@@ -35,14 +35,28 @@ struct WeightsTable {
   // range), then linear in h between the two rows around h (clamped). Throws
   // std::runtime_error if the table has no cells.
   double lookup(double h_m, double c) const;
-  // "" when (h, c) lies within the stored cells' ranges of h and c and within the c range of
-  // the rows around h; else why lookup() falls back to the nearest cell ("outside the table's
-  // cells, h 0.11..0.11 m, c 0.03..0.03", "the table's row h = 0.08 m holds c 0.03..0.03 only").
+  // "" when (h, c) lies within the stored cells' ranges of h and c, within the c range of
+  // the rows around h, and those rows hold every c of the table between their two c values
+  // around c; else why lookup() does not give what the full grid would ("outside the
+  // table's cells, h 0.11..0.11 m, c 0.03..0.03", "the table's row h = 0.08 m holds c
+  // 0.03..0.03 only", "the table's row h = 0.08 m lacks c 0.06 (it interpolates between c
+  // 0.03 and 0.18)").
   std::string outsideCells(double h_m, double c) const;
+
+  // Of the distinct points (h, c) with h > 0 (without an obstacle no reflex fires), how many
+  // outsideCells names, and the first one with its reason ("h = 0.08 m, c = 0.18: ...").
+  struct Coverage {
+    size_t points = 0, uncovered = 0;
+    std::string first;
+  };
+  Coverage coverage(const std::vector<std::pair<double, double>>& points) const;
 
   nlohmann::json toJson() const;
   static WeightsTable fromJson(const nlohmann::json& j, const std::string& source);
 };
+
+// What a rho1 source text adds after outsideCells' reason: the lookup's fallback.
+inline constexpr const char* kUncoveredNote = ": the nearest cells' values";
 
 // Reads and validates a table (format "amos-weights-1"); errors name the file and field.
 WeightsTable loadWeights(const std::string& path);

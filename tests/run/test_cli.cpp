@@ -461,7 +461,7 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("amos trial: warning: rho1 from"), std::string::npos) << r.err;
   EXPECT_NE(json::parse(r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1))["rho1_source"].get<std::string>().find(
-                "the nearest cell's value"),
+                amos::app::kUncoveredNote),
             std::string::npos);
 }
 

@@ -252,6 +252,29 @@ TEST(Weights, SaysWhenALookupLiesOutsideTheCells) {
   EXPECT_EQ(t.outsideCells(0.11, 0.18), "the table's row h = 0.11 m holds c 0.03..0.03 only");
   EXPECT_EQ(t.outsideCells(0.08, 0.18), "the table's row h = 0.11 m holds c 0.03..0.03 only");
   EXPECT_EQ(t.outsideCells(0.15, 0.18), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.18");
+  // A row half filled: 5 cm holds 0.03, 0.06 and 0.18; 11 cm holds 0.03 and 0.18. Between
+  // 0.03 and 0.18 the 11 cm row interpolates across the 0.06 it lacks: named; beyond 0.06
+  // (no c of the table between the row's 0.03 and 0.18 but 0.06) too.
+  WeightsCell mid;
+  mid.h_m = 0.05, mid.c = 0.06, mid.mean = 0.1;
+  t.cells.push_back(mid);
+  WeightsCell fast11;
+  fast11.h_m = 0.11, fast11.c = 0.18, fast11.mean = 0.9;
+  t.cells.push_back(fast11);
+  const std::string gap = "the table's row h = 0.11 m lacks c 0.06 (it interpolates between c 0.03 and 0.18)";
+  EXPECT_EQ(t.outsideCells(0.05, 0.06), "");
+  EXPECT_EQ(t.outsideCells(0.05, 0.12), "");
+  EXPECT_EQ(t.outsideCells(0.11, 0.06), gap);
+  EXPECT_EQ(t.outsideCells(0.11, 0.045), gap);
+  EXPECT_EQ(t.outsideCells(0.08, 0.12), gap);
+  EXPECT_EQ(t.outsideCells(0.11, 0.18), "");
+  EXPECT_EQ(t.outsideCells(0.11, 0.03), "");
+  // Over a grid: distinct points with h > 0 only, the first uncovered one named.
+  const WeightsTable::Coverage cov =
+      t.coverage({{0.0, 0.06}, {0.05, 0.06}, {0.11, 0.06}, {0.11, 0.06}, {0.11, 0.12}, {0.11, 0.18}});
+  EXPECT_EQ(cov.points, 4u);
+  EXPECT_EQ(cov.uncovered, 2u);
+  EXPECT_EQ(cov.first, "h = 0.11 m, c = 0.06: " + gap);
 }
 
 TEST(Weights, InterpolatesLinearlyInHAndCAndClampsOutside) {
