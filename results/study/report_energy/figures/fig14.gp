@@ -11,14 +11,14 @@ set ylabel "specific resistance ε (P_t / m g d)"
 set xlabel "ω (factor on the learned ρ_1)"
 set xtics ("carpet00, ω = 0.1" 0, "carpet00, ω = 1" 1, "carpet00, ω = 10" 2, "carpet02, ω = 0.1" 3, "carpet02, ω = 1" 4, "carpet02, ω = 10" 5, "carpet04, ω = 0.1" 6, "carpet04, ω = 1" 7, "carpet04, ω = 10" 8, "carpet06, ω = 0.1" 9, "carpet06, ω = 1" 10, "carpet06, ω = 10" 11, "carpet10, ω = 0.1" 12, "carpet10, ω = 1" 13, "carpet10, ω = 10" 14, "carpet20, ω = 0.1" 15, "carpet20, ω = 1" 16, "carpet20, ω = 10" 17, "carpet30, ω = 0.1" 18, "carpet30, ω = 1" 19, "carpet30, ω = 10" 20) rotate by -45 noenhanced
 set xrange [-0.6:20.6]
-set yrange [0:2411]
+set yrange [0:2177]
 set boxwidth 0.55
 set key outside below center vertical Left reverse width -1
 set rmargin 12
 PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)
-REF = 23.4315  # no-obstacle ε (table1.csv, omega = none)
+REF = 23.6076  # no-obstacle ε (table1.csv, omega = none)
 plot "fig14.csv" using 2:4:(strcol(5) eq "NaN" ? 0 : $5) with boxerrorbars lt 1 fs solid 0.7 title "obstacle, mean ± SD", \
      PAPER with lines lt 8 dt 3 lw 2 title "real robot, no obstacle: 23.6", \
-     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.041", REF)
+     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.026", REF)
 unset output
 }
