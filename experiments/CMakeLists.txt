@@ -6,11 +6,11 @@
 # (AccuracyGates), progress lines of a run (Progress). It also holds the readers of the
 # files amos takes from outside (experiment files, results directories, weights tables),
 # so the fuzz targets (tests/fuzz) link exactly the code the commands run.
-# May include sim/, records/, world/, model/, control/, energetics/, bridge/, robot/,
+# May include sim/, records/, world/, model/, control/, energetics/, bridge/, robot/, plot/ (its CSV reader),
 # common/; never app/ (the commands) nor reports/.
 add_library(amos_experiments STATIC
   AccuracyGates.cpp EnergyRuns.cpp Experiment.cpp ExperimentRuns.cpp TrunkTravel.cpp ExperimentTables.cpp OwnedLink.cpp
   OwnerLock.cpp Progress.cpp ResultsStore.cpp Weights.cpp)
 target_include_directories(amos_experiments PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_experiments PUBLIC amos_sim amos_records amos_world amos_model amos_control
-                      amos_energetics amos_bridge amos_common nlohmann_json::nlohmann_json)
+                      amos_energetics amos_bridge amos_plot amos_common nlohmann_json::nlohmann_json)

@@ -2,46 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
-#include <vector>
+
+#include "plot/SeriesCsv.h"
 
 namespace amos::app {
 
 TrunkTravel trunkTravel(const std::string& path, double goal_m) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read the emulator's log");
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> cols;
-  std::stringstream hs(header);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  const auto ix = std::find(cols.begin(), cols.end(), "x_m") - cols.begin();
-  const auto iy = std::find(cols.begin(), cols.end(), "y_m") - cols.begin();
-  if (ix == static_cast<long>(cols.size()) || iy == static_cast<long>(cols.size()))
-    throw std::runtime_error(path + ": no column x_m or y_m");
+  // readCsv: file:line errors for a bad row; a last line cut off by a killed emulator is skipped.
+  const reports::CsvTable log = reports::readCsv(path);
+  const int ix = log.index("x_m"), iy = log.index("y_m");
+  if (log.rows.empty()) throw std::runtime_error(path + ": the emulator logged no request");
   TrunkTravel t;
-  bool first = true;
-  double x0 = 0, y0 = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream rs(line);
-    for (std::string v; std::getline(rs, v, ',');) f.push_back(v);
-    if (static_cast<long>(f.size()) <= std::max(ix, iy)) throw std::runtime_error(path + ": a short row");
-    double x = 0, y = 0;
-    try {
-      x = std::stod(f[ix]), y = std::stod(f[iy]);
-    } catch (const std::logic_error&) {  // stod: not a number, or out of range
-      throw std::runtime_error(path + ": x_m or y_m is not a number: " + line);
-    }
-    if (first) x0 = x, y0 = y, first = false;
+  const double x0 = log.rows.front()[ix], y0 = log.rows.front()[iy];
+  for (std::size_t r = 0; r < log.rows.size(); ++r) {
+    const double x = log.rows[r][ix], y = log.rows[r][iy];
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(x0) || !std::isfinite(y0))
+      throw std::runtime_error(path + ":" + std::to_string(log.lines[r]) + ": x_m or y_m is not a finite number");
     t.distance_m = x - x0, t.lateral_m = y - y0;
     if (!t.reached) t.max_lateral_m = std::max(t.max_lateral_m, std::abs(t.lateral_m));
     t.reached = t.reached || t.distance_m >= goal_m;
   }
-  if (first) throw std::runtime_error(path + ": the emulator logged no request");
   return t;
 }
 

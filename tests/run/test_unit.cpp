@@ -500,14 +500,25 @@ TEST(TrunkTravel, GoalAndLaneFromTheEmulatorsLog) {
   EXPECT_NEAR(t.max_lateral_m, 2.00, 1e-12);  // never reached: over the whole log
   std::ofstream(p) << "request,x_m\n1,0.1\n";
   EXPECT_THROW(trunkTravel(p, 1.2), std::runtime_error);
-  std::ofstream(p) << "request,x_m,y_m\n1,0.1,abc\n";
-  try {
-    trunkTravel(p, 1.2);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(p + ": x_m or y_m is not a number"), std::string::npos) << e.what();
-  }
-  std::ofstream(p) << "request,x_m,y_m\n";
-  EXPECT_THROW(trunkTravel(p, 1.2), std::runtime_error);
+  // Errors name the file and line.
+  const auto errorOf = [&](const std::string& text) {
+    std::ofstream(p) << text;
+    try {
+      trunkTravel(p, 1.2);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(errorOf("request,x_m,y_m\n1,0.1,0.0\n2,0.2,abc\n"), p + ":3: column y_m: 'abc' is not a number");
+  EXPECT_EQ(errorOf("request,x_m,y_m\n1,0.1,0.0\n2,nan,0.1\n"), p + ":3: x_m or y_m is not a finite number");
+  EXPECT_EQ(errorOf("request,x_m,y_m\n1,0.1\n"), p + ":2: 2 fields, the header has 3");
+  EXPECT_EQ(errorOf("request,x_m,y_m\n"), p + ": the emulator logged no request");
+  EXPECT_EQ(errorOf("request,y_m\n1,0.1\n"), p + ":1: missing column x_m");
+  // A last line cut off by a killed emulator is left out, not misread.
+  std::ofstream(p) << "request,x_m,y_m\n1,0.0,0.0\n2,1.3,0.1\n3,0.";
+  t = trunkTravel(p, 1.2);
+  EXPECT_TRUE(t.reached);
+  EXPECT_NEAR(t.distance_m, 1.3, 1e-12);
   std::filesystem::remove(p);
 }
