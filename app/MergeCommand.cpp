@@ -46,13 +46,10 @@ std::string dataFingerprint(const json& manifest, const char* file) {
   return records::textOr(records::objectOrEmpty(records::objectOrEmpty(manifest, "data"), file), "fnv1a");
 }
 
+// Both manifests name the robot and electrical files with the same (non-empty) fingerprints.
 bool sameDataFiles(const json& a, const json& b) {
-  for (const char* k : {"description", "electrical"}) {
-    const json none;
-    const json& x = a.contains("data") && a["data"].contains(k) ? a["data"][k] : none;
-    const json& y = b.contains("data") && b["data"].contains(k) ? b["data"][k] : none;
-    if (!x.is_object() || !y.is_object() || x.value("fnv1a", "") != y.value("fnv1a", "")) return false;
-  }
+  for (const char* k : {"description", "electrical"})
+    if (dataFingerprint(a, k).empty() || dataFingerprint(a, k) != dataFingerprint(b, k)) return false;
   return true;
 }
 
