@@ -11,15 +11,15 @@ set ylabel "specific resistance ε (P_t / m g d)"
 set xlabel "ω (factor on the learned ρ_1)"
 set xtics ("ω = 0.1" 0, "ω = 1" 1, "ω = 10" 2)
 set xrange [-0.6:2.6]
-set yrange [0:60.1]
+set yrange [0:59.92]
 set boxwidth 0.55
 set key outside below center vertical Left reverse width -1
 set rmargin 3
 PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)
-REF = 23.4315  # no-obstacle ε (table1.csv, omega = none)
+REF = 23.6076  # no-obstacle ε (table1.csv, omega = none)
 plot "fig14.csv" using 2:4:(strcol(5) eq "NaN" ? 0 : $5) with boxerrorbars lt 1 fs solid 0.7 title "obstacle, mean ± SD", \
      "" using 2:($4 + (strcol(5) eq "NaN" ? 0 : $5)):(sprintf("n = %d", $3)) with labels offset 0,0.7 font ",13" notitle, \
      PAPER with lines lt 8 dt 3 lw 2 title "real robot, no obstacle: 23.6", \
-     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.041", REF)
+     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.026", REF)
 unset output
 }
