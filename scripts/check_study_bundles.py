@@ -165,7 +165,7 @@ def main():
                 print(f"results/study/{name}: does not regenerate from its records ({where}); remake it:\n"
                       f"  amos report {' '.join(inputs)} --out results/study/{name}", file=sys.stderr)
             else:
-                print(f"results/study/{name}: regenerates from {len(inputs)} inputs ({where})")
+                print(f"results/study/{name}: regenerates from {len(inputs)} input{'' if len(inputs) == 1 else 's'} ({where})")
         return 1 if failed else 0
 
 
