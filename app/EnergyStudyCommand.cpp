@@ -118,7 +118,7 @@ int energyStudyCommand(const std::vector<std::string>& args) {
     rho1 = t.lookup(obstacleH, c);
     std::ostringstream os;
     os << wp << " at h = " << obstacleH << " m, c = " << c;
-    // The lookup clamps to the nearest cell: say so when the table holds nothing near here.
+    // The lookup falls back to the nearest cells: say so when the table does not cover this point.
     if (const std::string outside = t.outsideCells(obstacleH, c); !outside.empty()) {
       os << " (" << outside << kUncoveredNote << ")";
       std::cerr << "amos energy-study: warning: " << os.str() << "; give --rho1 or a table that covers it\n";

@@ -46,10 +46,10 @@ std::string dataFingerprint(const json& manifest, const char* file) {
   return records::textOr(records::objectOrEmpty(records::objectOrEmpty(manifest, "data"), file), "fnv1a");
 }
 
-// Both manifests name the robot and electrical files with the same (non-empty) fingerprints.
+// Both manifests give the robot and electrical files the same fingerprints.
 bool sameDataFiles(const json& a, const json& b) {
   for (const char* k : {"description", "electrical"})
-    if (dataFingerprint(a, k).empty() || dataFingerprint(a, k) != dataFingerprint(b, k)) return false;
+    if (dataFingerprint(a, k) != dataFingerprint(b, k)) return false;
   return true;
 }
 

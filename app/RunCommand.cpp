@@ -9,7 +9,6 @@
 #include <iostream>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "records/AtomicFile.h"

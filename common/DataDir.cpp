@@ -42,14 +42,25 @@ std::string dataDir() {
 
 std::string recordedDataPath(const std::string& path) {
   namespace fs = std::filesystem;
+  if (path.empty()) return path;
   std::error_code ec;
-  const fs::path dir = fs::weakly_canonical(dataDir(), ec);
-  if (ec || path.empty()) return path;
-  const fs::path file = fs::weakly_canonical(path, ec);
+  // Inside the data directory as written (a file there may be a symlink to elsewhere), or
+  // once both are resolved (the directory itself reached through a symlink).
+  const auto inside = [](const fs::path& file, const fs::path& dir) -> std::string {
+    const fs::path rel = file.lexically_relative(dir);
+    if (rel.empty() || *rel.begin() == "..") return "";
+    return rel == "." ? "data" : (fs::path("data") / rel).generic_string();
+  };
+  const fs::path file = fs::absolute(path, ec).lexically_normal();
+  const fs::path dir = fs::absolute(dataDir(), ec).lexically_normal();
+  if (!ec)
+    if (std::string r = inside(file, dir); !r.empty()) return r;
+  const fs::path realFile = fs::weakly_canonical(path, ec);
   if (ec) return path;
-  const fs::path rel = file.lexically_relative(dir);
-  if (rel.empty() || *rel.begin() == "..") return path;
-  return (fs::path("data") / rel).generic_string();
+  const fs::path realDir = fs::weakly_canonical(dataDir(), ec);
+  if (ec) return path;
+  const std::string r = inside(realFile, realDir);
+  return r.empty() ? path : r;
 }
 
 }  // namespace amos

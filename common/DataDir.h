@@ -14,6 +14,8 @@ std::string dataDir();
 // How a data file's path is written into records and manifests: a file inside dataDir() as
 // "data/REL" (the data directory's own name in the source tree), so that records made in one
 // checkout or install do not carry that machine's directories; any other path as given.
+// With $AMOS_DATA_DIR set its files are "data/REL" too: the fingerprints beside the paths
+// (and the manifest's command) tell a changed file from the shipped one.
 std::string recordedDataPath(const std::string& path);
 
 // Where the installed layout is looked for, for the running executable ("" if unknown).

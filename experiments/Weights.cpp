@@ -163,16 +163,16 @@ std::string WeightsTable::outsideCells(double h_m, double c) const {
       os << "the table's row h = " << row->first << " m holds c " << *cs.begin() << ".." << *cs.rbegin() << " only";
       return os.str();
     }
-    // The row's two c values around c, and a c of other rows strictly between them.
+    // The row's two c values around c (adjacent in the row), and a c of other rows strictly
+    // between them. (The range check keeps hi off both ends; guarded against rounding at tol.)
     const auto hi = cs.lower_bound(c - tol);
-    if (std::abs(*hi - c) <= tol) continue;  // the row holds c itself
+    if (hi == cs.end() || hi == cs.begin() || std::abs(*hi - c) <= tol) continue;  // the row holds c itself
     const double lo = *std::prev(hi);
-    for (auto m = allC.upper_bound(lo + tol); m != allC.end() && *m < *hi - tol; ++m)
-      if (!cs.count(*m)) {
-        os << "the table's row h = " << row->first << " m lacks c " << *m << " (it interpolates between c " << lo
-           << " and " << *hi << ")";
-        return os.str();
-      }
+    if (const auto m = allC.upper_bound(lo + tol); m != allC.end() && *m < *hi - tol) {
+      os << "the table's row h = " << row->first << " m lacks c " << *m << " (it interpolates between c " << lo
+         << " and " << *hi << ")";
+      return os.str();
+    }
   }
   return "";
 }

@@ -450,7 +450,7 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
   EXPECT_EQ(m["data"]["description"]["path"], "data/amos2.json");
   EXPECT_EQ(m["data"]["electrical"]["path"], "data/servo_electrical.json");
   EXPECT_EQ(r.err.find("does not cover"), std::string::npos) << r.err;
-  // a grid (or a trial) the table does not cover says so: the lookup takes the nearest cell
+  // a grid (or a trial) the table does not cover says so: the lookup takes the nearest cells
   r = runAmos({"run", "heatmap", "--heights", "0.08", "--gaits", "wave,fast-tripod", "--configs", "learned", "--trials",
                "1", "--weights", w + "/weights.json", "--list"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -208,6 +208,21 @@ TEST(Manifest, DataFilesAreRecordedRelativeToTheDataDirectory) {
   EXPECT_EQ(amos::recordedDataPath("/tmp/my/weights.json"), "/tmp/my/weights.json");
   EXPECT_EQ(amos::recordedDataPath(dir + "/../README.md"), dir + "/../README.md");
   EXPECT_EQ(amos::recordedDataPath(""), "");
+  EXPECT_EQ(amos::recordedDataPath(dir), "data");
+  // In a data directory of one's own ($AMOS_DATA_DIR), a file that is a symlink to elsewhere
+  // is still named by where it is.
+  const std::string own = tempPath("own_data");
+  std::filesystem::create_directories(own);
+  const std::string link = own + "/amos2.json";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink(dir + "/amos2.json", link);
+  const char* before = std::getenv("AMOS_DATA_DIR");
+  const std::string saved = before ? before : "";
+  setenv("AMOS_DATA_DIR", own.c_str(), 1);
+  EXPECT_EQ(amos::recordedDataPath(link), "data/amos2.json");
+  EXPECT_EQ(amos::recordedDataPath(dir + "/amos2.json"), dir + "/amos2.json");  // not the data directory now
+  if (before) setenv("AMOS_DATA_DIR", saved.c_str(), 1); else unsetenv("AMOS_DATA_DIR");
+  std::filesystem::remove_all(own);
 }
 
 TEST(Config, RelativeWeightsFileIsBesideTheExperimentFile) {
