@@ -194,7 +194,7 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
     readFields(j["quick"], c, path + ".quick");
   }
   // A relative table path names a file beside the experiment file (as data/experiments/
-  // energy.json names ../learned_weights.json), so it holds from any working
+  // energy.json names ../learned_weights_11cm_wave.json), so it holds from any working
   // directory and in an installed share/amos as in the source tree.
   if (!c.weights_file.empty() && c.weights_file[0] != '/') {
     const auto slash = path.find_last_of('/');

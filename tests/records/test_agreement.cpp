@@ -150,9 +150,11 @@ TEST(Agreement, OldAndShippedWeightsTablesLoad) {
                                 {"convergence_time_mean_s", nullptr}, {"convergence_time_sd_s", nullptr}}}}};
   const auto t = amos::app::WeightsTable::fromJson(old, "old.json");
   EXPECT_DOUBLE_EQ(t.cells.at(0).sd, 0.0);
-  const auto shipped = amos::app::loadWeights(std::string(AMOS_DATA_DIR) + "/learned_weights.json");
-  EXPECT_FALSE(shipped.cells.empty());
-  EXPECT_GT(shipped.lookup(0.11, 0.03), 0.0);
+  for (const char* file : {"/learned_weights.json", "/learned_weights_11cm_wave.json"}) {
+    const auto shipped = amos::app::loadWeights(std::string(AMOS_DATA_DIR) + file);
+    EXPECT_FALSE(shipped.cells.empty()) << file;
+    EXPECT_GT(shipped.lookup(0.11, 0.03), 0.0) << file;
+  }
 }
 
 // A condition of one trial has an undefined SD (records/Stats.h): the energy table says
