@@ -16,9 +16,9 @@ set boxwidth 0.55
 set key outside below center vertical Left reverse width -1
 set rmargin 12
 PAPER = 23.6  # the real robot's no-obstacle epsilon (the paper)
-REF = 23.6076  # no-obstacle ε (table1.csv, omega = none)
+REF = 23.4197  # no-obstacle ε (table1.csv, omega = none)
 plot "fig14.csv" using 2:4:(strcol(5) eq "NaN" ? 0 : $5) with boxerrorbars lt 1 fs solid 0.7 title "obstacle, mean ± SD", \
      PAPER with lines lt 8 dt 3 lw 2 title "real robot, no obstacle: 23.6", \
-     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.026", REF)
+     REF with lines lt 7 dt 2 lw 2 title sprintf("model, no obstacle: %.3g ± 0.051", REF)
 unset output
 }
