@@ -1,0 +1,19 @@
+# fig10.gp: Fig. 10: convergence time
+# Re-run in this directory: gnuplot fig10.gp  (writes fig10.svg, fig10.png, fig10.pdf)
+# Data: fig10.csv; shared look: style.gp. Made by amos report.
+load "style.gp"
+W = 1050; H = 650  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.gp)
+do for [fmt in "svg png pdf"] {
+eval term(fmt, W, H)
+set output "fig10.".fmt
+set title "Time until ρ_1 stopped changing (mean ± SD; n = 5 converged runs per bar)"
+set xlabel "obstacle height h [cm]"
+set ylabel "convergence time [s]"
+set yrange [0:*]
+set key outside top center horizontal maxrows 2
+set boxwidth 0.23
+set xtics ("11" 0)
+set xrange [-0.6:0.6]
+plot "fig10.csv" using ($4==0 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 1 title "wave"
+unset output
+}
