@@ -6,7 +6,7 @@ W = 1050; H = 700  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig9.".fmt
-set title "Learned weight ρ_1^* (mean ± SD per pair; n = 3–5 runs per point)"
+set title "Learned weight ρ_1^* (mean ± SD per pair; n = 1–5 runs per point)"
 set xlabel "obstacle height h [cm]"
 set ylabel "ρ_1^*"
 set key inside top left vertical Left reverse
