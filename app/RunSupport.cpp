@@ -29,8 +29,9 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
                  const std::string& shard, const std::vector<std::string>& args, const std::string& started) {
   json seeds = json::object();
   for (const RunSpec& r : slice) seeds[r.key] = r.seed;
+  const std::string weightsPath = amos::recordedDataPath(cfg.weights_file);
   json config = cfg.toJson();
-  config["weights_file"] = amos::recordedDataPath(cfg.weights_file);
+  config["weights_file"] = weightsPath;
   json command = json::array({"amos", "run"});
   for (const std::string& a : args) command.push_back(a);
   return {{"format", "amos-results-1"},
@@ -43,7 +44,7 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
                     {"electrical", {{"path", amos::recordedDataPath(electrical_path)}, {"fnv1a", records::fileHash(electrical_path)}}},
                     {"weights", cfg.weights_file.empty()
                                     ? json(nullptr)
-                                    : json{{"path", amos::recordedDataPath(cfg.weights_file)}, {"fnv1a", cfg.weights_fingerprint}}}}},
+                                    : json{{"path", weightsPath}, {"fnv1a", cfg.weights_fingerprint}}}}},
           {"seeds", {{"experiment", cfg.seed},
                      {"rule", "run seed = splitmix64(FNV-1a(\"SEED/EXPERIMENT/KEY\")) mod (2^31 - 1) + 1"},
                      {"runs", seeds}}},

@@ -43,7 +43,6 @@ std::string dataDir() {
 std::string recordedDataPath(const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty()) return path;
-  std::error_code ec;
   // Inside the data directory as written (a file there may be a symlink to elsewhere), or
   // once both are resolved (the directory itself reached through a symlink).
   const auto inside = [](const fs::path& file, const fs::path& dir) -> std::string {
@@ -51,14 +50,12 @@ std::string recordedDataPath(const std::string& path) {
     if (rel.empty() || *rel.begin() == "..") return "";
     return rel == "." ? "data" : (fs::path("data") / rel).generic_string();
   };
-  const fs::path file = fs::absolute(path, ec).lexically_normal();
-  const fs::path dir = fs::absolute(dataDir(), ec).lexically_normal();
-  if (!ec)
+  std::error_code e1, e2;
+  const fs::path file = fs::absolute(path, e1).lexically_normal(), dir = fs::absolute(dataDir(), e2).lexically_normal();
+  if (!e1 && !e2)
     if (std::string r = inside(file, dir); !r.empty()) return r;
-  const fs::path realFile = fs::weakly_canonical(path, ec);
-  if (ec) return path;
-  const fs::path realDir = fs::weakly_canonical(dataDir(), ec);
-  if (ec) return path;
+  const fs::path realFile = fs::weakly_canonical(path, e1), realDir = fs::weakly_canonical(dataDir(), e2);
+  if (e1 || e2) return path;
   const std::string r = inside(realFile, realDir);
   return r.empty() ? path : r;
 }

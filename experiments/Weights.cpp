@@ -136,15 +136,11 @@ void saveWeights(const std::string& path, const WeightsTable& t) { records::writ
 
 std::string WeightsTable::outsideCells(double h_m, double c) const {
   if (cells.empty()) return "the table has no cells";
-  double hLo = 1e9, hHi = -1e9;
   std::map<double, std::set<double>> rows;  // h -> the row's c values
   std::set<double> allC;
-  for (const WeightsCell& cell : cells) {
-    hLo = std::min(hLo, cell.h_m), hHi = std::max(hHi, cell.h_m);
-    rows[cell.h_m].insert(cell.c);
-    allC.insert(cell.c);
-  }
-  const double tol = 1e-9, cLo = *allC.begin(), cHi = *allC.rbegin();
+  for (const WeightsCell& cell : cells) rows[cell.h_m].insert(cell.c), allC.insert(cell.c);
+  const double tol = 1e-9, hLo = rows.begin()->first, hHi = rows.rbegin()->first, cLo = *allC.begin(),
+               cHi = *allC.rbegin();
   std::ostringstream os;
   if (!(h_m >= hLo - tol && h_m <= hHi + tol && c >= cLo - tol && c <= cHi + tol)) {
     os << "outside the table's cells, h " << hLo << ".." << hHi << " m, c " << cLo << ".." << cHi;
