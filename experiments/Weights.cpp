@@ -135,6 +135,7 @@ WeightsTable loadWeights(const std::string& path) {
 void saveWeights(const std::string& path, const WeightsTable& t) { records::writeFileAtomic(path, t.toJson().dump(2) + "\n"); }
 
 std::string WeightsTable::outsideCells(double h_m, double c) const {
+  if (!needsCell(h_m)) return "";
   if (cells.empty()) return "the table has no cells";
   std::map<double, std::set<double>> rows;  // h -> the row's c values
   std::set<double> allC;
@@ -177,7 +178,7 @@ WeightsTable::Coverage WeightsTable::coverage(const std::vector<std::pair<double
   Coverage cov;
   std::set<std::pair<double, double>> seen;
   for (const auto& [h, c] : points) {
-    if (h <= 0 || !seen.insert({h, c}).second) continue;  // h 0: no reflex for rho1 to scale
+    if (!needsCell(h) || !seen.insert({h, c}).second) continue;
     ++cov.points;
     if (const std::string why = outsideCells(h, c); !why.empty()) {
       if (cov.uncovered++ == 0) {
@@ -216,8 +217,7 @@ std::string applyDefaultRho1(control::ControllerConfig& cfg, const std::string& 
   cfg.rho1_initial = t.lookup(h, cfg.c);
   std::ostringstream os;
   os << path << " at h = " << h << " m, c = " << cfg.c;
-  // Without an obstacle (h = 0) no reflex fires for rho1 to scale: nothing to warn of.
-  if (const std::string outside = h > 0 ? t.outsideCells(h, cfg.c) : ""; !outside.empty()) {
+  if (const std::string outside = t.outsideCells(h, cfg.c); !outside.empty()) {
     os << " (" << outside << kUncoveredNote << ")";
     if (uncovered) *uncovered = outside;
   }

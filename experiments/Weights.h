@@ -40,11 +40,12 @@ struct WeightsTable {
   // around c; else why lookup() does not give what the full grid would ("outside the
   // table's cells, h 0.11..0.11 m, c 0.03..0.03", "the table's row h = 0.08 m holds c
   // 0.03..0.03 only", "the table's row h = 0.08 m lacks c 0.06 (it interpolates between c
-  // 0.03 and 0.18)").
+  // 0.03 and 0.18)"). Also "" for a point that needs no cell (see needsCell).
   std::string outsideCells(double h_m, double c) const;
+  // Without an obstacle (h <= 0) no reflex fires for rho1 to scale: any value will do.
+  static bool needsCell(double h_m) { return h_m > 0; }
 
-  // Of the distinct points (h, c) with h > 0 (without an obstacle no reflex fires), how many
-  // outsideCells names, and the first one with its reason ("h = 0.08 m, c = 0.18: ...").
+  // Of the distinct points (h, c) that need a cell, how many outsideCells names, and the first one with its reason ("h = 0.08 m, c = 0.18: ...").
   struct Coverage {
     size_t points = 0, uncovered = 0;
     std::string first;

@@ -255,6 +255,10 @@ TEST(Weights, SaysWhenALookupLiesOutsideTheCells) {
   EXPECT_EQ(t.outsideCells(0.08, 0.03), "");
   EXPECT_EQ(t.outsideCells(0.15, 0.03), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.03");
   EXPECT_NE(t.outsideCells(0.08, 0.18), "");
+  // No obstacle: no reflex, no cell needed (below the table's h range and beyond its c's).
+  EXPECT_EQ(t.outsideCells(0.0, 0.18), "");
+  EXPECT_EQ(WeightsTable().outsideCells(0.0, 0.03), "");
+  EXPECT_EQ(WeightsTable().outsideCells(0.05, 0.03), "the table has no cells");
   // A grid being filled: every gait at 5 cm, wave alone at 11 cm. Inside the table's ranges,
   // a c that a row around h lacks is named, as the lookup clamps it to that row's wave cell.
   WeightsCell fast;
