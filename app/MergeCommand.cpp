@@ -127,9 +127,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   }
   // The grid is the largest directory's (of equal ones, learning: the largest budget's); the
   // others are its shards or sub-grids of it.
-  ExperimentConfig kindOf;
-  kindOf.experiment = shards.front().manifest.value("experiment", "");
-  const bool learning = kindOf.kind() == "learn";
+  const bool learning = experimentKind(shards.front().manifest.value("experiment", "")) == "learn";
   size_t gi = 0;
   for (size_t i = 1; i < shards.size(); ++i) {
     const long n = shards[i].manifest.value("runs_total", 0L), g = shards[gi].manifest.value("runs_total", 0L);

@@ -27,30 +27,26 @@
 #include "model/Obstacles.h"
 #include "records/Hash.h"
 #include "common/Plural.h"
+#include "common/SplitFields.h"
 
 namespace amos::app {
 namespace {
 
 using nlohmann::json;
 
-// Every entry counts, the last too: getline would drop a trailing empty one ("0.02,0.04,").
+// Every entry counts, the last too ("0.02,0.04," has an empty one).
 template <class T, class F>
 std::vector<T> splitList(const std::string& text, const std::string& opt, F convert) {
   std::vector<T> out;
   if (text.empty()) throw UsageError("run: --" + opt + " needs at least one value");
-  for (size_t start = 0;;) {
-    const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+  for (const std::string& item : splitFields(text)) {
     if (item.empty()) throw UsageError("run: --" + opt + ": empty entry in '" + text + "'");
     try {
       out.push_back(convert(item));
     } catch (const std::exception&) {
       throw UsageError("run: --" + opt + ": '" + item + "' is not valid");
     }
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
-  if (out.empty()) throw UsageError("run: --" + opt + " needs at least one value");
   return out;
 }
 

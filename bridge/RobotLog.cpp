@@ -1,6 +1,7 @@
 #include "bridge/RobotLog.h"
 #include "common/PartialLine.h"
 #include "common/ReadFile.h"
+#include "common/SplitFields.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -38,14 +39,10 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) header.push_back(c);
-  }
+  const std::vector<std::string> header = splitFields(line);
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i].empty()) throw std::runtime_error(path + ":1: column " + std::to_string(i + 1) + " has an empty name");
     if (col.count(header[i])) throw std::runtime_error(path + ":1: column " + header[i] + " appears twice");
     col[header[i]] = static_cast<int>(i);
   }
@@ -78,14 +75,7 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
       if (in.peek() == EOF) break;  // a trailing empty line
       throw std::runtime_error(where + ": empty line");
     }
-    f.clear();
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = line.find(',', start);
-      f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    f = splitFields(line);
     if (f.size() != header.size())
       throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, the header has " +
                                std::to_string(header.size()) + " (truncated or damaged record)");

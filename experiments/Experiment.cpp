@@ -165,7 +165,7 @@ std::string ExperimentConfig::hash() const {
   return records::fnv1aHex(j.dump());
 }
 
-std::string ExperimentConfig::kind() const {
+std::string experimentKind(const std::string& experiment) {
   if (experiment == "heatmap" || experiment == "energy") return "trial";
   if (experiment == "transfer") return "transfer";
   return "learn";

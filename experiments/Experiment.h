@@ -22,6 +22,9 @@ struct NamedObstacle {
   std::vector<double> omegas;    // energy: overrides the experiment's omegas (e.g. [1] for "none")
 };
 
+// What an experiment's runs are: learn | trial | transfer (also from a manifest's "experiment").
+std::string experimentKind(const std::string& experiment);
+
 struct ExperimentConfig {
   std::string experiment;                 // convergence | weights | complex | heatmap | transfer | energy
   std::uint64_t seed = 1;
@@ -53,7 +56,7 @@ struct ExperimentConfig {
   nlohmann::json toJson() const;          // every field (the manifest's "config")
   static ExperimentConfig fromJson(const nlohmann::json& j, const std::string& where);  // strict
   std::string hash() const;               // of toJson() without weights_file
-  std::string kind() const;               // learn | trial | transfer
+  std::string kind() const { return experimentKind(experiment); }
   bool needsWeights() const;              // heatmap, energy, transfer without a fixed rho1
 };
 

@@ -1,4 +1,5 @@
 #include "plot/SeriesCsv.h"
+#include "common/SplitFields.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,17 +10,6 @@ namespace amos::reports {
 namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::vector<std::string> splitCommas(const std::string& line) {
-  std::vector<std::string> f;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return f;
-    start = comma + 1;
-  }
-}
 
 bool parseNumber(const std::string& s, double* out) {
   if (s.empty() || s == "nan" || s == "NaN" || s == "-nan") {
@@ -55,7 +45,7 @@ CsvTable readCsv(const std::string& path, const std::vector<std::string>& text_c
   } else if (!complete) {
     throw InputError(path + ":1: header line without newline (an interrupted write)");
   }
-  t.header = splitCommas(lines[0]);
+  t.header = splitFields(lines[0]);
   std::vector<bool> isText(t.header.size(), false);
   for (std::size_t i = 0; i < t.header.size(); ++i) {
     if (t.header[i].empty()) throw InputError(path + ":1: column " + std::to_string(i + 1) + " has an empty name");
@@ -71,7 +61,7 @@ CsvTable readCsv(const std::string& path, const std::vector<std::string>& text_c
       if (li + 1 == lines.size()) break;
       throw InputError(where + ": empty line");
     }
-    const std::vector<std::string> f = splitCommas(line);
+    const std::vector<std::string> f = splitFields(line);
     if (f.size() != t.header.size())
       throw InputError(where + ": " + std::to_string(f.size()) + " fields, the header has " + std::to_string(t.header.size()));
     std::vector<double> row(f.size(), kNaN);
