@@ -39,6 +39,7 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file (no header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.empty()) throw std::runtime_error(path + ":1: empty header line");
   const std::vector<std::string> header = splitFields(line);
   std::map<std::string, int> col;
   for (std::size_t i = 0; i < header.size(); ++i) {

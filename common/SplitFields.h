@@ -2,6 +2,7 @@
 // last one too (std::getline would drop it from "0.02,0.04,"), so a reader can reject it.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 

@@ -42,10 +42,12 @@ struct WeightsTable {
   // 0.03..0.03 only", "the table's row h = 0.08 m lacks c 0.06 (it interpolates between c
   // 0.03 and 0.18)"). Also "" for a point that needs no cell (see needsCell).
   std::string outsideCells(double h_m, double c) const;
-  // Without an obstacle (h <= 0) no reflex fires for rho1 to scale: any value will do.
+  // Without an obstacle (h <= 0) there is no climb for a cell to match: nothing to warn of
+  // (rho1 still scales the US input there, whatever the table gives).
   static bool needsCell(double h_m) { return h_m > 0; }
 
-  // Of the distinct points (h, c) that need a cell, how many outsideCells names, and the first one with its reason ("h = 0.08 m, c = 0.18: ...").
+  // Of the distinct points (h, c) that need a cell, how many outsideCells names, and the
+  // first one with its reason ("h = 0.08 m, c = 0.18: ...").
   struct Coverage {
     size_t points = 0, uncovered = 0;
     std::string first;
