@@ -67,7 +67,6 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
   RobotLog log;
   log.partial_bytes = partial;
   int lineno = 1;
-  std::vector<std::string> f;
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -76,7 +75,7 @@ RobotLog readRobotLog(const std::string& path, const bridge::SerialConfig& cfg) 
       if (in.peek() == EOF) break;  // a trailing empty line
       throw std::runtime_error(where + ": empty line");
     }
-    f = splitFields(line);
+    const std::vector<std::string> f = splitFields(line);
     if (f.size() != header.size())
       throw std::runtime_error(where + ": " + std::to_string(f.size()) + " fields, the header has " +
                                std::to_string(header.size()) + " (truncated or damaged record)");

@@ -1,4 +1,5 @@
 #include "energetics/Replay.h"
+#include "common/SplitFields.h"
 #include "common/PartialLine.h"
 #include "common/ReadFile.h"
 
@@ -152,16 +153,14 @@ ReplayResult replay(const ElectricalParams& p, const RecordedTrajectory& tr,
 
 namespace {
 
+// splitFields, each cell trimmed of blanks (hand-edited trajectories).
 std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream s(line);
-  while (std::getline(s, cell, ',')) {
+  std::vector<std::string> out = splitFields(line);
+  for (std::string& cell : out) {
     const auto b = cell.find_first_not_of(" \t\r");
     const auto e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+    cell = b == std::string::npos ? std::string() : cell.substr(b, e - b + 1);
   }
-  if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
 

@@ -318,8 +318,8 @@ TEST_F(Commands, MalformedLogsNameFileAndLine) {
   check("badnum.csv", header + "\n" + row(0.0, 1, "130") + "\n" + row(0.037, 2, "13x") + "\n", ":3: column current_raw");
   check("time.csv", header + "\n" + row(0.1, 1, "130") + "\n" + row(0.05, 2, "130") + "\n", ":3: t_s");
   check("nocol.csv", "t_s,cycle\n0,1\n", ":1: missing column");
-  // A trailing comma in the header is an empty column name, not one column fewer.
   check("blankheader.csv", "\r\n" + row(0.0, 1, "130") + "\n", ":1: empty header line");
+  // A trailing comma in the header is an empty column name, not one column fewer.
   check("emptyname.csv", header + ",\n" + row(0.0, 1, "130") + ",\n", ":1: column 26 has an empty name");
   EXPECT_EQ(run("missing", {"validate"}), 2);
   EXPECT_EQ(run("nofile", {"validate", path("nothere.csv")}), 1);

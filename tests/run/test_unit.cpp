@@ -255,7 +255,7 @@ TEST(Weights, SaysWhenALookupLiesOutsideTheCells) {
   EXPECT_EQ(t.outsideCells(0.08, 0.03), "");
   EXPECT_EQ(t.outsideCells(0.15, 0.03), "outside the table's cells, h 0.05..0.11 m, c 0.03..0.03");
   EXPECT_NE(t.outsideCells(0.08, 0.18), "");
-  // No obstacle: no reflex, no cell needed (below the table's h range and beyond its c's).
+  // No obstacle: no climb to match, no cell needed (below the table's h range and beyond its c's).
   EXPECT_EQ(t.outsideCells(0.0, 0.18), "");
   EXPECT_EQ(WeightsTable().outsideCells(0.0, 0.03), "");
   EXPECT_EQ(WeightsTable().outsideCells(0.05, 0.03), "the table has no cells");
