@@ -6,6 +6,7 @@
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
 #include "model/Description.h"
+#include "reports/InputList.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "common/Plural.h"
@@ -41,7 +42,8 @@ int reportCommand(const std::vector<std::string>& args) {
   po::variables_map vm;
   const std::string epilog =
       "\nRESULTS are directories: results of amos run (manifest.json, records.jsonl), or the --out\n"
-      "directories of amos trial, amos learn and amos validate. Each table and figure is made from the\n"
+      "directories of amos trial, amos learn and amos validate, or a directory holding report_inputs.json,\n"
+      "which stands for the subdirectories it lists (results/study). Each table and figure is made from the\n"
       "matching results and skipped with a notice where they are absent (docs/reports.md).\n"
       "Needs gnuplot (Debian: gnuplot-nox).\n";
   if (!parseOptions("report", "RESULTS... --out BUNDLE [options]", o, opts, vm, epilog)) return 0;
@@ -49,7 +51,7 @@ int reportCommand(const std::vector<std::string>& args) {
   if (!vm.count("out")) throw UsageError("report: missing --out BUNDLE");
 
   reports::ReportOptions ro;
-  ro.inputs = inputs;
+  ro.inputs = reports::expandInputLists(inputs);
   ro.out = vm["out"].as<std::string>();
   if (vm.count("description")) {
     ro.description = vm["description"].as<std::string>();

@@ -5,9 +5,10 @@
 # amos_plot (plot/: the gnuplot driver, the CSV and JSON readers); the climbing section's
 # robot comes from amos_render (render/). May include plot/, render/, records/, world/ and
 # common/; nothing includes reports/ but app/ and the tests.
+# Inputs (readInputs) and InputList (a directory naming its inputs: report_inputs.json).
 # The bundle: Report (makeReport), Bundle, PathNames, Pages; the sections: Sections (the
 # table {id, order, build}), SectionKit (shared helpers), sections/ (one file per figure).
-add_library(amos_reports Inputs.cpp KeyFallback.cpp RunDedup.cpp Report.cpp Bundle.cpp PathNames.cpp Pages.cpp Section.cpp
+add_library(amos_reports Inputs.cpp InputList.cpp KeyFallback.cpp RunDedup.cpp Report.cpp Bundle.cpp PathNames.cpp Pages.cpp Section.cpp
             SectionKit.cpp Sections.cpp Welch.cpp
             sections/SectionEnergy.cpp sections/SectionEnergySweep.cpp sections/SectionBreakdown.cpp
             sections/SectionHeatmap.cpp sections/SectionWeights.cpp sections/SectionComplex.cpp sections/SectionTransfer.cpp

@@ -3,7 +3,8 @@
 through `amos merge`, which checks its manifest, every record and the grid's keys) and that
 every report bundle there regenerates from them (issue #14): for each bundle, `amos report` is run again on the inputs its
 manifest names, from the same relative paths, and the new bundle is compared with the
-committed one file by file.
+committed one file by file. Where results/study/report_inputs.json names the study bundle's
+inputs, `amos report results/study --out ...` must give results/study/report too.
 
 Usage: check_study_bundles.py AMOS [REPO_ROOT]
 
@@ -166,6 +167,22 @@ def main():
                       f"  amos report {' '.join(inputs)} --out results/study/{name}", file=sys.stderr)
             else:
                 print(f"results/study/{name}: regenerates from {len(inputs)} input{'' if len(inputs) == 1 else 's'} ({where})")
+        # The issue's command: results/study names its bundle's inputs (report_inputs.json), so
+        # `amos report results/study --out results/study/report` remakes that bundle.
+        if os.path.isfile(os.path.join(tree, "results", "study", "report_inputs.json")):
+            out = os.path.join(tmp, "made", "study-dir")
+            run = subprocess.run([amos, "report", "results/study", "--out", out], cwd=tree,
+                                 capture_output=True, text=True)
+            problems = [f"amos report failed ({run.returncode}):\n{run.stderr}"] if run.returncode != 0 else \
+                compare(os.path.join(tree, "results", "study", "report"), out)[0]
+            for p in problems:
+                print(f"amos report results/study: {p}", file=sys.stderr)
+            if problems:
+                failed = True
+                print("amos report results/study: does not give results/study/report; make report_inputs.json "
+                      "list that bundle's inputs, or remake the bundle with it", file=sys.stderr)
+            else:
+                print(f"amos report results/study: gives results/study/report ({where})")
         return 1 if failed else 0
 
 

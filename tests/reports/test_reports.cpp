@@ -730,6 +730,33 @@ TEST(ReportCommand, RealRunsThroughTheBinary) {
   EXPECT_TRUE(fs::exists(t.path / "bundle" / "index.html"));  // the old bundle survives a failed run
 }
 
+// `amos report results/study --out ...`: a directory with report_inputs.json gives the bundle
+// of the subdirectories it lists, the same bundle as naming them (reports/InputList.h).
+TEST(ReportCommand, DirectoryNamingItsInputsGivesTheBundleOfThem) {
+  TempDir t;
+  const fs::path& real = realRuns();
+  const std::string exe = AMOS_EXE;
+  const fs::path study = t.path / "study";
+  fs::create_directories(study);
+  fs::create_directory_symlink(real / "trial", study / "trial");
+  fs::create_directory_symlink(real / "learn", study / "learn");
+  writeText(study / "report_inputs.json", R"({"inputs": ["learn", "trial"]})");
+  const std::string quiet = " > " + (t.path / "log").string() + " 2>&1";
+  ASSERT_EQ(run(exe + " report " + study.string() + " --out " + (t.path / "a").string() + quiet), 0) << readText(t.path / "log");
+  ASSERT_EQ(run(exe + " report " + (study / "learn").string() + " " + (study / "trial").string() + " --out " +
+                (t.path / "b").string() + quiet),
+            0);
+  EXPECT_EQ(readText(t.path / "a" / "README.md"), readText(t.path / "b" / "README.md"));
+  const std::string readme = readText(t.path / "a" / "README.md");  // absolute inputs are named by their last part
+  ASSERT_NE(readme.find("\n- learn: learning run"), std::string::npos) << readme;
+  EXPECT_LT(readme.find("\n- learn: "), readme.find("\n- trial: "));  // in the list's order
+  writeText(study / "report_inputs.json", R"({"inputs": ["learn", "heatmap"]})");
+  EXPECT_EQ(run(exe + " report " + study.string() + " --out " + (t.path / "a").string() + quiet), 1);
+  EXPECT_NE(readText(t.path / "log").find("report_inputs.json: inputs entry \"heatmap\""), std::string::npos)
+      << readText(t.path / "log");
+  EXPECT_TRUE(fs::exists(t.path / "a" / "index.html"));  // the earlier bundle is kept
+}
+
 // amos cpg writes the rhythm; amos report draws Fig. 6B from it with the six gaits marked.
 TEST(ReportCommand, CpgRhythmGivesFig6BWithTheSixGaits) {
   TempDir t;

@@ -1,6 +1,7 @@
 // amos report counts each run once (reports/RunDedup.h, docs/reports.md): the same
 // directory twice, a merged directory with one of its shards, conflicting records of one
-// run, records.jsonl that is not a file, a report bundle given as an input.
+// run, records.jsonl that is not a file, a report bundle given as an input; and a
+// directory that names its inputs in report_inputs.json (reports/InputList.h).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "reports/InputList.h"
 #include "reports/Inputs.h"
 
 namespace fs = std::filesystem;
@@ -142,6 +144,51 @@ TEST(RunDedup, ReportBundleIsNotAnInput) {
   fs::create_directories(b);
   std::ofstream(b / "manifest.json") << json{{"format", "amos-report-1"}}.dump();
   EXPECT_NE(errorOf({b.string()}).find(b.string() + ": is a report bundle"), std::string::npos);
+}
+
+// results/study's layout: a directory naming the subdirectories that make its bundle.
+TEST(InputList, DirectoryNamingItsInputsStandsForThemInItsOrder) {
+  Scratch s;
+  resultsDir(s.path, "weights", {record("k0", 0.1)});
+  resultsDir(s.path, "energy", {record("k1", 0.2)});
+  resultsDir(s.path, "weights_wave", {record("k0", 0.5)});  // a sub-grid the list leaves out
+  std::ofstream(s.path / "report_inputs.json") << json{{"_note", "the study"}, {"inputs", {"weights", "energy"}}}.dump();
+  const std::string top = s.path.string();
+  const std::vector<std::string> want = {top + "/weights", top + "/energy"};
+  EXPECT_EQ(expandInputLists({top}), want);
+  EXPECT_EQ(expandInputLists({top + "/"}), want);  // spelled as the explicit command spells them
+  const fs::path other = resultsDir(s.path, "other", {record("k2", 0.3)});
+  EXPECT_EQ(expandInputLists({other.string(), top}),
+            (std::vector<std::string>{other.string(), top + "/weights", top + "/energy"}));
+  const Inputs in = readInputs(expandInputLists({top}));  // no conflict with weights_wave's k0
+  EXPECT_EQ(recordCount(in), 2u);
+}
+
+std::string listError(const fs::path& dir, const std::string& text) {
+  std::ofstream(dir / "report_inputs.json") << text;
+  try {
+    expandInputLists({dir.string()});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(InputList, MalformedListsNameTheFileAndTheEntry) {
+  Scratch s;
+  resultsDir(s.path, "weights", {record("k0", 0.1)});
+  const std::string file = (s.path / "report_inputs.json").string();
+  EXPECT_NE(listError(s.path, "{\"inputs\": [\"weights\",\n").find(file + ":"), std::string::npos);  // syntax
+  EXPECT_NE(listError(s.path, R"({"inputs": []})").find(file + ": expected an object with a non-empty"), std::string::npos);
+  EXPECT_NE(listError(s.path, R"(["weights"])").find(file + ": expected an object"), std::string::npos);
+  for (const char* bad : {R"("../weights")", R"("/etc")", R"(".")", R"(7)", R"("")"})
+    EXPECT_NE(listError(s.path, std::string(R"({"inputs": [)") + bad + "]}").find(file + ": inputs entry " + bad +
+                                                                                  " is not a subdirectory name"),
+              std::string::npos)
+        << bad;
+  EXPECT_NE(listError(s.path, R"({"inputs": ["weights", "heatmap"]})")
+                .find(file + ": inputs entry \"heatmap\": " + s.path.string() + "/heatmap is not a directory"),
+            std::string::npos);
 }
 
 }  // namespace
