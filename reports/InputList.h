@@ -14,9 +14,10 @@ inline constexpr const char* kInputListFile = "report_inputs.json";
 
 // paths with every directory holding report_inputs.json replaced by the subdirectories its
 // "inputs" array names, in that order, each spelled DIR/NAME (so the bundle names them as the
-// explicit command would). Other paths are kept as given. A malformed file, an entry that is
-// not a plain relative path inside DIR, or one that does not exist is an InputError naming
-// the file and the entry.
+// explicit command would). Other paths are kept as given. A malformed file (or one that is
+// not a regular file), an entry that is not a relative path below DIR, one that is not a
+// directory, or one that is a list itself (lists do not nest) is an InputError naming the
+// file and the entry.
 std::vector<std::string> expandInputLists(const std::vector<std::string>& paths);
 
 }  // namespace amos::reports

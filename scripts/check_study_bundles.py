@@ -173,8 +173,10 @@ def main():
             out = os.path.join(tmp, "made", "study-dir")
             run = subprocess.run([amos, "report", "results/study", "--out", out], cwd=tree,
                                  capture_output=True, text=True)
-            problems = [f"amos report failed ({run.returncode}):\n{run.stderr}"] if run.returncode != 0 else \
-                compare(os.path.join(tree, "results", "study", "report"), out)[0]
+            problems, notes = ([f"amos report failed ({run.returncode}):\n{run.stderr}"], []) if run.returncode \
+                else compare(os.path.join(tree, "results", "study", "report"), out)
+            for n in notes:
+                print(f"amos report results/study: note: {n}")
             for p in problems:
                 print(f"amos report results/study: {p}", file=sys.stderr)
             if problems:

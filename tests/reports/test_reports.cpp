@@ -746,7 +746,8 @@ TEST(ReportCommand, DirectoryNamingItsInputsGivesTheBundleOfThem) {
   ASSERT_EQ(run(exe + " report " + (study / "learn").string() + " " + (study / "trial").string() + " --out " +
                 (t.path / "b").string() + quiet),
             0);
-  EXPECT_EQ(readText(t.path / "a" / "README.md"), readText(t.path / "b" / "README.md"));
+  for (const char* f : {"README.md", "index.html", "summary.md", "manifest.json"})
+    EXPECT_EQ(readText(t.path / "a" / f), readText(t.path / "b" / f)) << f;
   const std::string readme = readText(t.path / "a" / "README.md");  // absolute inputs are named by their last part
   ASSERT_NE(readme.find("\n- learn: learning run"), std::string::npos) << readme;
   EXPECT_LT(readme.find("\n- learn: "), readme.find("\n- trial: "));  // in the list's order
@@ -754,7 +755,7 @@ TEST(ReportCommand, DirectoryNamingItsInputsGivesTheBundleOfThem) {
   EXPECT_EQ(run(exe + " report " + study.string() + " --out " + (t.path / "a").string() + quiet), 1);
   EXPECT_NE(readText(t.path / "log").find("report_inputs.json: inputs entry \"heatmap\""), std::string::npos)
       << readText(t.path / "log");
-  EXPECT_TRUE(fs::exists(t.path / "a" / "index.html"));  // the earlier bundle is kept
+  EXPECT_TRUE(fs::exists(t.path / "a" / "index.html"));  // an error before anything is written
 }
 
 // amos cpg writes the rhythm; amos report draws Fig. 6B from it with the six gaits marked.

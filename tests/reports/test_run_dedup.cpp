@@ -157,6 +157,8 @@ TEST(InputList, DirectoryNamingItsInputsStandsForThemInItsOrder) {
   const std::vector<std::string> want = {top + "/weights", top + "/energy"};
   EXPECT_EQ(expandInputLists({top}), want);
   EXPECT_EQ(expandInputLists({top + "/"}), want);  // spelled as the explicit command spells them
+  std::ofstream(s.path / "report_inputs.json") << json{{"inputs", {"weights/", "energy"}}}.dump();
+  EXPECT_EQ(expandInputLists({top}), want);
   const fs::path other = resultsDir(s.path, "other", {record("k2", 0.3)});
   EXPECT_EQ(expandInputLists({other.string(), top}),
             (std::vector<std::string>{other.string(), top + "/weights", top + "/energy"}));
@@ -181,14 +183,34 @@ TEST(InputList, MalformedListsNameTheFileAndTheEntry) {
   EXPECT_NE(listError(s.path, "{\"inputs\": [\"weights\",\n").find(file + ":"), std::string::npos);  // syntax
   EXPECT_NE(listError(s.path, R"({"inputs": []})").find(file + ": expected an object with a non-empty"), std::string::npos);
   EXPECT_NE(listError(s.path, R"(["weights"])").find(file + ": expected an object"), std::string::npos);
-  for (const char* bad : {R"("../weights")", R"("/etc")", R"(".")", R"(7)", R"("")"})
+  for (const char* bad : {R"("../weights")", R"("/etc")", R"(".")", R"("weights/.")", R"("a//b")", R"(7)", R"("")"})
     EXPECT_NE(listError(s.path, std::string(R"({"inputs": [)") + bad + "]}").find(file + ": inputs entry " + bad +
-                                                                                  " is not a subdirectory name"),
+                                                                                  " is not a subdirectory"),
               std::string::npos)
         << bad;
+  const std::string top = s.path.string();
   EXPECT_NE(listError(s.path, R"({"inputs": ["weights", "heatmap"]})")
-                .find(file + ": inputs entry \"heatmap\": " + s.path.string() + "/heatmap is not a directory"),
+                .find(file + ": inputs entry \"heatmap\": " + top + "/heatmap: no such file or directory"),
             std::string::npos);
+  std::ofstream(s.path / "notes") << "a file";
+  EXPECT_NE(listError(s.path, R"({"inputs": ["notes"]})").find(top + "/notes is not a directory"), std::string::npos);
+  std::ofstream(s.path / "weights" / "report_inputs.json") << R"({"inputs": ["x"]})";
+  EXPECT_NE(listError(s.path, R"({"inputs": ["weights"]})").find("lists do not nest"), std::string::npos);
+}
+
+TEST(InputList, ListThatIsNotAFileIsAnError) {
+  Scratch s;
+  fs::create_directories(s.path / "report_inputs.json");
+  try {
+    expandInputLists({s.path.string()});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find((s.path / "report_inputs.json").string() + ": not a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(expandInputLists({(s.path / "report_inputs.json").string()}),  // a directory without a list: kept
+            (std::vector<std::string>{(s.path / "report_inputs.json").string()}));
 }
 
 }  // namespace
