@@ -15,6 +15,7 @@ set key bottom left
 set xtics 1
 set xrange [5.5:14.5]
 plot "transfer.csv" using 1:4 with linespoints lt 1 pt 7 title "amos robot ↔ amos emulate", \
-     "" using 1:4:(sprintf("%d/%d", $3, $2)) with labels offset 0,0.8 font ",12" notitle
+     "" using 1:4:(sprintf("%d/%d", $3, $2)) with labels offset 0,0.8 font ",12" notitle, \
+     "" using 1:9 with linespoints lt 3 pt 5 dt 2 title "Fig. 12 A, wave (10 Hz model)"
 unset output
 }
