@@ -119,6 +119,23 @@ def compare(committed, made):
     return problems, notes
 
 
+def remade(amos, tree, label, args, bundle, out, hint):
+    """Runs `amos report ARGS --out OUT` in tree and compares OUT with the committed bundle
+    results/study/BUNDLE, printing what differs (and hint) under label; True when they match."""
+    run = subprocess.run([amos, "report", *args, "--out", out], cwd=tree, capture_output=True, text=True)
+    if run.returncode != 0:
+        print(f"{label}: amos report failed ({run.returncode}):\n{run.stderr}", file=sys.stderr)
+        return False
+    problems, notes = compare(os.path.join(tree, "results", "study", bundle), out)
+    for n in notes:
+        print(f"{label}: note: {n}")
+    for p in problems:
+        print(f"{label}: {p}", file=sys.stderr)
+    if problems:
+        print(f"{label}: {hint}", file=sys.stderr)
+    return not problems
+
+
 def main():
     if len(sys.argv) not in (2, 3):
         print(__doc__.strip().split("\n\n")[1], file=sys.stderr)
@@ -148,43 +165,22 @@ def main():
             else:
                 print(f"results/study/{name}: records read back ({run.stdout.strip()})")
         for name, inputs in found:
-            out = os.path.join(tmp, "made", name)
-            run = subprocess.run([amos, "report", *inputs, "--out", out], cwd=tree,
-                                 capture_output=True, text=True)
-            if run.returncode != 0:
-                print(f"results/study/{name}: amos report failed ({run.returncode}):\n{run.stderr}",
-                      file=sys.stderr)
-                failed = True
-                continue
-            problems, notes = compare(os.path.join(tree, "results", "study", name), out)
-            for n in notes:
-                print(f"results/study/{name}: note: {n}")
-            for p in problems:
-                print(f"results/study/{name}: {p}", file=sys.stderr)
-            if problems:
-                failed = True
-                print(f"results/study/{name}: does not regenerate from its records ({where}); remake it:\n"
-                      f"  amos report {' '.join(inputs)} --out results/study/{name}", file=sys.stderr)
-            else:
+            if remade(amos, tree, f"results/study/{name}", inputs, name, os.path.join(tmp, "made", name),
+                      f"does not regenerate from its records ({where}); remake it:\n"
+                      f"  amos report {' '.join(inputs)} --out results/study/{name}"):
                 print(f"results/study/{name}: regenerates from {len(inputs)} input{'' if len(inputs) == 1 else 's'} ({where})")
+            else:
+                failed = True
         # The issue's command: results/study names its bundle's inputs (report_inputs.json), so
         # `amos report results/study --out results/study/report` remakes that bundle.
         if os.path.isfile(os.path.join(tree, "results", "study", "report_inputs.json")):
-            out = os.path.join(tmp, "made", "study-dir")
-            run = subprocess.run([amos, "report", "results/study", "--out", out], cwd=tree,
-                                 capture_output=True, text=True)
-            problems, notes = ([f"amos report failed ({run.returncode}):\n{run.stderr}"], []) if run.returncode \
-                else compare(os.path.join(tree, "results", "study", "report"), out)
-            for n in notes:
-                print(f"amos report results/study: note: {n}")
-            for p in problems:
-                print(f"amos report results/study: {p}", file=sys.stderr)
-            if problems:
-                failed = True
-                print("amos report results/study: does not give results/study/report; make report_inputs.json "
-                      "list that bundle's inputs, or remake the bundle with it", file=sys.stderr)
-            else:
+            if remade(amos, tree, "amos report results/study", ["results/study"], "report",
+                      os.path.join(tmp, "made", "study-dir"),
+                      "does not give results/study/report; make report_inputs.json list that bundle's "
+                      "inputs, or remake the bundle with it"):
                 print(f"amos report results/study: gives results/study/report ({where})")
+            else:
+                failed = True
         return 1 if failed else 0
 
 
