@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/Yardstick.h"
 #include "experiments/AccuracyGates.h"
 #include "model/Bounds.h"
 #include "sim/Bench.h"
@@ -49,9 +50,15 @@ int benchCommand(const std::vector<std::string>& args) {
       ("rho1", po::value<double>()->default_value(0.5), "BJC weight rho1 of the closed-loop trial")
       ("max-step", po::value<double>(), "largest physics step [s] (default: the description's)")
       ("learning-seconds", po::value<double>()->default_value(600.0), "simulated seconds of the learning run (0: none)")
-      ("accuracy", "run the accuracy gates (trials at h and h/2; exit 1 if one fails)")
-      ("seeds", po::value<int>()->default_value(5), "--accuracy: trials per case and step")
+      ("accuracy", "run the accuracy gates: the study's findings at h and h/2 (exit 1 if one fails)")
+      ("trials", po::value<int>()->default_value(20), "--accuracy: Fig. 12 trials per cell and step")
+      ("seeds", po::value<int>()->default_value(5), "--accuracy: learning runs per cell and step")
+      ("reps", po::value<int>()->default_value(10), "--accuracy: experiment 6 repetitions per omega and step")
+      ("no-learning", "--accuracy: leave out the learning gates (their runs are most of the cost)")
       ("jobs", po::value<int>()->default_value(1), "--accuracy: threads")
+      ("yardstick", po::value<std::string>(), "another simulator's run of the same simulated time (a command, split on blanks), "
+                                              "timed in turn with the closed-loop trial: the CPU-time ratio of the two")
+      ("pairs", po::value<int>()->default_value(3), "--yardstick: alternating pairs (the median ratio is reported)")
       ("json", "print the figures as one JSON document on stdout (the human lines go to stderr)");
   po::variables_map vm;
   if (!parseOptions("bench", "[options]", o, args, vm)) return 0;
@@ -62,8 +69,15 @@ int benchCommand(const std::vector<std::string>& args) {
   const double rho1 = vm["rho1"].as<double>();
   if (!(rho1 >= 0 && rho1 <= 10)) throw UsageError("bench: --rho1 must be in [0, 10]");
   const int seeds = vm["seeds"].as<int>(), jobs = vm["jobs"].as<int>();
-  if (seeds < 1 || seeds > 100) throw UsageError("bench: --seeds must be in [1, 100]");
+  const int trials = vm["trials"].as<int>(), reps = vm["reps"].as<int>();
+  if (seeds < 2 || seeds > 100) throw UsageError("bench: --seeds must be in [2, 100]");
+  if (trials < 1 || trials > 1000) throw UsageError("bench: --trials must be in [1, 1000]");
+  if (reps < 2 || reps > 100) throw UsageError("bench: --reps must be in [2, 100]");
   if (jobs < 1 || jobs > 256) throw UsageError("bench: --jobs must be in [1, 256]");
+  const int pairs = vm["pairs"].as<int>();
+  if (pairs < 1 || pairs > 50) throw UsageError("bench: --pairs must be in [1, 50]");
+  if (vm.count("pairs") && !vm["pairs"].defaulted() && !vm.count("yardstick"))
+    throw UsageError("bench: --pairs goes with --yardstick");
   double maxStep = 0;
   if (vm.count("max-step")) {
     maxStep = vm["max-step"].as<double>();
@@ -111,24 +125,41 @@ int benchCommand(const std::vector<std::string>& args) {
     printFigures(human, "learning run (wave, 8 cm, mu 0.01, reset mode)", learn);
   }
 
+  if (vm.count("yardstick")) {
+    const std::string cmd = vm["yardstick"].as<std::string>();
+    const YardstickResult y = runYardstick(cmd, pairs, [&] { return benchTrial(desc, spec).cpu_s; });
+    j["yardstick"] = y.toJson();
+    human << std::setprecision(2) << "yardstick `" << cmd << "`, " << pairs << " alternating pairs (CPU s, amos / it):";
+    for (const YardstickPair& p : y.pairs) human << ' ' << p.amos_cpu_s << '/' << p.other_cpu_s;
+    human << "\n  amos's closed-loop trial is " << y.medianRatio() << "x the yardstick's speed (median of the pairs' ratios)\n";
+  }
+
   int rc = 0;
   if (vm.count("accuracy")) {
     AccuracyOptions ao;
+    ao.trials = trials;
     ao.seeds = seeds;
+    ao.reps = reps;
     ao.jobs = jobs;
     ao.max_step_s = maxStep;
-    const std::vector<GateResult> gates = runAccuracyGates(desc, ao);
-    j["accuracy"] = nlohmann::json::array();
-    human << "accuracy gates (h vs h/2, " << amos::plural(seeds, "seed") << " each):\n";
-    for (const GateResult& g : gates) {
-      j["accuracy"].push_back(g.toJson());
-      human << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.metric
-                << " " << g.at_h << " vs " << g.at_half << std::setprecision(2) << " (" << g.change_pct
-                << " %, 2 SE " << 2 * g.se_pct << " %, tolerance " << g.tolerance_pct << " %)";
-      if (g.successes_h >= 0) human << ", successes " << g.successes_h << " vs " << g.successes_half;
-      human << '\n';
-      if (!g.pass) rc = 1;
+    ao.learning = !vm.count("no-learning");
+    const AccuracyReport acc = runAccuracyGates(desc, ao);
+    j["accuracy"] = acc.toJson();
+    human << std::setprecision(3) << "accuracy gates: the study's findings at h = " << acc.h_s * 1e3 << " ms against h/2 = "
+          << acc.half_s * 1e3 << " ms (10 Hz; I_q fitted " << std::setprecision(4) << acc.iq_h_a << " vs "
+          << acc.iq_half_a << " A)\n";
+    for (const GateResult& g : acc.gates) {
+      human << std::setprecision(4) << "  " << (g.pass ? "pass" : "FAIL") << "  " << g.name << ": " << g.at_h;
+      if (g.n > 1) human << " +- " << g.spread_h;
+      human << " vs " << g.at_half;
+      if (g.n > 1) human << " +- " << g.spread_half;
+      if (g.successes_h >= 0) human << " (" << g.successes_h << " vs " << g.successes_half << " of " << g.n << ")";
+      else if (g.n > 1) human << " (n " << g.n << ")";
+      human << "; " << g.rule << '\n';
     }
+    human << std::setprecision(0) << "  " << (acc.pass() ? "all gates pass" : "a gate FAILS") << " (" << acc.cpu_s
+          << " s CPU)\n";
+    if (!acc.pass()) rc = 1;
   }
   if (vm.count("json")) std::cout << j.dump() << "\n";
   return rc;

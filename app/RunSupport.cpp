@@ -4,6 +4,8 @@
 #include "common/DataDir.h"
 #include "experiments/ResultsStore.h"
 #include "experiments/Weights.h"
+#include "model/Description.h"
+#include "model/SimRobot.h"
 #include "records/Hash.h"
 
 #include <sys/stat.h>
@@ -24,6 +26,13 @@ std::string configHashOf(const ExperimentConfig& cfg, const std::string& descrip
   return records::fnv1aHex(cfg.hash() + ":" + description_fnv1a + ":" + electrical_fnv1a);
 }
 
+json physicsJson(const ExperimentConfig& cfg, const std::string& description_path) {
+  const model::Description d = model::loadDescription(description_path);
+  return {{"integrator", "semi-implicit Euler, fixed step"},
+          {"max_step_s", d.simulation.max_step_s},
+          {"step_s", model::physicsStep(1.0 / cfg.control_rate_hz, d.simulation.max_step_s)}};
+}
+
 json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                  const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
                  const std::string& shard, const std::vector<std::string>& args, const std::string& started) {
@@ -40,6 +49,7 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
           {"git_commit", gitCommit()},
           {"config", config},
           {"config_hash", hash},
+          {"physics", physicsJson(cfg, description_path)},
           {"data", {{"description", {{"path", amos::recordedDataPath(description_path)}, {"fnv1a", records::fileHash(description_path)}}},
                     {"electrical", {{"path", amos::recordedDataPath(electrical_path)}, {"fnv1a", records::fileHash(electrical_path)}}},
                     {"weights", cfg.weights_file.empty()

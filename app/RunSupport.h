@@ -18,6 +18,11 @@ std::string configHash(const ExperimentConfig& cfg, const std::string& descripti
 std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
                          const std::string& electrical_fnv1a);
 
+// The manifest's "physics": the integrator and the step the experiment's runs take (its
+// control rate's period split by the description's max_step_s), so that results made at
+// different steps stay told apart.
+nlohmann::json physicsJson(const ExperimentConfig& cfg, const std::string& description_path);
+
 nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                            const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
                            const std::string& shard, const std::vector<std::string>& args, const std::string& started);

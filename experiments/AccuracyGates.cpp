@@ -3,66 +3,63 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <functional>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "experiments/EnergyRuns.h"
+#include "experiments/Experiment.h"
+#include "experiments/ExperimentRuns.h"
+#include "experiments/GateStats.h"
+#include "experiments/Weights.h"
 #include "records/Stats.h"
-#include "sim/Learning.h"
-#include "control/Cpg.h"
 #include "energetics/ServoElectrical.h"
-#include "world/Gaits.h"
 
 namespace amos::app {
-
-using sim::LearnSpec;
-using sim::runLearning;
 namespace {
 
-struct Sample {
-  double value = 0;
-  bool success = false;
+using nlohmann::json;
+
+constexpr double kEpsilonTarget = 23.6;  // the real robot's flat walk at 27 Hz (study)
+
+// The Fig. 12 cells of the gate: gait, height, configuration. Tetrapod's and fast
+// tripod's heights are their limits with the learned weights in results/study (the
+// highest step climbed in more than half of the trials: 13 and 8 cm).
+struct Cell {
+  const char* gait;
+  double h_m;
+  const char* config;
 };
+constexpr Cell kCells[] = {{"wave", 0.08, "learned"},     {"wave", 0.12, "learned"},        {"wave", 0.15, "learned"},
+                           {"tetrapod", 0.13, "learned"}, {"fast-tripod", 0.08, "learned"}, {"wave", 0.04, "off"},
+                           {"wave", 0.06, "off"}};
+constexpr double kLearnHeights[] = {0.08, 0.11};
 
-// One case: a function of (seed, step) giving one sample; run for every seed at h and h/2.
-struct Case {
-  std::string name, metric;
-  double tolerance_pct;
-  bool counts_successes;
-  std::function<Sample(std::uint64_t seed, double h)> run;
-};
-
-// The samples' values summarised by records::stats; mean and sample variance are 0 where
-// they are undefined (no samples; fewer than two), as the gates compare them.
-records::Stats statsOf(const std::vector<Sample>& v) {
-  std::vector<double> values;
-  values.reserve(v.size());
-  for (const Sample& x : v) values.push_back(x.value);
-  return records::stats(values);
-}
-
-double mean(const std::vector<Sample>& v) {
-  const records::Stats s = statsOf(v);
-  return s.n == 0 ? 0 : s.mean;
-}
-
-double variance(const std::vector<Sample>& v) {
-  const records::Stats s = statsOf(v);
-  return s.n < 2 ? 0 : s.sd * s.sd;
-}
-
-// Runs tasks on `jobs` threads (each task owns its own robot and controller); the first
-// exception of any task is rethrown here once every thread has been joined.
+// Runs tasks on `jobs` threads; the first exception of any task is rethrown once every
+// thread has been joined. Prints a progress line at every tenth.
 void runAll(std::vector<std::function<void()>>& tasks, int jobs) {
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex printing;
   std::vector<std::exception_ptr> errors(tasks.size());
+  const size_t tenth = std::max<size_t>(1, tasks.size() / 10);
   auto worker = [&] {
-    for (size_t i; (i = next++) < tasks.size();) try {
+    for (size_t i; (i = next++) < tasks.size();) {
+      try {
         tasks[i]();
       } catch (...) {
         errors[i] = std::current_exception();
       }
+      const size_t d = ++done;
+      if (d % tenth == 0 || d == tasks.size()) {
+        std::lock_guard<std::mutex> lock(printing);
+        std::cerr << "accuracy: " << d << " of " << tasks.size() << " runs done\n";
+      }
+    }
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
@@ -72,124 +69,230 @@ void runAll(std::vector<std::function<void()>>& tasks, int jobs) {
     if (e) std::rethrow_exception(e);
 }
 
-EnergyRunSetup trialSetup(double c, const std::string& obstacle, double rho1, std::uint64_t seed, double h) {
-  EnergyRunSetup s;
-  s.sim.obstacle = obstacle;
-  s.sim.seed = seed;
-  s.sim.noise = 0.02;
-  s.sim.max_step_s = h;
-  s.controller.c = c;
-  s.controller.control_period_s = 0.1;
-  s.controller.ico.learning = false;
-  s.controller.bjc_enabled = true;
-  s.controller.rho1_initial = rho1;
-  s.electrical = energetics::loadElectricalParams(energetics::defaultParameterFile());
-  return s;
+// A group of runs of one experiment's protocol, executed at both steps.
+struct Group {
+  std::string name;  // gate name
+  std::vector<RunSpec> runs;
+  std::array<std::vector<json>, 2> records;  // [0 = h, 1 = h/2][run]
+};
+
+// The experiment's file with the gate's grid; the seeds are those of the real experiment
+// (they follow from the key), so the gate's runs are runs of the study.
+ExperimentConfig narrowed(const std::string& name, const std::vector<double>& heights, const std::vector<std::string>& gaits,
+                          int trials) {
+  ExperimentConfig c = loadExperiment(experimentFilePath(name), false);
+  if (!heights.empty()) c.heights_m = heights;
+  if (!gaits.empty()) c.gaits = gaits;
+  c.trials = trials;
+  return c;
 }
 
-std::vector<Case> cases(const model::Description& desc) {
-  std::vector<Case> out;
-  for (const world::Gait& gait : world::gaits()) {
-    const double c = gait.c;
-    out.push_back({"walk " + gait.name, "distance in 60 s [m]", 1.0, false, [c](std::uint64_t seed, double h) {
-                     EnergyRunSetup s = trialSetup(c, "none", 0.0, seed, h);
-                     s.distance_m = 0;
-                     s.time_limit_s = 60;
-                     const EnergyRunResult r = runEnergyTrial(s);
-                     return Sample{r.trial.distance_m, false};
-                   }});
+RunContext contextFor(const model::Description& d, const ExperimentConfig& cfg, double max_step_s,
+                      const energetics::ElectricalParams& ep) {
+  RunContext ctx;
+  ctx.cfg = cfg;
+  ctx.description_path = model::defaultDescriptionPath();
+  ctx.desc = d;
+  ctx.electrical = ep;
+  ctx.max_step_s = max_step_s;
+  if (cfg.needsWeights()) {
+    const std::string path = cfg.weights_file.empty() ? defaultWeightsPath() : cfg.weights_file;
+    ctx.weights = loadWeights(path);
+    ctx.cfg.weights_file = path;
   }
-  for (double height : {0.08, 0.15}) {
-    const std::string spec = "step:h=" + std::to_string(height) + ",d=0.75";
-    out.push_back({"climb wave " + std::to_string(int(std::lround(height * 100))) + " cm (rho1 0.5)",
-                   "distance at the end [m]", 1.0, true, [spec](std::uint64_t seed, double h) {
-                     EnergyRunSetup s = trialSetup(0.03, spec, 0.5, seed, h);
-                     s.distance_m = 1.2;
-                     s.time_limit_s = 180;
-                     const EnergyRunResult r = runEnergyTrial(s);
-                     return Sample{r.trial.distance_m, r.trial.outcome == "success"};
-                   }});
-  }
-  out.push_back({"learn wave 8 cm (mu 0.1)", "learned rho1", 5.0, false, [&desc](std::uint64_t seed, double h) {
-                   LearnSpec ls;
-                   ls.cfg.c = 0.03;
-                   ls.cfg.control_period_s = 0.1;
-                   ls.cfg.ico.mu = 0.1;
-                   ls.sim.obstacle = "step:h=0.08,d=0.75";
-                   ls.sim.seed = seed;
-                   ls.sim.noise = 0.02;
-                   ls.sim.max_step_s = h;
-                   ls.sim.control_period_s = 0.1;
-                   ls.max_time_s = 3600;
-                   return Sample{runLearning(desc, ls).rho1, false};
-                 }});
-  return out;
+  return ctx;
 }
+
+std::string cm(double h) { return std::to_string(static_cast<int>(std::lround(h * 100))) + " cm"; }
 
 }  // namespace
 
-nlohmann::json GateResult::toJson() const {
-  nlohmann::json j = {{"name", name},           {"metric", metric},   {"at_h", at_h},
-                      {"at_half_step", at_half}, {"change_pct", change_pct}, {"se_pct", se_pct},
-                      {"tolerance_pct", tolerance_pct}, {"pass", pass}};
+json GateResult::toJson() const {
+  json j = {{"name", name},       {"metric", metric},           {"rule", rule},
+            {"at_h", at_h},       {"at_half_step", at_half},    {"spread_h", spread_h},
+            {"spread_half_step", spread_half}, {"n", n},          {"pass", pass}};
   if (successes_h >= 0) j["successes"] = {successes_h, successes_half};
   return j;
 }
 
-std::vector<GateResult> runAccuracyGates(const model::Description& d, const AccuracyOptions& o) {
+bool AccuracyReport::pass() const {
+  return std::all_of(gates.begin(), gates.end(), [](const GateResult& g) { return g.pass; });
+}
+
+json AccuracyReport::toJson() const {
+  json g = json::array();
+  for (const GateResult& x : gates) g.push_back(x.toJson());
+  return {{"step_s", h_s},     {"half_step_s", half_s}, {"quiescent_current_a", {iq_h_a, iq_half_a}},
+          {"gates", g},        {"cpu_s", cpu_s},        {"pass", pass()}};
+}
+
+AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptions& o) {
+  const std::clock_t c0 = std::clock();
   const double h = o.max_step_s > 0 ? o.max_step_s : d.simulation.max_step_s;
-  const std::vector<Case> cs = cases(d);
-  const int n = std::max(1, o.seeds);
-  // samples[case][0 = h, 1 = h/2][seed]
-  std::vector<std::array<std::vector<Sample>, 2>> samples(cs.size());
-  std::vector<std::function<void()>> tasks;
-  for (size_t k = 0; k < cs.size(); ++k)
-    for (int half = 0; half < 2; ++half) {
-      samples[k][half].resize(n);
-      for (int s = 0; s < n; ++s)
-        tasks.push_back([&, k, half, s] { samples[k][half][s] = cs[k].run(s + 1, half ? h / 2 : h); });
+  const double steps[2] = {h, h / 2};
+  const double front = d.trunk.length / 2;
+  const energetics::ElectricalParams ep = energetics::loadElectricalParams(energetics::defaultParameterFile());
+  const double U = ep.supply_voltage_v;
+
+  std::vector<Group> groups;
+  std::vector<std::array<RunContext, 2>> contexts;
+
+  // Experiment 4's trials (Fig. 12): success rate per cell.
+  const ExperimentConfig heat = narrowed("heatmap", {}, {}, o.trials);
+  for (const Cell& c : kCells) {
+    ExperimentConfig cc = heat;
+    cc.heights_m = {c.h_m};
+    cc.gaits = {c.gait};
+    cc.configs = {c.config};
+    Group g;
+    g.name = std::string("success ") + c.gait + " " + cm(c.h_m) + " " + c.config;
+    g.runs = makeRuns(cc, front);
+    groups.push_back(std::move(g));
+  }
+  contexts.push_back({contextFor(d, heat, steps[0], ep), contextFor(d, heat, steps[1], ep)});
+  const size_t heatGroups = groups.size();
+
+  // Experiment 2's learning runs: rho1*.
+  const ExperimentConfig learn = narrowed("weights", {}, {"wave"}, o.seeds);
+  if (o.learning)
+    for (double hm : kLearnHeights) {
+      ExperimentConfig lc = learn;
+      lc.heights_m = {hm};
+      Group g;
+      g.name = "rho1* wave " + cm(hm);
+      g.runs = makeRuns(lc, front);
+      groups.push_back(std::move(g));
     }
-  // The calibrated energy reference (deterministic: no noise, seed 1).
-  double eps[2] = {0, 0};
-  for (int half = 0; half < 2; ++half)
-    tasks.push_back([&, half] {
-      EnergyRunSetup s = flatReferenceSetup(energetics::loadElectricalParams(energetics::defaultParameterFile()), 27.0);
-      s.sim.max_step_s = half ? h / 2 : h;
-      eps[half] = runEnergyTrial(s).energy.specific_resistance;
+  contexts.push_back({contextFor(d, learn, steps[0], ep), contextFor(d, learn, steps[1], ep)});
+  const size_t learnGroups = groups.size();
+
+  // Experiment 6: P_t per omega on the carpet and on flat ground.
+  const ExperimentConfig energy = narrowed("energy", {}, {}, o.reps);
+  {
+    Group g;
+    g.name = "experiment 6";
+    g.runs = makeRuns(energy, front);
+    groups.push_back(std::move(g));
+  }
+  contexts.push_back({contextFor(d, energy, steps[0], ep), contextFor(d, energy, steps[1], ep)});
+
+  auto ctxOf = [&](size_t gi) -> std::array<RunContext, 2>& {
+    return contexts[gi < heatGroups ? 0 : gi < learnGroups ? 1 : 2];
+  };
+  // The learning runs first: they are the longest, so the threads end together.
+  std::vector<size_t> order;
+  for (size_t gi = heatGroups; gi < learnGroups; ++gi) order.push_back(gi);
+  for (size_t gi = 0; gi < groups.size(); ++gi)
+    if (gi < heatGroups || gi >= learnGroups) order.push_back(gi);
+  std::vector<std::function<void()>> tasks;
+  for (size_t gi : order)
+    for (int s = 0; s < 2; ++s) {
+      groups[gi].records[s].resize(groups[gi].runs.size());
+      for (size_t r = 0; r < groups[gi].runs.size(); ++r)
+        tasks.push_back([&, gi, s, r] { groups[gi].records[s][r] = executeRun(ctxOf(gi)[s], groups[gi].runs[r]); });
+    }
+  // The flat reference walk of the calibration (27 Hz, deterministic) at both steps.
+  energetics::TrialSummary flat[2];
+  for (int s = 0; s < 2; ++s)
+    tasks.push_back([&, s] {
+      EnergyRunSetup su = flatReferenceSetup(ep, 27.0);
+      su.sim.max_step_s = steps[s];
+      const EnergyRunResult r = runEnergyTrial(su);
+      if (r.trial.outcome != "success")
+        throw std::runtime_error("accuracy: the flat reference walk did not reach 1 m (" + r.trial.outcome + ")");
+      flat[s] = r.energy;
     });
   runAll(tasks, o.jobs);
 
-  std::vector<GateResult> out;
-  for (size_t k = 0; k < cs.size(); ++k) {
-    GateResult g;
-    g.name = cs[k].name;
-    g.metric = cs[k].metric;
-    g.tolerance_pct = cs[k].tolerance_pct;
-    g.at_h = mean(samples[k][0]);
-    g.at_half = mean(samples[k][1]);
-    const double ref = std::max(1e-12, std::abs(g.at_half));
-    g.change_pct = 100 * std::abs(g.at_h - g.at_half) / ref;
-    g.se_pct = 100 * std::sqrt((variance(samples[k][0]) + variance(samples[k][1])) / n) / ref;
-    bool ok = g.change_pct <= std::max(g.tolerance_pct, 2 * g.se_pct);
-    if (cs[k].counts_successes) {
-      g.successes_h = g.successes_half = 0;
-      for (const Sample& x : samples[k][0]) g.successes_h += x.success;
-      for (const Sample& x : samples[k][1]) g.successes_half += x.success;
-      ok = ok && std::abs(g.successes_h - g.successes_half) <= 1;
+  AccuracyReport rep;
+  rep.h_s = model::physicsStep(0.1, steps[0]);
+  rep.half_s = model::physicsStep(0.1, steps[1]);
+  double iq[2];
+  for (int s = 0; s < 2; ++s)
+    iq[s] = fitQuiescent(flat[s].energy_ws, ep.quiescent_current_a, kEpsilonTarget, flat[s].mg_n, flat[s].distance_m, U,
+                         kMotors, flat[s].duration_s);
+  rep.iq_h_a = iq[0];
+  rep.iq_half_a = iq[1];
+
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    Group& g = groups[gi];
+    if (gi < heatGroups) {
+      GateResult r;
+      r.name = g.name;
+      r.metric = "success rate (Fig. 12 trial)";
+      r.rule = "95 % interval of the difference (Newcombe) holds 0";
+      r.n = static_cast<int>(g.runs.size());
+      int k[2] = {0, 0};
+      for (int s = 0; s < 2; ++s)
+        for (const json& rec : g.records[s]) k[s] += rec.value("outcome", "") == "success";
+      r.successes_h = k[0];
+      r.successes_half = k[1];
+      r.at_h = double(k[0]) / r.n;
+      r.at_half = double(k[1]) / r.n;
+      const Interval a = wilson(k[0], r.n), b = wilson(k[1], r.n);
+      r.spread_h = (a.hi - a.lo) / 2;
+      r.spread_half = (b.hi - b.lo) / 2;
+      r.pass = ratesAgree(k[0], r.n, k[1], r.n);
+      rep.gates.push_back(r);
+    } else if (gi < learnGroups) {
+      std::vector<double> v[2];
+      int conv[2] = {0, 0};
+      for (int s = 0; s < 2; ++s)
+        for (const json& rec : g.records[s]) {
+          v[s].push_back(rec.at("rho1").get<double>());
+          conv[s] += rec.value("converged", false);
+        }
+      GateResult r;
+      r.name = g.name + " (converged " + std::to_string(conv[0]) + " vs " + std::to_string(conv[1]) + ")";
+      r.metric = "learned rho1 (experiment 2 run, mu 0.01)";
+      r.rule = "mean at h within one SD of the h/2 ensemble";
+      r.n = static_cast<int>(g.runs.size());
+      const records::Stats a = records::stats(v[0]), b = records::stats(v[1]);
+      r.at_h = a.mean;
+      r.at_half = b.mean;
+      r.spread_h = a.sd;
+      r.spread_half = b.sd;
+      r.pass = withinOneSd(v[0], v[1]);
+      rep.gates.push_back(r);
+    } else {
+      // P_t per (obstacle, omega), each step with its own fitted quiescent current.
+      std::map<std::string, std::array<std::vector<double>, 2>> byCase;
+      for (int s = 0; s < 2; ++s)
+        for (size_t k = 0; k < g.runs.size(); ++k) {
+          const json& rec = g.records[s][k];
+          const RunParams& p = g.runs[k].params;
+          std::ostringstream name;
+          name << p.obstacle_name.value_or(p.obstacle) << " omega " << p.omega.value_or(1.0);
+          byCase[name.str()][s].push_back(energyAtQuiescent(rec.at("energy_ws").get<double>(), ep.quiescent_current_a, iq[s],
+                                                      U, kMotors, rec.at("time_s").get<double>()));
+        }
+      for (auto& [name, v] : byCase) {
+        GateResult r;
+        r.name = "P_t " + name;
+        r.metric = "energy P_t [W s] (experiment 6, 27 Hz, I_q fitted at each step)";
+        r.rule = "means within 2 % or within 2 SE of their difference";
+        r.n = static_cast<int>(v[0].size());
+        const records::Stats a = records::stats(v[0]), b = records::stats(v[1]);
+        r.at_h = a.mean;
+        r.at_half = b.mean;
+        r.spread_h = a.sd;
+        r.spread_half = b.sd;
+        r.pass = meansAgree(v[0], v[1], 2.0);
+        rep.gates.push_back(r);
+      }
     }
-    g.pass = ok;
-    out.push_back(g);
   }
   GateResult e;
-  e.name = "epsilon wave 1 m at 27 Hz";
-  e.metric = "specific resistance (calibrated to 23.6 at h)";
-  e.at_h = eps[0];
-  e.at_half = eps[1];
-  e.change_pct = 100 * std::abs(eps[0] - 23.6) / 23.6;  // against the calibration target
-  e.tolerance_pct = 1.0;
-  e.pass = e.change_pct <= e.tolerance_pct;
-  out.push_back(e);
-  return out;
+  e.name = "epsilon flat 1 m, 27 Hz";
+  e.metric = "specific resistance with the shipped quiescent current";
+  e.rule = "23.6 +- 1 % at h (the value at h/2 beside it)";
+  e.n = 1;
+  e.at_h = flat[0].specific_resistance;
+  e.at_half = flat[1].specific_resistance;
+  e.pass = std::abs(e.at_h - kEpsilonTarget) <= 0.01 * kEpsilonTarget;
+  rep.gates.push_back(e);
+  rep.cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
+  return rep;
 }
 
 }  // namespace amos::app

@@ -1,19 +1,20 @@
-// The accuracy gates of `amos bench --accuracy`: a fixed set of trials run at the
-// description's step h and at h/2, whose results must agree. Any change of step or
-// integrator has to pass them.
+// The accuracy gates of `amos bench --accuracy`: the study's own findings, computed with
+// the experiments' own protocols at a candidate step h and at h/2, must agree. Any change of
+// step or integrator has to pass them (docs/experiments.md, "Accuracy gates").
 //
-// The closed-loop trials are chaotic: contact events and the controller's discrete
-// decisions amplify any perturbation, so one trajectory at h and at h/2 (or at h and at
-// h*1.07) ends a few per cent apart in distance however small h is (docs/experiments.md,
-// "Accuracy gates", has the figures). The gates therefore compare seed ensembles (sensor
-// noise 0.02, as the original simulation): the mean of a case at h must lie within the
-// tolerance of the mean at h/2, or within two standard errors of their difference when
-// that is larger (then the cases are statistically indistinguishable at this n). The
-// outcome counts (successes of a climb) must agree within one trial. The flat-ground
-// energy reference (epsilon of the 1 m wave walk at 27 Hz, which the energy model is
-// calibrated to at the default step) is deterministic: the gate is 23.6 +- 1 % at h (a new
-// step must not move the calibrated figure); its value at h/2 is reported beside it.
-// At the default step the wave walk fails its gate by a hair (docs/experiments.md).
+// One trajectory says nothing here: the closed-loop trials are chaotic (contact events and
+// the controller's thresholds amplify any perturbation), so a 1 % change of one trial's
+// distance is no measure of a step's accuracy. What the study's readers take from a run is
+// a success rate, a learned weight or an energy; those are compared, over the same seeds
+// at both steps, with the rules of GateStats.h:
+//   - success rates of Fig. 12 cells (experiment 4's trial, `trials` per cell): wave 8, 12
+//     and 15 cm, tetrapod and fast tripod at their limits (13 and 8 cm in results/study),
+//     all with the shipped table; BJC off at 4 and 6 cm;
+//   - rho1* of experiment 2's learning runs (wave 8 and 11 cm, `seeds` runs);
+//   - P_t per omega of experiment 6 (carpet 11 cm, 27 Hz, `reps` repetitions), each step
+//     with its own fit of the one calibrated parameter (the servos' quiescent current) to
+//     the flat walk's 23.6, as `amos calibrate-energy` would make it;
+//   - epsilon of the 27 Hz flat walk at h with the shipped parameters: 23.6 +- 1 %.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,23 +26,35 @@
 namespace amos::app {
 
 struct AccuracyOptions {
-  int seeds = 5;    // trials per case and step
-  int jobs = 1;     // threads
+  int trials = 20;        // Fig. 12 cells: trials per cell and step
+  int seeds = 5;          // experiment 2 cells: learning runs per cell and step
+  int reps = 10;          // experiment 6: repetitions per omega and step
+  int jobs = 1;           // threads
   double max_step_s = 0;  // h (0: the description's)
+  bool learning = true;   // false: leave out the learning gates (the costly part)
 };
 
 struct GateResult {
-  std::string name;     // e.g. "walk wave", "climb wave 15 cm", "learn wave 8 cm", "epsilon wave 27 Hz"
+  std::string name;     // e.g. "success wave 8 cm learned", "rho1* wave 11 cm", "P_t omega 10"
   std::string metric;   // what is compared
-  double at_h = 0, at_half = 0;  // the metric's mean at h and at h/2
-  double change_pct = 0;         // |at_h - at_half| / |at_half| * 100
-  double se_pct = 0;             // standard error of the difference, in % of at_half
-  double tolerance_pct = 0;
-  int successes_h = -1, successes_half = -1;  // climbs: successes out of `seeds` (-1: n/a)
+  std::string rule;     // the agreement rule (GateStats.h)
+  double at_h = 0, at_half = 0;  // the metric at h and at h/2 (mean or rate)
+  double spread_h = 0, spread_half = 0;  // SD of the runs, or the Wilson interval's half-width
+  int n = 0;            // samples per step
+  int successes_h = -1, successes_half = -1;  // success-rate gates (-1: n/a)
   bool pass = false;
   nlohmann::json toJson() const;
 };
 
-std::vector<GateResult> runAccuracyGates(const model::Description& d, const AccuracyOptions& o);
+struct AccuracyReport {
+  double h_s = 0, half_s = 0;  // the physics steps at 10 Hz (the 27 Hz ones are in the gates)
+  double iq_h_a = 0, iq_half_a = 0;  // the quiescent current fitted at each step (27 Hz)
+  std::vector<GateResult> gates;
+  double cpu_s = 0;
+  bool pass() const;
+  nlohmann::json toJson() const;
+};
+
+AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptions& o);
 
 }  // namespace amos::app

@@ -9,7 +9,7 @@
 # May include sim/, records/, world/, model/, control/, energetics/, bridge/, robot/, plot/ (its CSV reader),
 # common/; never app/ (the commands) nor reports/.
 add_library(amos_experiments STATIC
-  AccuracyGates.cpp EnergyRuns.cpp Experiment.cpp ExperimentRuns.cpp TrunkTravel.cpp ExperimentTables.cpp OwnedLink.cpp
+  AccuracyGates.cpp GateStats.cpp EnergyRuns.cpp Experiment.cpp ExperimentRuns.cpp TrunkTravel.cpp ExperimentTables.cpp OwnedLink.cpp
   OwnerLock.cpp Progress.cpp ResultsStore.cpp Weights.cpp)
 target_include_directories(amos_experiments PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_experiments PUBLIC amos_sim amos_records amos_world amos_model amos_control

@@ -70,6 +70,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   ls.sim.seed = run.seed;
   ls.sim.noise = c.noise;
   ls.sim.control_period_s = ls.cfg.control_period_s;
+  ls.sim.max_step_s = ctx.max_step_s;
   ls.max_time_s = c.time_limit_s;
   ls.episode_limit_s = c.episode_limit_s;
   ls.success_distance_m = c.distance_m;
@@ -115,6 +116,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   su.sim.obstacle = run.params.obstacle;
   su.sim.seed = run.seed;
   su.sim.noise = c.noise;
+  su.sim.max_step_s = ctx.max_step_s;
   su.controller.c = run.params.c;
   su.controller.control_period_s = 1.0 / c.control_rate_hz;
   su.controller.ico.learning = false;

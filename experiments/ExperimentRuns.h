@@ -22,6 +22,7 @@ struct RunContext {
   std::optional<WeightsTable> weights;  // when cfg.needsWeights()
   std::string out_dir;                  // for series/<key>/
   std::string amos_exe;                 // transfer: this executable (spawns emulate and robot)
+  double max_step_s = 0;                // largest physics step (0: the description's); the accuracy gates set it
 };
 
 // rho1 a trial of this run uses (before omega): the fixed cfg.rho1, else the weights

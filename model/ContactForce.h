@@ -45,6 +45,15 @@ struct ContactState {
   std::vector<double> normal_force;  // per sphere [N]
 };
 
+// One active contact's normal spring-damper, linearised for an implicit step: the force
+// k depth - c vn along `normal` at `station` of `body`, with vn the point's normal speed.
+struct ContactNormalRow {
+  SimTK::MobilizedBodyIndex body;
+  SimTK::Vec3 station;  // contact point, body frame
+  SimTK::Vec3 normal;   // out of the surface, ground frame
+  double vn;            // normal speed [m/s] (positive: separating)
+};
+
 class ContactForce : public SimTK::Force::Custom::Implementation {
  public:
   ContactForce(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::GeneralForceSubsystem& forces,
@@ -58,6 +67,9 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   // Contact state committed at the end of the last step.
   const ContactState& committed(const SimTK::State& s) const;
   const std::vector<ContactSphere>& spheres() const { return spheres_; }
+  // The pushing contacts of the last calcForce (for the stepper's implicit normal terms).
+  const std::vector<ContactNormalRow>& normalRows() const { return rows_; }
+  const ContactParams& params() const { return p_; }
 
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
@@ -68,6 +80,16 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   double h_;  // the fixed integration step, for the bristle update
   mutable SimTK::DiscreteVariableIndex stateIndex_;
   mutable std::vector<const SimTK::MobilizedBody*> bodies_;  // of each sphere
+  mutable std::vector<ContactNormalRow> rows_;
+  // Runs of at most 8 consecutive spheres of one body and a sphere bounding them (body
+  // frame): a run whose bound touches no surface is skipped whole (exactly: the test is
+  // conservative), which spares the trunk's ~80 spheres most of the time.
+  struct Run {
+    int begin, end;
+    SimTK::Vec3 centre;
+    double radius;
+  };
+  std::vector<Run> runs_;
 };
 
 }  // namespace amos::model

@@ -136,6 +136,11 @@ Description loadDescription(const std::string& path) {
   d.simulation.max_step_s = f.inRange("simulation.max_step_s", kMaxStepS.lo, kMaxStepS.hi);
   d.simulation.gravity = f.inRange("simulation.gravity", kGravity.lo, kGravity.hi);
   d.simulation.start_height = f.inRange("simulation.start_height", 0, 1);
+  if (doc.contains("simulation") && doc["simulation"].is_object() && doc["simulation"].contains("contact_normal")) {
+    const std::string cn = f.string("simulation.contact_normal");
+    if (cn != "implicit" && cn != "explicit") f.fail("simulation.contact_normal", "must be \"implicit\" or \"explicit\"");
+    d.simulation.implicit_contact_normal = cn == "implicit";
+  }
   for (int m = 0; m < kMotors; ++m) {
     std::string p;
     switch (motorKind(m)) {

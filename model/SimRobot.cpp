@@ -37,6 +37,10 @@ Rotation axisZ(const Vec3& axis) { return Rotation(UnitVec3(axis), ZAxis); }
 
 }  // namespace
 
+double physicsStep(double period_s, double max_step_s) {
+  return period_s / std::max(1, static_cast<int>(std::ceil(period_s / max_step_s - 1e-9)));
+}
+
 SimRobot::SimRobot(const Description& d, const SimOptions& opt)
     : desc_(d), opt_(opt), terrain_(makeTerrain(opt.obstacle, d.trunk.length / 2)),
       period_(opt.control_period_s > 0 ? opt.control_period_s : d.simulation.control_period_s), matter_(system_), forces_(system_), rng_(opt.seed) {
@@ -44,6 +48,7 @@ SimRobot::SimRobot(const Description& d, const SimOptions& opt)
   substeps_ = std::max(1, static_cast<int>(std::ceil(period_ / maxStep - 1e-9)));
   h_ = period_ / substeps_;
   if (opt_.noise < 0) opt_.noise = d.sensors.noise_amplitude;
+  implicitContact_ = d.simulation.implicit_contact_normal;
   build();
   placeAtStart();
 }
@@ -151,6 +156,14 @@ void SimRobot::build() {
   system_.realizeModel(state_);  // fixes the q and u layout the stepper indexes
   for (int m = 0; m < kMotors; ++m) qIndex_[m] = servo_->qIndex(state_, m);
   quatIndex_ = rear_.getFirstQIndex(state_);
+  freeU_ = rear_.getFirstUIndex(state_);
+  chain_.assign(matter_.getNumBodies(), {});
+  for (MobilizedBodyIndex i(1); i < matter_.getNumBodies(); ++i)  // the pins from body i up to the trunk
+    for (const MobilizedBody* b = &matter_.getMobilizedBody(i); b->getMobilizedBodyIndex() != rear_.getMobilizedBodyIndex();
+         b = &b->getParentMobilizedBody()) {
+      const Transform X_BM = b->getDefaultOutboardFrame();
+      chain_[i].push_back({b->getFirstUIndex(state_), b, X_BM.R().getAxisUnitVec(ZAxis).asVec3(), X_BM.p()});
+    }
   for (MobilizedBodyIndex i(1); i < matter_.getNumBodies(); ++i) {  // every body but Ground
     const MobilizedBody& b = matter_.getMobilizedBody(i);
     const MassProperties& mp = b.getBody().getDefaultRigidBodyMassProperties();
@@ -201,6 +214,62 @@ void SimRobot::refactorMassMatrix() {
     M(u, u) += armature_[m];
   }
   lu_.factor(M);
+  if (implicitContact_) {
+    std::vector<double> rowMajor(M.nrow() * M.ncol());
+    for (int i = 0; i < M.nrow(); ++i)
+      for (int j = 0; j < M.ncol(); ++j) rowMajor[i * M.ncol() + j] = M(i, j);
+    implicit_.setBase(rowMajor.data(), M.nrow());
+  }
+}
+
+int SimRobot::contactRow(MobilizedBodyIndex body, const Vec3& station_b, const Vec3& normal, int* u, double* value) const {
+  const Vec3 p = matter_.getMobilizedBody(body).getBodyTransform(state_) * station_b;
+  int n = 0;
+  for (const ChainPin& c : chain_[body]) {  // a pin turning at rate u moves p by u a x (p - o)
+    const Transform& X = c.body->getBodyTransform(state_);
+    u[n] = c.u;
+    value[n++] = dot(X.R() * c.axis_b, cross(p - X * c.origin_b, normal));
+  }
+  // The free joint: u = angular velocity, then the velocity of the trunk origin (ground frame).
+  const Vec3 ang = cross(p - rear_.getBodyTransform(state_).p(), normal);
+  for (int k = 0; k < 3; ++k) u[n] = freeU_ + k, value[n++] = ang[k];
+  for (int k = 0; k < 3; ++k) u[n] = freeU_ + 3 + k, value[n++] = normal[k];
+  return n;
+}
+
+Vector SimRobot::contactJacobianRow(MobilizedBodyIndex body, const Vec3& station_b, const Vec3& normal) const {
+  system_.realize(state_, Stage::Position);
+  Vector row(state_.getNU(), 0.0);
+  int u[kMaxChain];
+  double v[kMaxChain];
+  const int n = contactRow(body, station_b, normal, u, v);
+  for (int k = 0; k < n; ++k) row[u[k]] += v[k];
+  return row;
+}
+
+Vector SimRobot::stationJacobianRowFromSimbody(MobilizedBodyIndex body, const Vec3& station_b, const Vec3& normal) const {
+  system_.realize(state_, Stage::Position);
+  Vector row;
+  matter_.multiplyByStationJacobianTranspose(state_, body, station_b, normal, row);
+  return row;
+}
+
+void SimRobot::addImplicitContact() {
+  // The pushing contacts' normal spring-damper taken implicitly, linearised about this
+  // step: (M + A + hB + sum (h c + h^2 k) J'J) du = f - sum h k vn J', J = n' dp/du.
+  // Explicit, the lightest directions (a foot moved along its leg: ~0.15 kg through the
+  // rotors) pass their stability limit near 3 ms and distort climbs from ~2 ms on.
+  const ContactParams& cp = contact_->params();
+  const double w = h_ * cp.dissipation + h_ * h_ * cp.stiffness, kh = h_ * cp.stiffness;
+  implicit_.begin(&force_[0]);
+  int u[kMaxChain];
+  double v[kMaxChain];
+  for (const ContactNormalRow& r : contact_->normalRows()) {
+    const int n = contactRow(r.body, r.station, r.normal, u, v);
+    implicit_.addRow(u, v, n, w, kh * r.vn);
+  }
+  du_.resize(force_.size());
+  if (!implicit_.solve(&du_[0])) throw Diverged("step matrix is not positive definite at t=" + std::to_string(time()));
 }
 
 void SimRobot::calcGeneralizedForce(const ServoOutput& o, Vector& f) const {
@@ -239,7 +308,8 @@ Vector SimRobot::referenceGeneralizedForce() const {
 void SimRobot::step(const ServoOutput& o) {
   calcGeneralizedForce(o, force_);
   auto t = std::chrono::steady_clock::now();
-  lu_.solve(force_, du_);
+  if (implicitContact_ && !contact_->normalRows().empty()) addImplicitContact();
+  else lu_.solve(force_, du_);
   state_.autoUpdateDiscreteVariables();  // commit this step's contact bristles
   {
     Vector& uv = state_.updU();  // contiguous: update in place, no temporaries

@@ -32,6 +32,7 @@
 #include "model/ContactForce.h"
 #include "model/Description.h"
 #include "model/Diverged.h"
+#include "model/ImplicitContactSolve.h"
 #include "model/Servo.h"
 #include "model/Terrain.h"
 #include "robot/RobotIO.h"
@@ -43,6 +44,10 @@ struct BodyPose {
   double x, y, z;           // body frame origin in ground [m]
   double qw, qx, qy, qz;    // orientation quaternion
 };
+
+// The fixed physics step for a control period: period / n with n the smallest count that
+// keeps it <= max_step_s (so a control period is a whole number of steps).
+double physicsStep(double period_s, double max_step_s);
 
 struct SimOptions {
   std::string obstacle = "none";
@@ -88,6 +93,12 @@ class SimRobot : public RobotIO {
   const Terrain& terrain() const { return terrain_; }
   const Description& description() const { return desc_; }
   double stepSize() const { return h_; }
+  // The contact Jacobian row the implicit step uses, dense (for its test against Simbody's
+  // station Jacobian): n . d(velocity of station_b on body)/du at the current state.
+  SimTK::Vector contactJacobianRow(SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station_b,
+                                   const SimTK::Vec3& normal) const;
+  SimTK::Vector stationJacobianRowFromSimbody(SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station_b,
+                                              const SimTK::Vec3& normal) const;
   int substeps() const { return substeps_; }
   // Optional: called once per physics step inside advance(), before the step is taken,
   // with the step size and the servo output (angle, speed, duty, torque) that drives that
@@ -117,6 +128,7 @@ class SimRobot : public RobotIO {
   void calcGeneralizedForce(const ServoOutput& o, SimTK::Vector& f) const;
   SimTK::Vector referenceGeneralizedForce() const;
   const ServoForce& servo() const { return *servo_; }
+  const ContactForce& contact() const { return *contact_; }
   void enableProfile(bool on) { profiling_ = on, profile_ = StepProfile{}; }
   const StepProfile& profile() const { return profile_; }
 
@@ -149,6 +161,25 @@ class SimRobot : public RobotIO {
   ServoSample sample_{};
   std::array<double, kMotors> armature_{};  // N^2 J + h tau_stall/omega_0 per joint
   SimTK::FactorLU lu_;  // of M + A + h B, once per control period
+  // Implicit contact normals (simulation.contact_normal): M + A + h B of this control
+  // period, to which each step adds its pushing contacts' terms before a Cholesky solve.
+  bool implicitContact_ = true;
+  ImplicitContactSolve implicit_;
+  // The mobilities above each body, for the contact Jacobian rows: a pin's u index, its
+  // body and its axis in the body frame; the free joint is the chain's end.
+  struct ChainPin {
+    int u;
+    const SimTK::MobilizedBody* body;
+    SimTK::Vec3 axis_b, origin_b;  // the pin's axis and centre in its body's frame
+  };
+  std::vector<std::vector<ChainPin>> chain_;  // by MobilizedBodyIndex
+  int freeU_ = 0;                              // first u of the free joint
+  void addImplicitContact();
+  // n . d(velocity of station on body)/du, as (u index, value) pairs; returns their count
+  // (at most kMaxChain). Position stage must be realized.
+  static constexpr int kMaxChain = 16;
+  int contactRow(SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station_b, const SimTK::Vec3& normal,
+                 int* u, double* value) const;
   StepListener stepListener_;
   std::array<int, kMotors> qIndex_{};  // of each joint in State::getQ()
   int quatIndex_ = 0;                  // of the free joint's quaternion in getQ()

@@ -235,6 +235,15 @@ const std::vector<BadInput>& cases() {
       {"BenchLearningSecondsNaN", {"bench", "--learning-seconds", "nan"}, 2, "--learning-seconds"},
       {"BenchSeedsZero", {"bench", "--seeds", "0"}, 2, "--seeds"},
       {"BenchSeedsText", {"bench", "--seeds", "many"}, 2, "--seeds"},
+      {"BenchSeedsOne", {"bench", "--seeds", "1"}, 2, "--seeds"},  // one run has no SD to compare within
+      {"BenchTrialsZero", {"bench", "--trials", "0"}, 2, "--trials"},
+      {"BenchRepsOne", {"bench", "--reps", "1"}, 2, "--reps"},
+      {"BenchPairsWithoutYardstick", {"bench", "--pairs", "2"}, 2, "--pairs goes with --yardstick"},
+      {"BenchPairsZero", {"bench", "--pairs", "0", "--yardstick", "true"}, 2, "--pairs"},
+      {"BenchYardstickMissing", {"bench", "--seconds", "0.5", "--learning-seconds", "0", "--yardstick", "/nonexistent/sim 1"}, 1,
+       "cannot start /nonexistent/sim"},
+      {"BenchYardstickFails", {"bench", "--seconds", "0.5", "--learning-seconds", "0", "--yardstick", "false"}, 1,
+       "exited with status 1"},
       {"BenchJobsZero", {"bench", "--jobs", "0"}, 2, "--jobs"},
       {"BenchJobsHuge", {"bench", "--jobs", "100000"}, 2, "--jobs"},
       // ---- amos run: experiment, configuration file, overrides

@@ -59,8 +59,19 @@ TEST(Description, ErrorsNameFileAndField) {
   const auto cmd = writeVariant("cmd.json", [](nlohmann::json& j) { j["simulation"]["neutral_command"]["FTi"] = 3; });
   EXPECT_NE(errorOf(cmd).find("neutral_command.FTi"), std::string::npos);
 
+  const auto cn = writeVariant("contact_normal.json", [](nlohmann::json& j) { j["simulation"]["contact_normal"] = "semi"; });
+  EXPECT_NE(errorOf(cn).find("simulation.contact_normal"), std::string::npos) << errorOf(cn);
+
   const std::string bad = ::testing::TempDir() + "malformed.json";
   std::ofstream(bad) << "{ \"name\": ";
   EXPECT_NE(errorOf(bad).find("malformed JSON"), std::string::npos);
   EXPECT_NE(errorOf("/nonexistent/amos.json").find("cannot open"), std::string::npos);
+}
+
+TEST(Description, ContactNormalIsImplicitUnlessTheFileSaysExplicit) {
+  EXPECT_TRUE(loadDescription(amos::model::defaultDescriptionPath()).simulation.implicit_contact_normal);
+  const auto absent = writeVariant("cn_absent.json", [](nlohmann::json& j) { j["simulation"].erase("contact_normal"); });
+  EXPECT_TRUE(loadDescription(absent).simulation.implicit_contact_normal);
+  const auto expl = writeVariant("cn_explicit.json", [](nlohmann::json& j) { j["simulation"]["contact_normal"] = "explicit"; });
+  EXPECT_FALSE(loadDescription(expl).simulation.implicit_contact_normal);
 }

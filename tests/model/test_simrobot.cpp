@@ -164,3 +164,46 @@ TEST(SimRobot, StepperForceEqualsSimbodysForwardDynamics) {
   check("targets at the range ends");
   EXPECT_FALSE(r.touches().empty());
 }
+
+// The implicit contact step's Jacobian rows (n . dp/du, from the pins' axes and the free
+// joint) against Simbody's own station Jacobian, for every sphere and three normals,
+// while walking over a step.
+TEST(SimRobot, ContactJacobianRowsEqualSimbodysStationJacobian) {
+  SimOptions o;
+  o.obstacle = "step:h=0.08,d=0.3";
+  SimRobot r(desc(), o);
+  runFor(r, 2.0, tripod);
+  const SimTK::Vec3 normals[] = {{0, 0, 1}, {1, 0, 0}, SimTK::Vec3(0.3, -0.5, 0.8).normalize()};
+  int checked = 0;
+  for (const ContactSphere& sp : r.contact().spheres())
+    for (const SimTK::Vec3& n : normals) {
+      const SimTK::Vec3 station = sp.station + SimTK::Vec3(0, 0, -sp.radius);
+      const SimTK::Vector mine = r.contactJacobianRow(sp.body, station, n);
+      const SimTK::Vector ref = r.stationJacobianRowFromSimbody(sp.body, station, n);
+      ASSERT_EQ(mine.size(), ref.size());
+      for (int i = 0; i < ref.size(); ++i) EXPECT_NEAR(mine[i], ref[i], 1e-12) << "u " << i;
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+}
+
+// Why the contact normal is implicit: at a 9.3 ms step (4 per 27 Hz period) the explicit
+// spring-damper of a foot (about 0.15 kg along its leg through the rotors: h^2 k/m + 2 h c/m
+// > 4) blows up within a second of walking; the implicit one walks on.
+TEST(SimRobot, ImplicitContactWalksAtAStepWhereTheExplicitOneDiverges) {
+  auto walk = [](bool implicit) {
+    Description d = desc();
+    d.simulation.implicit_contact_normal = implicit;
+    SimOptions o;
+    o.max_step_s = 0.01;
+    SimRobot r(d, o);
+    try {
+      runFor(r, 3.0, tripod);
+    } catch (const Diverged&) {
+      return std::nan("");
+    }
+    return r.trunkPose().x;
+  };
+  EXPECT_TRUE(std::isnan(walk(false)));
+  EXPECT_GT(walk(true), 0.05);
+}
