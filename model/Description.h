@@ -66,9 +66,10 @@ struct Description {
 
   struct {
     double control_period_s, max_step_s, gravity, start_height;
-    // The contacts' normal spring-damper in the step: implicit (linearised, stable at any
-    // step; the default) or explicit (as before: distorts climbs from ~2 ms on).
-    bool implicit_contact_normal = true;
+    // The contacts' normal spring-damper in the step: explicit (the default: what the
+    // study's results were made with; distorts climbs from ~2 ms on) or implicit
+    // (linearised, stable at any step). docs/model.md, "Integration".
+    bool implicit_contact_normal = false;
     std::array<double, 19> neutral_command;  // standing posture, motor order
   } simulation{};
 

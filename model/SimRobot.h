@@ -163,7 +163,7 @@ class SimRobot : public RobotIO {
   SimTK::FactorLU lu_;  // of M + A + h B, once per control period
   // Implicit contact normals (simulation.contact_normal): M + A + h B of this control
   // period, to which each step adds its pushing contacts' terms before a Cholesky solve.
-  bool implicitContact_ = true;
+  bool implicitContact_ = false;
   ImplicitContactSolve implicit_;
   // The mobilities above each body, for the contact Jacobian rows: a pin's u index, its
   // body and its axis in the body frame; the free joint is the chain's end.

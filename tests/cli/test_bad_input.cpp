@@ -237,6 +237,7 @@ const std::vector<BadInput>& cases() {
       {"BenchSeedsText", {"bench", "--seeds", "many"}, 2, "--seeds"},
       {"BenchSeedsOne", {"bench", "--seeds", "1"}, 2, "--seeds"},  // one run has no SD to compare within
       {"BenchTrialsZero", {"bench", "--trials", "0"}, 2, "--trials"},
+      {"BenchNoLearningWithValue", {"bench", "--no-learning=1"}, 2, "--no-learning"},
       {"BenchRepsOne", {"bench", "--reps", "1"}, 2, "--reps"},
       {"BenchPairsWithoutYardstick", {"bench", "--pairs", "2"}, 2, "--pairs goes with --yardstick"},
       {"BenchPairsZero", {"bench", "--pairs", "0", "--yardstick", "true"}, 2, "--pairs"},

@@ -68,10 +68,10 @@ TEST(Description, ErrorsNameFileAndField) {
   EXPECT_NE(errorOf("/nonexistent/amos.json").find("cannot open"), std::string::npos);
 }
 
-TEST(Description, ContactNormalIsImplicitUnlessTheFileSaysExplicit) {
-  EXPECT_TRUE(loadDescription(amos::model::defaultDescriptionPath()).simulation.implicit_contact_normal);
+TEST(Description, ContactNormalIsExplicitUnlessTheFileSaysImplicit) {
+  EXPECT_FALSE(loadDescription(amos::model::defaultDescriptionPath()).simulation.implicit_contact_normal);
   const auto absent = writeVariant("cn_absent.json", [](nlohmann::json& j) { j["simulation"].erase("contact_normal"); });
-  EXPECT_TRUE(loadDescription(absent).simulation.implicit_contact_normal);
-  const auto expl = writeVariant("cn_explicit.json", [](nlohmann::json& j) { j["simulation"]["contact_normal"] = "explicit"; });
-  EXPECT_FALSE(loadDescription(expl).simulation.implicit_contact_normal);
+  EXPECT_FALSE(loadDescription(absent).simulation.implicit_contact_normal);
+  const auto impl = writeVariant("cn_implicit.json", [](nlohmann::json& j) { j["simulation"]["contact_normal"] = "implicit"; });
+  EXPECT_TRUE(loadDescription(impl).simulation.implicit_contact_normal);
 }
