@@ -1,4 +1,5 @@
 #include "bridge/Config.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <cmath>
@@ -171,7 +172,7 @@ SerialConfig parseSerialConfig(const std::string& text, const std::string& sourc
   Reader r(source);
   json root;
   try {
-    root = json::parse(text);
+    root = amos::parseJson(text, source);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(source + ": not valid JSON: " + e.what());
   }

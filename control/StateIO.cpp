@@ -1,4 +1,5 @@
 #include "control/StateIO.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <fstream>
@@ -16,7 +17,7 @@ namespace {
 json readFile(const std::string& path) {
   const std::string text = amos::readFileLimited(path, amos::kJsonFileLimit);
   try {
-    return json::parse(text);
+    return amos::parseJson(text, path);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
   }

@@ -1,4 +1,5 @@
 #include "energetics/ServoElectrical.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <cmath>
@@ -224,7 +225,7 @@ ElectricalParams loadElectricalParams(const std::string& path) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = parseJson(text, path);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }

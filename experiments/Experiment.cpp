@@ -1,5 +1,6 @@
 #include "experiments/Experiment.h"
 #include "model/Bounds.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -183,7 +184,7 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   json j;
   try {
-    j = json::parse(text);
+    j = parseJson(text, path);
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }

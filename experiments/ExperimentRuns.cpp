@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "common/ParseJson.h"
 #include "records/AtomicFile.h"
 #include "experiments/EnergyRuns.h"
 #include "records/FileSystem.h"
@@ -294,7 +295,7 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   ::close(emu.out);
   json bj;
   try {
-    bj = json::parse(lastLine(botOut));
+    bj = parseJson(lastLine(botOut), "the --json output of amos robot");
   } catch (const json::exception&) {
     throw std::runtime_error("amos robot gave no JSON summary (exit status " + std::to_string(botStatus) + ", see " +
                              dir + "/robot.stderr)");

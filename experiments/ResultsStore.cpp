@@ -1,4 +1,5 @@
 #include "experiments/ResultsStore.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include "records/AtomicFile.h"
@@ -49,7 +50,7 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
     if (l.empty()) continue;
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(l);
+      j = parseJson(l, path + ":" + std::to_string(line));
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": not a JSON record (" + e.what() + ")");
     }
@@ -153,7 +154,7 @@ nlohmann::json machineInfo() {
 nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(text);
+    return parseJson(text, path);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }

@@ -1,4 +1,5 @@
 #include "experiments/Weights.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -125,7 +126,7 @@ WeightsTable loadWeights(const std::string& path) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = parseJson(text, path);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }

@@ -1,4 +1,5 @@
 #include "model/JsonFields.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include <cmath>
@@ -63,7 +64,7 @@ std::string JsonFields::string(const std::string& path) const {
 nlohmann::json parseJsonFile(const std::string& path) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(text);
+    return parseJson(text, path);
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400 (found by fuzzing)
     throw std::runtime_error(path + ": malformed JSON: " + e.what());
   }

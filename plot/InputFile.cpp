@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 namespace amos::reports {
@@ -46,7 +47,9 @@ std::vector<std::string> splitLines(const std::string& text, bool* complete) {
 nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readWhole(path);
   try {
-    return nlohmann::json::parse(text);
+    return parseJson(text, path);
+  } catch (const JsonInputError& e) {  // too deep, a key twice: named already
+    throw InputError(e.what());
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path + ":" + std::to_string(lineOfOffset(text, e.byte > 0 ? e.byte - 1 : 0)) + ": not valid JSON (" +
                      e.what() + ")");

@@ -1,5 +1,6 @@
 #include "reports/Inputs.h"
 #include "reports/RunDedup.h"
+#include "common/ParseJson.h"
 #include "common/Plural.h"
 #include "records/JsonFields.h"
 #include "world/Gaits.h"
@@ -92,7 +93,9 @@ ResultsDir readResultsDir(const fs::path& dir) {
       const bool last = i + 1 == lines.size();
       nlohmann::json j;
       try {
-        j = nlohmann::json::parse(lines[i]);
+        j = parseJson(lines[i], where);
+      } catch (const JsonInputError& e) {  // too deep, a key twice (a crash's partial line is neither)
+        throw InputError(e.what());
       } catch (const nlohmann::json::parse_error& e) {
         if (last && !complete) {  // docs/results.md: a crash leaves a trailing partial line
           r.partial_notices.push_back(where + ": partial last line (an interrupted run); skipped");
