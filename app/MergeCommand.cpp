@@ -125,6 +125,24 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     s.records = rf.records;
     shards.push_back(std::move(s));
   }
+  // Every manifest's config must be the one of its hash: the comparisons below trust the
+  // hashes, and the merge runs on the grid's config. A manifest of the same hash whose config
+  // is intact names the fields edited.
+  auto intact = [](const Shard& s) {
+    try {
+      storedConfig(s.manifest, s.dir + "/manifest.json");
+      return true;
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+  };
+  for (const Shard& s : shards) {
+    if (intact(s)) continue;
+    const json* hashed = nullptr;
+    for (const Shard& o : shards)
+      if (&o != &s && o.manifest["config_hash"] == s.manifest["config_hash"] && intact(o)) hashed = &o.manifest;
+    storedConfig(s.manifest, s.dir + "/manifest.json", hashed);  // throws, naming the file
+  }
   // The grid is the largest directory's (of equal ones, learning: the largest budget's); the
   // others are its shards or sub-grids of it.
   const bool learning = experimentKind(shards.front().manifest.value("experiment", "")) == "learn";
@@ -224,18 +242,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     std::cerr << "amos merge: note: " << amos::plural(n, "record") << " of " << dirs.first << (n == 1 ? " is" : " are") << " also in " << dirs.second
               << " (identical); each counted once\n";
   const std::string firstManifest = grid.dir + "/manifest.json";
-  ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
-  try {
-    validate(cfg);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(firstManifest + ": config: " + e.what());
-  }
+  ExperimentConfig cfg = storedConfig(first, firstManifest);  // checked above
   json m = first;
   if (budget != gridBudget) {  // the grid's configuration at the merge's budget, and its hash as amos run makes it
     const std::string desc = dataFingerprint(first, "description"), el = dataFingerprint(first, "electrical");
-    if (configHashOf(cfg, desc, el) != first.value("config_hash", ""))
-      throw std::runtime_error("merge: " + firstManifest + ": its config_hash is not the one this amos computes for "
-                               "its config; cannot raise its budget");
     cfg.time_limit_s = budget;
     m["config"]["time_limit_s"] = budget;
     m["config_hash"] = configHashOf(cfg, desc, el);

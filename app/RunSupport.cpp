@@ -19,11 +19,6 @@ std::string configHash(const ExperimentConfig& cfg, const std::string& descripti
   return configHashOf(cfg, records::fileHash(description_path), records::fileHash(electrical_path));
 }
 
-std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
-                         const std::string& electrical_fnv1a) {
-  return records::fnv1aHex(cfg.hash() + ":" + description_fnv1a + ":" + electrical_fnv1a);
-}
-
 json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                  const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
                  const std::string& shard, const std::vector<std::string>& args, const std::string& started) {
@@ -59,23 +54,16 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
           {"sessions", json::array()}};
 }
 
-std::string configDifferences(const json& a, const json& b) {
-  std::string d;
-  for (const auto& [k, v] : a.items()) {
-    if (k == "weights_file") continue;
-    if (!b.contains(k) || b[k] != v)
-      d += (d.empty() ? "" : "; ") + k + ": " + v.dump() + " vs " + (b.contains(k) ? b[k].dump() : "absent");
-  }
-  for (const auto& [k, v] : b.items())
-    if (!a.contains(k)) d += (d.empty() ? "" : "; ") + k + ": absent vs " + v.dump();
-  return d;
-}
-
 void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std::string& hash, const std::string& shard,
                     const std::string& dir) {
   if (manifest.value("experiment", "") != cfg.experiment)
     throw UsageError("run: " + dir + " holds results of experiment '" + manifest.value("experiment", "") +
                      "'; use another --out");
+  // The stored config must be the one of its hash before the hash stands for it (a config
+  // edited under its old hash would resume as one configuration and be recorded as another);
+  // this configuration, when it has that hash, names the fields edited.
+  const json hashed = {{"config", cfg.toJson()}};
+  storedConfig(manifest, dir + "/manifest.json", manifest.value("config_hash", "") == hash ? &hashed : nullptr);
   if (manifest.value("config_hash", "") != hash) {
     std::string diff = manifest.contains("config") && manifest["config"].is_object()
                            ? configDifferences(manifest["config"], cfg.toJson())

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/Experiment.h"
+#include "experiments/ManifestConfig.h"  // configHashOf, configDifferences, storedConfig
 
 namespace amos::app {
 
@@ -14,16 +15,14 @@ namespace amos::app {
 // weights table was found, but with its fingerprint) and the robot and electrical data files.
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path);
-// The same from the data files' fingerprints (a manifest's data.description/electrical.fnv1a).
-std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
-                         const std::string& electrical_fnv1a);
 
 nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                            const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
                            const std::string& shard, const std::vector<std::string>& args, const std::string& started);
 
 // Throws UsageError unless `manifest` (of an existing results directory) was made with
-// this configuration hash and shard; names the fields that differ.
+// this configuration hash and shard; names the fields that differ. A manifest whose config
+// is not the one of its own hash is refused first (std::runtime_error, storedConfig).
 void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg, const std::string& hash,
                     const std::string& shard, const std::string& dir);
 
@@ -38,8 +37,5 @@ std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const Expe
 // lock: amos run then reads the records itself and refuses foreign keys as it does so.
 std::optional<nlohmann::json> checkResultsManifest(const std::string& dir, const ExperimentConfig& cfg,
                                                    const std::string& hash, const std::string& shard);
-
-// "a: 1 vs 2; b: ..." for the top-level fields of two configuration objects that differ.
-std::string configDifferences(const nlohmann::json& a, const nlohmann::json& b);
 
 }  // namespace amos::app
