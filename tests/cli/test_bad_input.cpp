@@ -363,6 +363,34 @@ const std::vector<BadInput>& cases() {
       {"ReportGnuplotMissing", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", "{tmp}/no-gnuplot"}, 1, "no-gnuplot"},
       {"ReportGnuplotEmpty", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", ""}, 2, "--gnuplot"},
       {"ReportUnknownOption", {"report", "{tmp}/res_w", "--out", "{case}/b", "--bogus"}, 2, "--bogus"},
+      // ---- issue 33: JSON nested 100 000 levels deep, a key twice in one object, a manifest
+      // whose config was edited under its config_hash; every reader, every command
+      {"DescriptionDeep", {"trial", "--description", "{tmp}/deep.json"}, 1, "deep.json: nested deeper than 512 levels"},
+      {"DescriptionDuplicateKey", {"trial", "--description", "{tmp}/desc_dupkey.json"}, 1, "desc_dupkey.json: duplicate key \"trunk.mass\""},
+      {"Rho1FileDuplicateKey", {"trial", "--rho1-file", "{tmp}/rho1_dupkey.json"}, 1, "duplicate key \"rho1_left\""},
+      {"WeightsDeep", {"trial", "--weights", "{tmp}/deep.json"}, 1, "deep.json: nested deeper", true, "trial --weights"},
+      {"ElectricalDeep", {"trial", "--electrical", "{tmp}/deep.json"}, 1, "deep.json: nested deeper", true, "trial --electrical"},
+      {"RobotSerialConfigDeep", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/deep.json"}, 1, "deep.json: nested deeper"},
+      {"RunExperimentFileDeep", {"run", "--experiment-file", "{tmp}/deep.json", "--out", "{case}/r"}, 2, "deep.json: nested deeper"},
+      {"RunExperimentFileDuplicateKey", {"run", "--experiment-file", "{tmp}/exp_dupkey.json", "--out", "{case}/r"}, 2, "duplicate key \"trials\""},
+      {"RunResumeDeepRecords", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_deeprec"}, 1, "records.jsonl:2: nested deeper than 512 levels", true, nullptr, "res_deeprec"},
+      {"RunResumeDeepManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_deepmanifest"}, 1, "manifest.json:3: nested deeper", true, nullptr, "res_deepmanifest"},
+      {"RunResumeDuplicateKeyRecord", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_dupkeyrec"}, 1, "records.jsonl:2: duplicate key \"time_s\"", true, nullptr, "res_dupkeyrec"},
+      {"RunResumeDuplicateKeyManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_dupkeymanifest"}, 1, "duplicate key \"config.mu\"", true, nullptr, "res_dupkeymanifest"},
+      {"RunResumeEditedManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_edited"}, 1, "manifest.json: config: not the configuration its config_hash was made from (mu is 0.5 here but", true, nullptr, "res_edited"},
+      {"RunResumeManifestTrialsHuge", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_trialshuge"}, 1, "manifest.json: config.trials", true, nullptr, "res_trialshuge"},
+      {"RunListResumeEditedManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--list", "--out", "{tmp}/res_edited"}, 1, "mu is 0.5 here but"},
+      {"MergeDeepRecords", {"merge", "{case}/m", "{tmp}/res_deeprec"}, 1, "records.jsonl:2: nested deeper"},
+      {"MergeDeepManifest", {"merge", "{case}/m", "{tmp}/res_deepmanifest"}, 1, "manifest.json:3: nested deeper"},
+      {"MergeDuplicateKeyRecord", {"merge", "{case}/m", "{tmp}/res_dupkeyrec"}, 1, "records.jsonl:2: duplicate key \"time_s\""},
+      {"MergeEditedManifest", {"merge", "{case}/m", "{tmp}/res_edited"}, 1, "res_edited/manifest.json: config: not the configuration its config_hash"},
+      {"MergeEditedManifestBesideIntactOne", {"merge", "{case}/m", "{tmp}/res_w", "{tmp}/res_edited"}, 1, "mu is 0.5 here but"},
+      {"MergeManifestTrialsHuge", {"merge", "{case}/m", "{tmp}/res_trialshuge"}, 1, "manifest.json: config.trials"},
+      {"ReportDeepRecords", {"report", "{tmp}/res_deeprec", "--out", "{case}/b"}, 1, "records.jsonl:2: nested deeper"},
+      {"ReportDeepManifest", {"report", "{tmp}/res_deepmanifest", "--out", "{case}/b"}, 1, "manifest.json:3: nested deeper"},
+      {"ReportDuplicateKeyRecord", {"report", "{tmp}/res_dupkeyrec", "--out", "{case}/b"}, 1, "records.jsonl:2: duplicate key \"time_s\""},
+      {"ReportInputsDuplicateKey", {"report", "{tmp}/inputs_dup", "--out", "{case}/b"}, 1, "report_inputs.json: duplicate key \"inputs\""},
+      {"ReportDescriptionDuplicateKey", {"report", "{tmp}/res_w", "--out", "{case}/b", "--description", "{tmp}/desc_dupkey.json"}, 1, "duplicate key \"trunk.mass\""},
       // ---- amos render (option values are checked before the trial is read)
       {"RenderNoTrial", {"render", "--out", "{case}/a.gif"}, 2, "TRIAL_DIR"},
       {"RenderTwoTrials", {"render", "{tmp}/adir", "{tmp}/adir", "--out", "{case}/a.gif"}, 2, "one TRIAL_DIR"},
@@ -608,6 +636,19 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     writeFile(d + "/exp_unknown.json", R"({"experiment": "weights", "bogus": 1})");
     writeFile(d + "/exp_trials.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "trials": 1e300})");
     writeFile(d + "/exp_seed.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "seed": -1})");
+    // Issue 33: a value 100 000 levels deep; keys twice (the trunk's mass: which one?).
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    writeFile(d + "/deep.json", "{\"x\": " + deep + "}\n");
+    {
+      std::string text = desc.dump(1);
+      const std::string trunk = "\"trunk\": {";
+      text.insert(text.find(trunk) + trunk.size(), "\"mass\": 300, ");
+      writeFile(d + "/desc_dupkey.json", text);
+    }
+    writeFile(d + "/rho1_dupkey.json", R"({"rho1_right": 0.5, "rho1_left": 0.5, "rho1_left": 5})");
+    writeFile(d + "/exp_dupkey.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "trials": 1, "trials": 20})");
+    ASSERT_EQ(::mkdir((d + "/inputs_dup").c_str(), 0755), 0);
+    writeFile(d + "/inputs_dup/report_inputs.json", R"({"inputs": ["a"], "inputs": ["b"]})");
     writeFile(d + "/exp_noh.json", R"({"experiment": "weights", "heights_m": [0.02, 0.04], "gaits": ["wave"], "obstacle": "step:h=0.15"})");
     ASSERT_EQ(::mkdir((d + "/bundle").c_str(), 0755), 0);
     writeFile(d + "/bundle/manifest.json", R"({"format": "amos-report-1", "inputs": []})");
@@ -679,6 +720,28 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     nlohmann::json bad = nlohmann::json::parse(manifest);
     bad["config"]["trials"] = 0;
     dir("res_badconfig", bad.dump(1), records);
+    // Issue 33: records and manifests nested too deep or with a key twice; a manifest whose
+    // config was edited (mu) or made unreadable (trials) under its unchanged config_hash.
+    {
+      const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+      dir("res_deeprec", manifest, records + "{\"key\": \"k\", \"x\": " + deep + "}\n");
+      std::string m = manifest;
+      m.insert(m.find('\n', m.find('\n') + 1) + 1, "\"x\": " + deep + ",\n");  // on line 3
+      dir("res_deepmanifest", m, records);
+      std::string twice = records.substr(0, records.find('\n'));
+      twice.insert(1, "\"time_s\": 1, \"time_s\": 2, ");
+      dir("res_dupkeyrec", manifest, records + twice + "\n");
+      std::string mu = manifest;
+      const std::string config = "\"config\": {";
+      mu.insert(mu.find(config) + config.size(), "\"mu\": 0.5, ");
+      dir("res_dupkeymanifest", mu, records);
+      nlohmann::json edited = nlohmann::json::parse(manifest);
+      edited["config"]["mu"] = 0.5;
+      dir("res_edited", edited.dump(2), records);
+      edited["config"]["mu"] = nlohmann::json::parse(manifest)["config"]["mu"];
+      edited["config"]["trials"] = 1e308;
+      dir("res_trialshuge", edited.dump(2), records);
+    }
   }
 
   // Robot logs for amos validate: a real one (8 records of amos robot against amos emulate,

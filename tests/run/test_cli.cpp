@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -162,6 +163,61 @@ TEST(Run, ResumeRefusesAnotherConfiguration) {
   r = runAmos(tinyHeatmap(out, {"--shard", "1/8"}));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("shard 0/8"), std::string::npos) << r.err;
+}
+
+// Issue 33: resume and merge refuse a manifest whose config is not the one of its
+// config_hash (an edited rho1 ran at the old value and was recorded as the new one) and
+// records or manifests nested too deep or with a key twice, before anything is written: the
+// directory stays as it was, byte for byte, and merge makes no output.
+TEST(Run, DamagedManifestsAndRecordsAreRefusedAndLeftAsTheyWere) {
+  namespace fs = std::filesystem;
+  TempDir t;
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  struct Damage {
+    const char* name;
+    std::function<void(json& manifest, std::string& records)> edit;
+    const char* mentions;
+    const char* merge_mentions = nullptr;  // if other than mentions
+  };
+  const std::vector<Damage> damages = {
+      {"rho1", [](json& m, std::string&) { m["config"]["rho1"] = 0.3; },
+       "manifest.json: config: not the configuration its config_hash was made from (rho1 is 0.3 here but 0.1 in the "
+       "configuration of the hash",
+       // merge knows no configuration of that hash (no other input has it)
+       "manifest.json: config: not the configuration its config_hash was made from (the manifest was edited"},
+      {"trials", [](json& m, std::string&) { m["config"]["trials"] = 1e308; }, "manifest.json: config.trials: must be a whole number"},
+      {"deep", [&](json&, std::string& r) { r += "{\"key\": \"k\", \"x\": " + deep + "}\n"; },
+       "records.jsonl:17: nested deeper than 512 levels (the limit for JSON input)"},
+      {"twice", [](json&, std::string& r) { r.insert(1, "\"time_s\": 0, \"time_s\": 1, "); },
+       "records.jsonl:1: duplicate key \"time_s\""},
+  };
+  auto snapshot = [](const std::string& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (e.is_regular_file()) files[e.path().string()] = readFile(e.path().string());
+    return files;
+  };
+  for (const Damage& d : damages) {
+    SCOPED_TRACE(d.name);
+    const std::string dir = t.path() + "/" + d.name;
+    fs::copy(reference(), dir, fs::copy_options::recursive);
+    json m = json::parse(readFile(dir + "/manifest.json"));
+    std::string recs = readFile(dir + "/records.jsonl");
+    d.edit(m, recs);
+    writeFile(dir + "/manifest.json", m.dump(2) + "\n");
+    writeFile(dir + "/records.jsonl", recs);
+    const auto before = snapshot(dir);
+    Result r = runAmos(tinyHeatmap(dir));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(dir + "/" + d.mentions), std::string::npos) << r.err;
+    EXPECT_EQ(snapshot(dir), before) << "the refused resume changed the directory";
+    const std::string merged = t.path() + "/merged_" + d.name;
+    r = runAmos({"merge", merged, dir});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(dir + "/" + (d.merge_mentions ? d.merge_mentions : d.mentions)), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(merged)) << "the refused merge left its output";
+    EXPECT_EQ(snapshot(dir), before);
+  }
 }
 
 TEST(Merge, ShardsMergeIntoTheSingleRun) {
