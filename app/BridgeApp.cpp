@@ -2,7 +2,9 @@
 
 #include <cstdlib>
 #include <map>
-#include <sstream>
+#include <vector>
+
+#include "common/SplitFields.h"
 
 namespace amos::app {
 
@@ -84,10 +86,15 @@ bridge::FaultInjection faultsFromOptions(const po::variables_map& vm, std::uint3
   std::map<std::string, double> kv;
   Sources src;
   if (vm.count("inject")) {
-    std::stringstream ss(vm["inject"].as<std::string>());
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      if (item.empty()) continue;
+    // Every item counts ("noise=0.1," has an empty last one): an empty one is refused, not
+    // skipped, as a fault meant to follow it would be lost without a word.
+    const std::string spec = vm["inject"].as<std::string>();
+    const std::vector<std::string> items = splitFields(spec);
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string& item = items[i];
+      if (item.empty())
+        throw UsageError(cmd + ": --inject: empty item " + std::to_string(i + 1) + " of " + std::to_string(items.size()) +
+                         " in '" + spec + "' (faults are key=value, separated by ',')");
       const auto eq = item.find('=');
       if (eq == std::string::npos) throw UsageError(cmd + ": --inject: '" + item + "' is not key=value");
       const std::string key = item.substr(0, eq), val = item.substr(eq + 1);

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/SplitFields.h"
+
 namespace amos::world {
 
 double KeySpec::def() const { return required ? 0 : std::stod(text); }
@@ -13,9 +15,14 @@ ObstacleSpec ObstacleSpec::parse(const std::string& text) {
   const auto colon = text.find(':');
   s.kind_ = text.substr(0, colon);
   if (colon != std::string::npos) {
-    std::stringstream ss(text.substr(colon + 1));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
+    // Every item counts, an empty last one too ("h=0.1," would lose nothing visible but hide
+    // a key that was meant to follow): an empty one is refused, naming its place.
+    const std::vector<std::string> items = splitFields(text.substr(colon + 1));
+    for (size_t i = 0; i < items.size(); ++i) {
+      const std::string& item = items[i];
+      if (item.empty())
+        throw std::invalid_argument("obstacle '" + s.kind_ + "': empty item " + std::to_string(i + 1) + " of " +
+                                    std::to_string(items.size()) + " in '" + text + "' (items are key=value, separated by ',')");
       const auto eq = item.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
         throw std::invalid_argument("obstacle '" + s.kind_ + "': expected key=value, got '" + item + "'");
@@ -60,9 +67,12 @@ std::vector<double> ObstacleSpec::list(const std::string& k) const {
   auto it = kv_.find(k);
   if (it == kv_.end()) fail("missing key '" + k + "'");
   std::vector<double> out;
-  std::stringstream ss(it->second);
-  std::string item;
-  while (std::getline(ss, item, '/')) {
+  const std::vector<std::string> items = splitFields(it->second, '/');
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::string& item = items[i];
+    if (item.empty())
+      fail("key '" + k + "': empty entry " + std::to_string(i + 1) + " of " + std::to_string(items.size()) + " in '" +
+           it->second + "' (entries are separated by '/')");
     const double x = parseNumber(k, item);
     if (x < key.lo || x > key.hi) {
       std::ostringstream os;
