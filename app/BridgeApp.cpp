@@ -20,6 +20,10 @@ void StopSignals::handler(int sig) {
   flag().store(true);
 }
 
+const char* StopSignals::name(int signo) {
+  return signo == SIGINT ? "SIGINT" : signo == SIGTERM ? "SIGTERM" : signo == SIGHUP ? "SIGHUP" : "a signal";
+}
+
 StopSignals::StopSignals() {
   flag().store(false);
   signo_ = 0;
@@ -29,6 +33,7 @@ StopSignals::StopSignals() {
   sa.sa_flags = 0;  // no SA_RESTART
   sigaction(SIGINT, &sa, &old_int_);
   sigaction(SIGTERM, &sa, &old_term_);
+  sigaction(SIGHUP, &sa, &old_hup_);
   struct sigaction ign {};
   ign.sa_handler = SIG_IGN;
   sigemptyset(&ign.sa_mask);
@@ -38,6 +43,7 @@ StopSignals::StopSignals() {
 StopSignals::~StopSignals() {
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
+  sigaction(SIGHUP, &old_hup_, nullptr);
   sigaction(SIGPIPE, &old_pipe_, nullptr);
 }
 

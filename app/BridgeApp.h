@@ -1,5 +1,5 @@
 // Shared pieces of the serial-link subcommands (amos emulate, robot, log, validate):
-// Ctrl-C / SIGTERM handling, fault-injection options, data-file options.
+// Ctrl-C / SIGTERM / SIGHUP handling, fault-injection options, data-file options.
 #pragma once
 
 #include <atomic>
@@ -12,9 +12,11 @@
 
 namespace amos::app {
 
-// Installs SIGINT and SIGTERM handlers that only set a flag (no SA_RESTART, so blocking
-// calls see EINTR; the serial port retries them and the loops look at the flag once per
-// cycle). SIGPIPE is ignored while it lives. Restores the previous handlers on destruction.
+// Installs SIGINT, SIGTERM and SIGHUP handlers that only set a flag (no SA_RESTART, so
+// blocking calls see EINTR; the serial port retries them and the loops look at the flag once
+// per cycle). SIGHUP (the terminal or the ssh session lost) is a stop like the others: its
+// default would kill the process without the safe posture, the manifest or the link's
+// removal. SIGPIPE is ignored while it lives. Restores the previous handlers on destruction.
 class StopSignals {
  public:
   StopSignals();
@@ -23,12 +25,13 @@ class StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
   static bool requested() { return flag().load(); }
   static int signal() { return signo_; }
+  static const char* name(int signo);  // "SIGINT", "SIGTERM", "SIGHUP" or "a signal"
   static std::atomic<bool>& flag();
 
  private:
   static void handler(int sig);
   static volatile std::sig_atomic_t signo_;
-  struct sigaction old_int_ {}, old_term_ {}, old_pipe_ {};
+  struct sigaction old_int_ {}, old_term_ {}, old_hup_ {}, old_pipe_ {};
 };
 
 // --serial-config FILE (default data/amos2_serial.json).

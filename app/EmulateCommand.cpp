@@ -217,7 +217,7 @@ int emulateCommand(const std::vector<std::string>& args) {
   addFaultOptions(o);
   po::variables_map vm;
   if (!parseOptions("emulate", "[options]", o, args, vm,
-                    "\nPrints the pty slave's path as its first stdout line and serves until SIGINT/SIGTERM\n"
+                    "\nPrints the pty slave's path as its first stdout line and serves until SIGINT/SIGTERM/SIGHUP\n"
                     "(or the disconnect fault). Statistics go to stderr at the end.\n" +
                         faultHelp() + "\n" + world::obstacleHelp()))
     return 0;

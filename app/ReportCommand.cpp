@@ -59,14 +59,14 @@ int reportCommand(const std::vector<std::string>& args) {
   }
   ro.gnuplot = vm["gnuplot"].as<std::string>();
   ro.generator = versionString();
-  // SIGINT/SIGTERM: makeReport stops at its next file and removes its temporary bundle.
+  // SIGINT/SIGTERM/SIGHUP: makeReport stops at its next file and removes its temporary bundle.
   StopSignals signals;
   ro.stop = &StopSignals::flag();
   reports::ReportResult r;
   try {
     r = reports::makeReport(ro, std::cerr);
   } catch (const reports::Interrupted& e) {
-    std::cerr << "amos report: stopped by " << (StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM") << ": " << e.what()
+    std::cerr << "amos report: stopped by " << StopSignals::name(StopSignals::signal()) << ": " << e.what()
               << "\n";
     return 128 + StopSignals::signal();
   }

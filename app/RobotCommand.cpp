@@ -3,7 +3,7 @@
 //
 // Both run SerialRobot cycles at the control rate (fixed-rate schedule on the monotonic clock)
 // with a CurrentLogger row per cycle. Stop: --duration (a number of cycles = duration·rate),
-// SIGINT/SIGTERM (the flag is looked at once per cycle; amos robot then writes the safe
+// SIGINT/SIGTERM/SIGHUP (the flag is looked at once per cycle; amos robot then writes the safe
 // posture), a disconnect or too many cycles without an answer (exit 1, the log is finished
 // and complete up to the last cycle).
 #include <cmath>
@@ -193,7 +193,7 @@ int robotCommand(const std::vector<std::string>& args) {
   addSerialConfigOption(o);
   po::variables_map vm;
   if (!parseOptions("robot", "--port DEV [options]", o, args, vm,
-                    "\nCtrl-C (or SIGTERM) ends the run: servos to the data file's safe posture, log finished, exit 0.\n"
+                    "\nCtrl-C (or SIGTERM, SIGHUP) ends the run: servos to the data file's safe posture, log finished, exit 0.\n"
                     "A disconnect or a silent robot ends it with exit 1 and a complete log.\n"))
     return 0;
   if (!vm.count("port")) throw UsageError("robot: --port DEV is required");

@@ -291,7 +291,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
             << (shardText.empty() ? "" : " in shard " + shardText + " of " + std::to_string(all.size())) << ", "
             << done.size() << " already done, " << pending.size() << " to run on " << amos::plural(jobs, "job") << " -> " << out << "\n";
 
-  // --- workers. A signal (SIGINT, SIGTERM) or a failed append stops the run: no new run
+  // --- workers. A signal (SIGINT, SIGTERM, SIGHUP) or a failed append stops the run: no new run
   // starts, the main thread closes the writer (so no record is half written) and exits;
   // runs in flight are dropped, to be run again on resume (runs take minutes, and their
   // results are determined by their keys).

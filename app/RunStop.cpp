@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "app/BridgeApp.h"
 #include "records/AtomicFile.h"
 #include "experiments/ResultsStore.h"
 #include "common/Plural.h"
@@ -28,9 +29,7 @@ std::string resumeCommand(const std::string& exe, const std::vector<std::string>
 }
 
 int stopRun(nlohmann::json& manifest, const std::string& manifest_path, const StopReport& stop, std::ostream& err) {
-  const std::string why = stop.signo ? std::string(stop.signo == SIGINT ? "SIGINT" : stop.signo == SIGTERM ? "SIGTERM"
-                                                                                                          : "a signal")
-                                     : "a failed write";
+  const std::string why = stop.signo ? StopSignals::name(stop.signo) : "a failed write";
   nlohmann::json& session = manifest["sessions"].back();
   session["finished"] = utcNow();
   session["stopped"] = stop.signo ? why : "write error: " + stop.write_error;

@@ -1,4 +1,4 @@
-// The end of an `amos run` stopped early, by SIGINT/SIGTERM or a failed write (disk full):
+// The end of an `amos run` stopped early, by SIGINT/SIGTERM/SIGHUP or a failed write (disk full):
 // the manifest marked incomplete (written atomically), and on stderr what was done and the
 // exact command that resumes.
 #pragma once

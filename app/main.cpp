@@ -1,6 +1,7 @@
 // amos: the command-line entry point. Each subcommand lives in its *Command.cpp and
 // registers itself (see Cli.h).
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -40,7 +41,13 @@ int runMain(int argc, char** argv);
 
 }  // namespace
 
-int main(int argc, char** argv) { return finishStdout(runMain(argc, argv)); }
+int main(int argc, char** argv) {
+  // A write beyond RLIMIT_FSIZE (ulimit -f) fails with EFBIG instead of killing the process
+  // (SIGXFSZ's default): every writer then takes its write-error path (records cut back to
+  // a whole record, the manifest marked incomplete, the file named).
+  std::signal(SIGXFSZ, SIG_IGN);
+  return finishStdout(runMain(argc, argv));
+}
 
 namespace {
 

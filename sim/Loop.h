@@ -93,7 +93,7 @@ class Judge {
 };
 
 struct LoopOptions {
-  const std::atomic<bool>* stop = nullptr;  // set (SIGINT/SIGTERM): ends before the next period
+  const std::atomic<bool>* stop = nullptr;  // set (SIGINT/SIGTERM/SIGHUP): ends before the next period
   bool sense = true;  // false: no sense() (the controller replays commands; amos log)
 };
 

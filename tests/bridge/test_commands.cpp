@@ -261,22 +261,30 @@ TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
   EXPECT_EQ(s["records"], j["log_summary"]["records"]);
 }
 
+// SIGINT (Ctrl-C) and SIGHUP (the terminal or ssh session lost, issue 33) stop alike; the
+// emulator stopped by the same signal exits 0 too.
 TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
-  const std::string dev = startEmulator({});
-  ASSERT_FALSE(dev.empty());
-  Subprocess robot({kAmos, "robot", "--port", dev, "--log", path("robot.csv"), "--json"}, path("robot.out"), path("robot.err"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  robot.signal(SIGINT);
-  ASSERT_EQ(robot.wait(10), 0) << readFile(path("robot.err"));
-  EXPECT_EQ(stopEmulator(), 0);
-  const nlohmann::json j = jsonOf("robot");
-  EXPECT_EQ(j["stop"], "signal");
-  EXPECT_EQ(j["safe_posture"], "sent");
-  const Csv log = readCsv(path("robot.csv"));
-  expectComplete(log);
-  EXPECT_GT(log.rows.size(), 10u);
-  EXPECT_EQ(static_cast<long>(log.rows.size()), j["log_summary"]["records"].get<long>());
-  EXPECT_TRUE(nlohmann::json::parse(readFile(path("robot.csv.summary.json")))["energy_ws"].is_number());
+  for (const int sig : {SIGINT, SIGHUP}) {
+    SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGHUP");
+    const std::string name = sig == SIGINT ? "robot" : "robot_hup";
+    const std::string dev = startEmulator({});
+    ASSERT_FALSE(dev.empty());
+    Subprocess robot({kAmos, "robot", "--port", dev, "--log", path(name + ".csv"), "--json"}, path(name + ".out"),
+                     path(name + ".err"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    robot.signal(sig);
+    ASSERT_EQ(robot.wait(10), 0) << readFile(path(name + ".err"));
+    emu_->signal(sig);
+    EXPECT_EQ(emu_->wait(10), 0) << readFile(path("emulate.err"));
+    const nlohmann::json j = jsonOf(name);
+    EXPECT_EQ(j["stop"], "signal");
+    EXPECT_EQ(j["safe_posture"], "sent");
+    const Csv log = readCsv(path(name + ".csv"));
+    expectComplete(log);
+    EXPECT_GT(log.rows.size(), 10u);
+    EXPECT_EQ(static_cast<long>(log.rows.size()), j["log_summary"]["records"].get<long>());
+    EXPECT_TRUE(nlohmann::json::parse(readFile(path(name + ".csv.summary.json")))["energy_ws"].is_number());
+  }
 }
 
 TEST_F(Commands, LogSendsRequestsOnly) {

@@ -36,7 +36,7 @@ pid_t spawnAmos(const std::vector<std::string>& args, const std::string& prefix,
     if (in < 0 || out < 0 || err < 0) ::_exit(126);
     ::dup2(in, 0), ::dup2(out, 1), ::dup2(err, 2);
     if (opts.file_size_limit >= 0) {
-      ::signal(SIGXFSZ, SIG_IGN);  // kept across exec: a write beyond the limit fails with EFBIG
+      if (opts.ignore_sigxfsz) ::signal(SIGXFSZ, SIG_IGN);  // kept across exec
       const rlimit rl{static_cast<rlim_t>(opts.file_size_limit), static_cast<rlim_t>(opts.file_size_limit)};
       if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) ::_exit(126);
     }

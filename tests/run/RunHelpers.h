@@ -18,7 +18,8 @@ struct Result {
 // How the child starts (the disk-full tests).
 struct SpawnOptions {
   std::string stdout_path;         // empty: LOG_PREFIX.out
-  long long file_size_limit = -1;  // RLIMIT_FSIZE of the child, SIGXFSZ ignored (writes fail with EFBIG)
+  long long file_size_limit = -1;  // RLIMIT_FSIZE of the child (writes beyond it fail with EFBIG)
+  bool ignore_sigxfsz = true;      // with the limit: SIGXFSZ ignored in the child (false: amos must)
 };
 
 // Runs AMOS_EXE args; SIGKILL after timeout_s (then exit_code -1, signal 9).

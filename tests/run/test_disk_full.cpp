@@ -4,6 +4,7 @@
 // an uninterrupted run. EFBIG through RLIMIT_FSIZE, ENOSPC on a small tmpfs (root only)
 // and on /dev/full for stdout.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/mount.h>
 #include <unistd.h>
 
@@ -57,6 +58,24 @@ TEST(DiskFull, FileSizeLimitStopsTheRunAtAWholeRecord) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find(std::to_string(n) + " already done"), std::string::npos) << resumed.err;
   EXPECT_EQ(resumed.err.find("partial last line"), std::string::npos) << "a fragment was left: " << resumed.err;
+  expectSameResults(out, ref);
+}
+
+// `ulimit -f` in a shell: SIGXFSZ at its default (kill), which amos ignores itself, so the
+// write fails with EFBIG and the run stops through its write-error path (issue 33).
+TEST(DiskFull, FileSizeLimitWithSigxfszAtItsDefaultIsAWriteError) {
+  const std::string& ref = tinyReference();
+  TempDir t;
+  const std::string out = t.path() + "/ulimit";
+  SpawnOptions o;
+  o.file_size_limit = static_cast<long long>(fs::file_size(ref + "/records.jsonl") / 2);
+  o.ignore_sigxfsz = false;
+  const Result r = runAmos(tinyRun(out), 300, o);
+  EXPECT_NE(r.signal, SIGXFSZ) << "killed by SIGXFSZ";
+  const long n = expectStoppedCleanly(r, out, "File too large");
+  const Result resumed = runAmos(tinyRun(out, {"--jobs", "2"}));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(std::to_string(n) + " already done"), std::string::npos) << resumed.err;
   expectSameResults(out, ref);
 }
 

@@ -1,4 +1,5 @@
-// SIGTERM and SIGINT stop `amos run` cleanly (docs/reliability.md, second round): no new run
+// SIGTERM, SIGINT and SIGHUP stop `amos run` cleanly (docs/reliability.md, second and third
+// rounds): no new run
 // starts, runs in flight are dropped, records.jsonl holds whole records, the manifest says
 // incomplete, stderr gives the count and the resume command, the exit code is 128 + signo;
 // resuming gives the results of an uninterrupted run. `amos report` leaves no temporary.
@@ -17,6 +18,14 @@ using nlohmann::json;
 
 namespace {
 
+const char* nameOf(int signo) { return signo == SIGINT ? "SIGINT" : signo == SIGHUP ? "SIGHUP" : "SIGTERM"; }
+
+std::string linkTarget(const std::string& path) {
+  std::error_code ec;
+  const auto t = std::filesystem::read_symlink(path, ec);
+  return ec ? "" : t.string();
+}
+
 std::string joined(const std::vector<std::string>& args) {
   std::string s = AMOS_EXE;
   for (const std::string& a : args) s += " " + a;
@@ -26,7 +35,7 @@ std::string joined(const std::vector<std::string>& args) {
 }  // namespace
 
 // One directory stopped three times (before the first record, after 2, after 5; SIGTERM,
-// SIGINT, SIGTERM), then resumed to the end.
+// SIGINT, SIGHUP: a lost terminal stops as SIGTERM does), then resumed to the end.
 TEST(Signals, StoppedRunsResumeToTheUninterruptedResults) {
   TempDir t;
   const std::string out = t.path() + "/stopped";
@@ -34,7 +43,7 @@ TEST(Signals, StoppedRunsResumeToTheUninterruptedResults) {
   const struct {
     long after_records;
     int signo;
-  } points[] = {{0, SIGTERM}, {2, SIGINT}, {5, SIGTERM}};
+  } points[] = {{0, SIGTERM}, {2, SIGINT}, {5, SIGHUP}};
   long before = 0;
   size_t sessions = 0;
   for (const auto& p : points) {
@@ -56,7 +65,7 @@ TEST(Signals, StoppedRunsResumeToTheUninterruptedResults) {
     ::kill(pid, p.signo);
     const Result r = waitAmos(pid, log, 120);
     EXPECT_EQ(r.exit_code, 128 + p.signo) << r.err;
-    EXPECT_NE(r.err.find(p.signo == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(std::string("stopped by ") + nameOf(p.signo)), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("resume with:\n  " + joined(args)), std::string::npos) << r.err;
     expectCompleteRecords(out);
     expectNoTemporaries(out);
@@ -68,7 +77,7 @@ TEST(Signals, StoppedRunsResumeToTheUninterruptedResults) {
     EXPECT_EQ(m["complete"], false);
     EXPECT_TRUE(m["finished"].is_null());
     EXPECT_EQ(m["records"], n);
-    EXPECT_EQ(m["sessions"].back()["stopped"], p.signo == SIGINT ? "SIGINT" : "SIGTERM");
+    EXPECT_EQ(m["sessions"].back()["stopped"], nameOf(p.signo));
     before = n;
   }
   const Result r = runAmos(args);
@@ -100,4 +109,19 @@ TEST(Signals, InterruptedReportLeavesNoTemporaryBundle) {
   EXPECT_NE(r.err.find("stopped by SIGTERM"), std::string::npos) << r.err;
   EXPECT_FALSE(tempExists());
   EXPECT_FALSE(std::filesystem::exists(bundle));
+}
+
+// SIGHUP (its terminal or ssh session lost) stops amos emulate as SIGTERM does: exit 0, its
+// link removed (the default action left it dangling).
+TEST(Signals, HangupStopsTheEmulatorAndRemovesItsLink) {
+  TempDir t;
+  const std::string link = t.path() + "/robot";
+  const pid_t pid = spawnAmos({"emulate", "--pacing", "lockstep", "--link", link}, t.path() + "/emu");
+  ASSERT_TRUE(waitFor([&] { return linkTarget(link).rfind("/dev/pts/", 0) == 0; }, 60));
+  ::kill(pid, SIGHUP);
+  const Result r = waitAmos(pid, t.path() + "/emu", 60);
+  EXPECT_EQ(r.signal, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("stopped by signal"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::is_symlink(link)) << "the link was left behind";
 }
