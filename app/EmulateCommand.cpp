@@ -34,6 +34,7 @@
 #include "app/Cli.h"
 #include "common/Plural.h"
 #include "experiments/OwnedLink.h"
+#include "records/NoFollow.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialPort.h"
 #include "energetics/ServoBus.h"
@@ -76,8 +77,7 @@ class EmulatedRobot : public bridge::RobotBackend {
     snap_.current_mean_a = r.bus_current_a;
     snap_.adc = r.sensor_count;
     if (!log_path.empty()) {
-      log_.open(log_path, std::ios::out | std::ios::trunc);
-      if (!log_) throw std::runtime_error(log_path + ": cannot open for writing: " + std::strerror(errno));
+      records::openOutput(log_, log_path);  // not through a link
       log_ << "request,wall_s,model_t_s,model_steps,motor_frames,current_a,current_mean_a,current_adc,"
               "x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad\n";
       log_.flush();

@@ -13,4 +13,4 @@ add_library(amos_bridge
 target_include_directories(amos_bridge PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_bridge
   PUBLIC amos_robot Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json util amos_common)
+  PRIVATE nlohmann_json::nlohmann_json util amos_common amos_records)

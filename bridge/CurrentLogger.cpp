@@ -6,12 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "records/NoFollow.h"
+
 namespace amos::bridge {
 
 CurrentLogger::CurrentLogger(const std::string& path, const SerialConfig& cfg, double flush_interval_s)
     : path_(path), codec_(cfg), supply_v_(cfg.supply_voltage_v), flush_interval_s_(flush_interval_s) {
-  out_.open(path, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error(path + ": cannot open the current log for writing");
+  records::openOutput(out_, path);  // not through a link
   out_ << "t_s,cycle,fresh,current_raw,current_a,power_w";
   for (int i = 0; i < kMotors; ++i) out_ << ",cmd_" << motorName(i);
   for (int ch = 1; ch <= kChannels; ++ch) {
@@ -97,8 +98,10 @@ CurrentSummary CurrentLogger::finish() {
                       {"peak_current_a", sum_.peak_current_a},
                       {"supply_voltage_v", supply_v_},
                       {"log", path_}};
-  std::ofstream s(path_ + ".summary.json", std::ios::out | std::ios::trunc);
+  std::ofstream s;
+  records::openOutput(s, path_ + ".summary.json");
   s << j.dump(2) << '\n';
+  s.flush();
   if (!s) throw std::runtime_error(path_ + ".summary.json: write failed");
   return sum_;
 }

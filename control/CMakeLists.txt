@@ -18,5 +18,5 @@ add_library(amos_control
   StateIO.cpp
   Vrn.cpp)
 target_link_libraries(amos_control PUBLIC amos_robot Eigen3::Eigen
-                      PRIVATE amos_world nlohmann_json::nlohmann_json)
+                      PRIVATE amos_world amos_records nlohmann_json::nlohmann_json)
 target_compile_features(amos_control PUBLIC cxx_std_17)

@@ -1,9 +1,8 @@
 #include "control/StateIO.h"
 #include "common/ParseJson.h"
 #include "common/ReadFile.h"
+#include "records/AtomicFile.h"
 
-#include <fstream>
-#include <iomanip>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -23,12 +22,9 @@ json readFile(const std::string& path) {
   }
 }
 
-void writeFile(const std::string& path, const json& j) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f << std::setprecision(17) << j.dump(1) << '\n';  // nlohmann writes doubles round-trip exact
-  if (!f) throw std::runtime_error(path + ": write failed");
-}
+// Whole or absent, and never through a link (records/AtomicFile.h); nlohmann writes doubles
+// round-trip exact.
+void writeFile(const std::string& path, const json& j) { amos::records::writeFileAtomic(path, j.dump(1) + "\n"); }
 
 // One field list (stateIO) serves both directions: Writer fills a json object, Reader
 // checks and reads it, naming "file: field" on any mismatch.

@@ -23,6 +23,7 @@
 #include "records/AtomicFile.h"
 #include "experiments/EnergyRuns.h"
 #include "records/FileSystem.h"
+#include "records/NoFollow.h"
 #include "sim/Learning.h"
 #include "sim/TrialJudge.h"
 #include "experiments/TrunkTravel.h"
@@ -77,7 +78,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   ls.autonomous = c.autonomous;
   if (run.keep_series) {
     const std::string rel = seriesDir(run);
-    records::makeDirectories(ctx.out_dir + "/" + rel);
+    records::makeDirectoriesInside(ctx.out_dir, rel);
     ls.curve_path = ctx.out_dir + "/" + rel + "/learning.csv";
     rec["series"] = rel;
   }
@@ -131,7 +132,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   std::string rel;
   if (run.keep_series) {
     rel = seriesDir(run);
-    records::makeDirectories(ctx.out_dir + "/" + rel);
+    records::makeDirectoriesInside(ctx.out_dir, rel);
     su.timeseries_path = ctx.out_dir + "/" + rel + "/timeseries.csv";
     rec["series"] = rel;
   }
@@ -190,7 +191,7 @@ Child spawn(const std::string& exe, const std::vector<std::string>& args, const 
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, p[1], 1);
-  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
   std::vector<std::string> all = {exe};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -265,7 +266,10 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   const std::string rel = seriesDir(run);
   const std::string dir = ctx.out_dir + "/" + rel;
-  records::makeDirectories(dir);
+  records::makeDirectoriesInside(ctx.out_dir, rel);
+  // The children write these; a link among them is refused here, before they start.
+  for (const char* f : {"emulator.csv", "current.csv", "current.csv.summary.json", "emulate.stderr", "robot.stderr"})
+    records::refuseLink(dir + "/" + f);
   rec["series"] = rel;
   const std::string rate = formatNumber(c.control_rate_hz);
   Child emu = spawn(ctx.amos_exe,

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "records/AtomicFile.h"
-#include "records/FileSystem.h"
+#include "records/NoFollow.h"
 #include "records/JsonFields.h"
 #include "records/LearnAggregate.h"
 #include "records/LearnRecord.h"
@@ -133,7 +133,7 @@ WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<j
 
 std::vector<std::string> writeTables(const std::string& dir, const ExperimentConfig& cfg, const std::vector<json>& records) {
   const Files files = tableFiles(cfg, records);  // everything computed before anything is written
-  records::makeDirectories(dir + "/tables");
+  records::makeDirectoriesInside(dir, "tables");  // tables/ a link: refused, nothing written
   std::vector<std::string> out;
   for (const auto& [rel, text] : files) {
     records::writeFileAtomic(dir + "/" + rel, text);

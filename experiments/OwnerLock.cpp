@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "experiments/ResultsStore.h"
+#include "records/NoFollow.h"
 
 namespace amos::app {
 namespace {
@@ -32,7 +33,8 @@ std::string hostName() {
 }  // namespace
 
 OwnerLock::OwnerLock(const std::string& lock_path, const std::string& what) {
-  fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // Not through a link: the holder's text would overwrite whatever file it points to.
+  fd_ = records::openNoFollow(lock_path, O_RDWR | O_CREAT);
   if (fd_ < 0) throw std::runtime_error(lock_path + ": cannot open the lock file: " + std::strerror(errno));
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno == EINTR) continue;

@@ -3,6 +3,7 @@
 #include "common/ReadFile.h"
 
 #include "records/AtomicFile.h"
+#include "records/NoFollow.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -23,6 +24,7 @@ namespace amos::app {
 
 RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   RecordsFile out;
+  if (truncate_partial) records::refuseLink(path);  // the writer's own read: it cuts and appends
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (!exists && errno == ENOENT) return out;
@@ -69,7 +71,7 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
 }
 
 RecordWriter::RecordWriter(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = records::openNoFollow(path, O_WRONLY | O_APPEND | O_CREAT);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot open for appending: " + std::strerror(errno));
 }
 

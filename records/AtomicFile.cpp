@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "records/NoFollow.h"
+
 namespace amos::records {
 
 std::string tempNameFor(const std::string& path) {
@@ -16,6 +18,9 @@ std::string tempNameFor(const std::string& path) {
 }
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
+  // The rename would replace a link with the file, but a link where an output goes was put
+  // there by someone meaning it to be followed: refused, like every output (NoFollow.h).
+  refuseLink(path);
   const std::string tmp = tempNameFor(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw WriteError(path + ": cannot write (" + tmp + "): " + std::strerror(errno));
@@ -45,8 +50,9 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
-PartFile::PartFile(const std::string& path) : path_(path), out_(path + ".part", std::ios::trunc) {
-  if (!out_) throw std::runtime_error(path + ".part: cannot write: " + std::strerror(errno));
+PartFile::PartFile(const std::string& path) : path_(path) {
+  refuseLink(path);  // refused now, not after the work that commit() would rename onto it
+  openOutput(out_, path + ".part");
 }
 
 void PartFile::commit() {

@@ -19,10 +19,12 @@ struct WriteError : std::runtime_error {
 std::string tempNameFor(const std::string& path);
 
 // Writes, fsyncs and renames a temporary into place; on any failure the temporary is
-// removed and WriteError names the file and the errno text.
+// removed and WriteError names the file and the errno text. A path that is a symbolic link
+// is refused (LinkRefused, records/NoFollow.h).
 void writeFileAtomic(const std::string& path, const std::string& content);
 
-// A stream to `path + ".part"` that becomes `path` on commit(); an uncommitted file is
+// A stream to `path + ".part"` (opened without following a link; either name a link is
+// refused) that becomes `path` on commit(); an uncommitted file is
 // left as .part (never mistaken for a finished one). The output directory is owned by one
 // process (OwnerLock), so the .part name needs no pid.
 class PartFile {

@@ -88,3 +88,58 @@ TEST(Ownership, EmulatorRemovesOnlyItsOwnLink) {
   EXPECT_EQ(r.signal, 0) << r.err;
   EXPECT_EQ(linkTarget(link), "/dev/null") << "another owner's link was removed";
 }
+
+// A link inside an output directory (planted, or left by a copy) would send amos's write
+// wherever it points (issue 33, class 2): the output is refused naming the link, exit 1, and
+// the file or directory it points to is left as it was.
+TEST(Ownership, LinksInsideOutputDirectoriesAreRefusedAndNothingOutsideIsWritten) {
+  namespace fs = std::filesystem;
+  TempDir t;
+  const std::vector<std::string> run = {"run", "heatmap", "--heights", "0.02", "--gaits", "wave", "--configs", "off",
+                                        "--trials", "1", "--time-limit", "1", "--rho1", "0.1", "--energy-resolution",
+                                        "period", "--series", "all"};
+  const std::vector<std::string> trial = {"trial", "--time-limit", "1", "--energy-resolution", "period"};
+  const struct {
+    const char* name;
+    const std::vector<std::string>& command;
+    const char* link;  // inside the output directory
+    bool to_dir;       // the link points to a directory (else to a file)
+    bool results;      // in a results directory of this run, its records removed (they run again)
+  } cases[] = {
+      {"run_lock", run, ".lock", false, true},
+      {"run_fresh_lock", run, ".lock", false, false},
+      {"run_records", run, "records.jsonl", false, false},
+      {"run_manifest", run, "manifest.json", false, false},
+      {"run_tables", run, "tables", true, true},
+      {"run_series", run, "series", true, true},
+      {"trial_lock", trial, ".lock", false, false},
+      {"trial_timeseries", trial, "timeseries.csv", false, false},
+      {"trial_part", trial, "timeseries.csv.part", false, false},
+      {"trial_summary", trial, "summary.json", false, false},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string out = t.path() + "/" + c.name, victim = t.path() + "/" + c.name + "_outside";
+    std::vector<std::string> args = c.command;
+    args.insert(args.end(), {"--out", out});
+    fs::create_directories(out);
+    if (c.results) {
+      ASSERT_EQ(runAmos(args, 120).exit_code, 0);
+      fs::remove(out + "/records.jsonl");
+      fs::remove_all(out + "/" + c.link);
+    }
+    // records.jsonl: an empty file, which a directory without a manifest may have
+    const std::string text = std::string(c.link) == "records.jsonl" ? "" : "the user's own file\n";
+    if (c.to_dir) fs::create_directories(victim);
+    else writeFile(victim, text);
+    fs::create_symlink(victim, out + "/" + c.link);
+    const Result r = runAmos(args, 120);
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(out + "/" + c.link), std::string::npos) << r.err;
+    if (std::string(c.link) != "manifest.json")  // read as the manifest first: not one
+      EXPECT_NE(r.err.find("is a symbolic link"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_symlink(out + "/" + c.link));
+    if (c.to_dir) EXPECT_TRUE(fs::is_empty(victim)) << "written through the link";
+    else EXPECT_EQ(readFile(victim), text) << "written through the link";
+  }
+}

@@ -1,5 +1,6 @@
 // amos run building blocks in-process: keys, shards, seeds, configuration checks, the
 // learned-weights table, the records store.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,6 +18,8 @@
 #include "experiments/TrunkTravel.h"
 #include "experiments/Weights.h"
 #include "model/Description.h"
+#include "records/AtomicFile.h"
+#include "records/NoFollow.h"
 
 using namespace amos::app;
 
@@ -540,4 +543,47 @@ TEST(TrunkTravel, GoalAndLaneFromTheEmulatorsLog) {
   EXPECT_TRUE(t.reached);
   EXPECT_NEAR(t.distance_m, 1.3, 1e-12);
   std::filesystem::remove(p);
+}
+
+// Outputs are never written through a link (issue 33, class 2): each way amos creates an
+// output refuses one, dangling or not, naming it, and leaves what it points to alone.
+TEST(NoFollow, EveryWayOfWritingRefusesALinkAndLeavesItsTarget) {
+  namespace fs = std::filesystem;
+  namespace rec = amos::records;
+  const std::string d = tempPath("nofollow");
+  fs::remove_all(d);
+  fs::create_directories(d + "/root/real");
+  const std::string victim = d + "/victim";
+  std::ofstream(victim) << "kept\n";
+  fs::create_symlink(victim, d + "/root/file");
+  fs::create_symlink(d + "/nowhere", d + "/root/dangling");
+  fs::create_symlink(d, d + "/root/dir");
+  auto refused = [&](const std::function<void()>& f, const std::string& path) {
+    try {
+      f();
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const rec::LinkRefused& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": is a symbolic link"), std::string::npos) << e.what();
+    }
+  };
+  for (const std::string l : {"file", "dangling"}) {
+    const std::string p = d + "/root/" + l;
+    refused([&] { rec::writeFileAtomic(p, "x"); }, p);
+    refused([&] { rec::PartFile f(p); }, p);
+    refused([&] { rec::openNoFollow(p, O_WRONLY | O_CREAT); }, p);
+    refused([&] { std::ofstream s; rec::openOutput(s, p); }, p);
+    refused([&] { RecordWriter w(p); }, p);
+    refused([&] { readRecords(p, true); }, p);
+  }
+  refused([&] { rec::makeDirectoriesInside(d + "/root", "dir/series/x"); }, d + "/root/dir");
+  EXPECT_THROW(rec::makeDirectoriesInside(d + "/root", "real/../../x"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(d + "/nowhere"));
+  EXPECT_FALSE(fs::exists(d + "/series"));
+  std::ifstream in(victim);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "kept\n");
+  // the user's own directory may be a link; what is made inside it is real
+  EXPECT_NO_THROW(rec::makeDirectoriesInside(d + "/root/dir/root/real", "series/a"));
+  EXPECT_TRUE(fs::is_directory(d + "/root/real/series/a"));
+  fs::remove_all(d);
 }
