@@ -99,6 +99,12 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   if (out.empty() || positional.empty()) throw UsageError("merge: give OUT and at least one SHARD_DIR");
   if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
     throw UsageError("merge: " + out + " already holds results; merge into a new directory");
+  // OUT must be new or an empty directory, never one with files of someone else's among which
+  // the merge would write its own (tables/ over a tables/ of theirs).
+  if (const std::vector<std::string> in = records::directoryEntries(out); !in.empty())
+    throw UsageError("merge: " + out + " is not empty (it holds " + in.front() +
+                     (in.size() > 1 ? " and " + amos::plural(in.size() - 1, "more entry", "more entries") : "") +
+                     "); merge into a new or empty directory");
 
   struct Shard {
     std::string dir;

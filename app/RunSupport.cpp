@@ -4,6 +4,7 @@
 #include "common/DataDir.h"
 #include "experiments/ResultsStore.h"
 #include "experiments/Weights.h"
+#include "records/FileSystem.h"
 #include "records/Hash.h"
 
 #include <sys/stat.h>
@@ -93,6 +94,20 @@ std::optional<json> checkResultsManifest(const std::string& dir, const Experimen
   if (::stat(recordsPath.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > 0))
     throw UsageError("run: " + dir + " has records.jsonl but no manifest.json: cannot tell which configuration "
                      "made those records; restore the manifest, move records.jsonl away, or use another --out");
+  // No manifest: a new directory, or one a run began (its lock, an empty records.jsonl, a
+  // manifest's temporary). Anything else is not amos's: a run would write records, a manifest
+  // and tables/ among the files there (a tables/heatmap.csv of the user's was overwritten).
+  std::vector<std::string> foreign;
+  for (const std::string& e : records::directoryEntries(dir))
+    if (e != ".lock" && e != "records.jsonl" && e.rfind("manifest.json.tmp", 0) != 0) foreign.push_back(e);
+  if (!foreign.empty()) {
+    std::string names;
+    for (size_t i = 0; i < foreign.size() && i < 3; ++i) names += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 3) names += " and " + std::to_string(foreign.size() - 3) + " more";
+    throw UsageError("run: --out " + dir + " is not empty and not an amos results directory (it holds " + names +
+                     " but no manifest.json); amos run writes its records, manifest and tables/ into --out: give a "
+                     "new or empty directory");
+  }
   return manifest;
 }
 

@@ -29,7 +29,9 @@ void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg,
 // The checks of an --out directory before a run (and by --list, which must refuse what a
 // run refuses): its manifest, when there is one, must be resumable with this configuration
 // and shard, and its records runs of the slice. Records without a manifest are refused
-// (UsageError). Returns the manifest, or nothing for a new directory. Writes nothing.
+// (UsageError), and so is a directory with anything in it but what a run begins with (.lock,
+// an empty records.jsonl): one that is not amos's. Returns the manifest, or nothing for a
+// new or empty directory. Writes nothing.
 std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg,
                                               const std::string& hash, const std::string& shard,
                                               const std::vector<RunSpec>& slice);

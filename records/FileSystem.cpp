@@ -1,8 +1,10 @@
 #include "records/FileSystem.h"
 
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <sstream>
@@ -36,6 +38,22 @@ void checkCanCreate(const std::string& file) {
   if (::access(dir.c_str(), W_OK) != 0)
     throw std::runtime_error(file + ": cannot create: " + dir + ": " + std::strerror(errno));
   if (::stat(file.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw std::runtime_error(file + ": is a directory");
+}
+
+std::vector<std::string> directoryEntries(const std::string& dir) {
+  std::vector<std::string> names;
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) {
+    if (errno == ENOENT) return names;
+    throw std::runtime_error(dir + (errno == ENOTDIR ? ": not a directory" : ": cannot read: " + std::string(std::strerror(errno))));
+  }
+  while (const dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n != "." && n != "..") names.push_back(n);
+  }
+  ::closedir(d);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 }  // namespace amos::records

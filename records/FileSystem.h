@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace amos::records {
 
@@ -13,5 +14,9 @@ void makeDirectories(const std::string& dir);
 // the file is not a directory (to refuse an output path before any work is done, e.g. before
 // a robot is driven).
 void checkCanCreate(const std::string& file);
+
+// The names in a directory (without . and ..), sorted; none for an absent one. Throws
+// std::runtime_error naming it if it is not a directory or cannot be read.
+std::vector<std::string> directoryEntries(const std::string& dir);
 
 }  // namespace amos::records

@@ -322,6 +322,9 @@ const std::vector<BadInput>& cases() {
       {"RunResumeForeignRecord", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_foreign"}, 1, "not a run of this configuration", true, nullptr, "res_foreign"},
       {"RunResumeManifestMalformed", {"run", "weights", "--quick", "--out", "{case}/res_badjson"}, 1, "manifest.json", true, nullptr, "res_badjson"},
       {"RunResumeWithoutManifest", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{case}/res_nomanifest"}, 2, "no manifest.json", true, nullptr, "res_nomanifest"},
+      // an --out that is not amos's (issue 33, class 1): not written into, --list too
+      {"RunOutIsSomeonesDirectory", {"run", "weights", "--quick", "--time-limit", "1", "--out", "{tmp}"}, 2, "not an amos results directory"},
+      {"RunListOutIsRoot", {"run", "weights", "--quick", "--list", "--out", "/"}, 2, "--out / is not empty and not an amos results directory"},
       {"RunListResumeOtherConfiguration", {"run", "weights", "--quick", "--heights", "0.08", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--list", "--out", "{tmp}/res_w"}, 2, "different configuration"},
       {"RunListResumeWithoutManifest", {"run", "weights", "--quick", "--list", "--out", "{tmp}/res_nomanifest"}, 2, "no manifest.json"},
       {"RunResumeHugeRecords", {"run", "weights", "--quick", "--heights", "0.05", "--gaits", "wave", "--trials", "1", "--time-limit", "2", "--out", "{big}/res_huge"}, 1, "too large (more than 1 GiB"},
@@ -345,6 +348,8 @@ const std::vector<BadInput>& cases() {
       {"MergeManifestMalformed", {"merge", "{case}/m", "{tmp}/res_badjson"}, 1, "manifest.json"},
       {"MergeManifestNotAManifest", {"merge", "{case}/m", "{tmp}/res_notmanifest"}, 1, "config_hash"},
       {"MergeManifestBadConfig", {"merge", "{case}/m", "{tmp}/res_badconfig"}, 1, "manifest.json: config"},
+      {"MergeOutIsSomeonesDirectory", {"merge", "{tmp}", "{tmp}/res_w"}, 2, "is not empty (it holds"},
+      {"MergeOutIsRegularFile", {"merge", "--out", "{tmp}/afile", "{tmp}/res_w"}, 1, "afile: not a directory"},
       {"MergeOutUnderRegularFile", {"merge", "--out", "{tmp}/afile/x", "{tmp}/res_w"}, 1, "afile"},
       {"MergeOutMissingValue", {"merge", "{tmp}/res_w", "--out"}, 2, "--out"},
       {"MergeAllowIncompleteWithValue", {"merge", "{case}/m", "{tmp}/res_half", "--allow-incomplete=1"}, 2, "--allow-incomplete"},

@@ -165,6 +165,59 @@ TEST(Run, ResumeRefusesAnotherConfiguration) {
   EXPECT_NE(r.err.find("shard 0/8"), std::string::npos) << r.err;
 }
 
+// Issue 33, class 1: an --out (or merge OUT) that holds files and is not amos's is refused
+// before anything is written (a user's tables/heatmap.csv was overwritten); an empty one, or
+// one a run began (only its lock), is used.
+TEST(Run, AnOutThatIsNotAmossIsRefusedAndLeftAsItWas) {
+  namespace fs = std::filesystem;
+  TempDir t;
+  auto tiny = [](const std::string& out, std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"run", "heatmap", "--heights", "0.02", "--gaits", "wave", "--configs", "off",
+                                  "--trials", "1", "--time-limit", "1", "--rho1", "0.1", "--energy-resolution",
+                                  "period", "--out", out};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const std::string mine = t.path() + "/mine";
+  fs::create_directories(mine + "/tables");
+  writeFile(mine + "/tables/heatmap.csv", "my own table\n");
+  writeFile(mine + "/notes.txt", "notes\n");
+  auto unchanged = [&] {
+    std::set<std::string> entries;
+    for (const auto& e : fs::recursive_directory_iterator(mine)) entries.insert(fs::relative(e.path(), mine).string());
+    EXPECT_EQ(entries, (std::set<std::string>{"notes.txt", "tables", "tables/heatmap.csv"}));
+    EXPECT_EQ(readFile(mine + "/tables/heatmap.csv"), "my own table\n");
+  };
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{}, {"--list"}}) {
+    const Result r = runAmos(tiny(mine, extra));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--out " + mine + " is not empty and not an amos results directory (it holds notes.txt, "
+                         "tables but no manifest.json)"),
+              std::string::npos)
+        << r.err;
+    unchanged();
+  }
+  // merge: the same refusal, the directory as it was
+  const std::string res = t.path() + "/res";
+  ASSERT_EQ(runAmos(tiny(res)).exit_code, 0);
+  Result r = runAmos({"merge", mine, res});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("merge: " + mine + " is not empty (it holds notes.txt and 1 more entry)"), std::string::npos)
+      << r.err;
+  unchanged();
+  // an empty directory, and one with only the lock of a run stopped before its manifest
+  fs::create_directories(t.path() + "/empty");
+  r = runAmos(tiny(t.path() + "/empty"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  fs::create_directories(t.path() + "/begun");
+  writeFile(t.path() + "/begun/.lock", "");
+  r = runAmos(tiny(t.path() + "/begun"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  fs::create_directories(t.path() + "/merged");
+  EXPECT_EQ(runAmos({"merge", t.path() + "/merged", res}).exit_code, 0);
+  EXPECT_EQ(readFile(t.path() + "/merged/records.jsonl"), readFile(res + "/records.jsonl"));
+}
+
 // Issue 33: resume and merge refuse a manifest whose config is not the one of its
 // config_hash (an edited rho1 ran at the old value and was recorded as the new one) and
 // records or manifests nested too deep or with a key twice, before anything is written: the
