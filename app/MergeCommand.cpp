@@ -13,12 +13,12 @@
 #include "records/AtomicFile.h"
 #include "records/SameRun.h"
 #include "app/Cli.h"
-#include "experiments/OwnerLock.h"
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "records/FileSystem.h"
 #include "records/JsonFields.h"
 #include "records/LearnRecord.h"
+#include "records/StagedDir.h"
 #include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
 #include "common/Plural.h"
@@ -91,7 +91,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
                     "up (not-converged) left out, to run again when OUT resumes as the grid at S. A budget is\n"
                     "never reduced: an input with a larger one than the merge's is refused.\n"
                     "A run key found twice, a missing run (unless --allow-incomplete) or an OUT that\n"
-                    "already has results is refused (exit 2).\n"))
+                    "already has results or any other file is refused (exit 2). OUT is complete or absent: the\n"
+                    "merge is written beside it (OUT.tmp-XXXXXX) and renamed onto it at the end.\n"))
     return 0;
   std::string out;
   if (vm.count("out")) out = vm["out"].as<std::string>();
@@ -99,8 +100,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   if (out.empty() || positional.empty()) throw UsageError("merge: give OUT and at least one SHARD_DIR");
   if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
     throw UsageError("merge: " + out + " already holds results; merge into a new directory");
-  // OUT must be new or an empty directory, never one with files of someone else's among which
-  // the merge would write its own (tables/ over a tables/ of theirs).
+  // The merge is made beside OUT and renamed onto it (records::StagedDir): OUT must be new or
+  // an empty directory, never one with files of someone else's that the rename would replace.
   if (const std::vector<std::string> in = records::directoryEntries(out); !in.empty())
     throw UsageError("merge: " + out + " is not empty (it holds " + in.front() +
                      (in.size() > 1 ? " and " + amos::plural(in.size() - 1, "more entry", "more entries") : "") +
@@ -290,34 +291,34 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   std::sort(all.begin(), all.end(), [&](const json* a, const json* b) {
     return order[(*a)["key"].get<std::string>()] < order[(*b)["key"].get<std::string>()];
   });
-  records::makeDirectories(out);
-  // One merge per output: a second one into the same directory is refused while this runs.
-  const OwnerLock lock(out + "/.lock", "merged results directory " + out);
-  if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
-    throw UsageError("merge: " + out + " already holds results; merge into a new directory");
+  // Complete or absent: everything is written into a temporary beside OUT, renamed onto it at
+  // the end (a merge killed or out of space midway leaves OUT as it was, and the same merge
+  // then runs again). One merge per OUT: a second one is refused while this one runs.
+  records::StagedDir stage(out, "the merged results");
+  const std::string to = stage.path();
   {
     std::string text;
     for (const json* r : all) text += r->dump() + "\n";
-    records::writeFileAtomic(out + "/records.jsonl", text);
+    records::writeFileAtomic(to + "/records.jsonl", text);
   }
   // Kept time series: copied; of a smaller budget's input only those of the records taken.
   const auto copyOptions = fs::copy_options::recursive | fs::copy_options::skip_existing;
   for (const Shard& s : shards) {
     if (!fs::exists(s.dir + "/series")) continue;
     if (!smaller.count(s.dir)) {
-      fs::copy(s.dir + "/series", out + "/series", copyOptions);
+      fs::copy(s.dir + "/series", to + "/series", copyOptions);
       continue;
     }
     for (const json& r : s.records) {
       const std::string rel = r.contains("series") && r["series"].is_string() ? r["series"].get<std::string>() : "";
       if (rel.rfind("series/", 0) != 0 || rel.find("..") != std::string::npos || !fs::exists(s.dir + "/" + rel)) continue;
-      fs::create_directories(out + "/" + rel);
-      fs::copy(s.dir + "/" + rel, out + "/" + rel, copyOptions);
+      fs::create_directories(to + "/" + rel);
+      fs::copy(s.dir + "/" + rel, to + "/" + rel, copyOptions);
     }
   }
   std::vector<json> recs;
   for (const json* r : all) recs.push_back(*r);
-  writeTables(out, cfg, recs);
+  writeTables(to, cfg, recs);
 
   std::string started = first.value("started", ""), finished;
   json from = json::array();
@@ -348,7 +349,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   m["complete"] = missing.empty();
   m["missing"] = missing.size();
   m.erase("sessions");
-  records::writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
+  records::writeFileAtomic(to + "/manifest.json", m.dump(2) + "\n");
+  stage.commit();
   std::cout << "merged " << all.size() << " of " << amos::plural(runs.size(), "run") << " of " << cfg.experiment << " from "
             << amos::plural(shards.size(), "directory", "directories") << " into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
   return 0;

@@ -6,7 +6,8 @@ add_executable(run_unit_tests test_unit.cpp test_json_input.cpp)
 target_link_libraries(run_unit_tests PRIVATE amos_app GTest::gtest_main)
 gtest_discover_tests(run_unit_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
-add_executable(run_cli_tests test_cli.cpp test_disk_full.cpp test_ownership.cpp test_signals.cpp RunHelpers.cpp)
+add_executable(run_cli_tests test_cli.cpp test_disk_full.cpp test_merge_atomic.cpp test_ownership.cpp test_signals.cpp
+                             RunHelpers.cpp)
 target_link_libraries(run_cli_tests PRIVATE amos_app GTest::gtest_main)
 target_compile_definitions(run_cli_tests PRIVATE AMOS_EXE="$<TARGET_FILE:amos>" AMOS_DATA_DIR="${AMOS_DATA_DIR}")
 add_dependencies(run_cli_tests amos)
