@@ -13,12 +13,12 @@
 #include "records/AtomicFile.h"
 #include "records/SameRun.h"
 #include "app/Cli.h"
-#include "experiments/OwnerLock.h"
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "records/FileSystem.h"
 #include "records/JsonFields.h"
 #include "records/LearnRecord.h"
+#include "records/StagedDir.h"
 #include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
 #include "common/Plural.h"
@@ -91,7 +91,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
                     "up (not-converged) left out, to run again when OUT resumes as the grid at S. A budget is\n"
                     "never reduced: an input with a larger one than the merge's is refused.\n"
                     "A run key found twice, a missing run (unless --allow-incomplete) or an OUT that\n"
-                    "already has results is refused (exit 2).\n"))
+                    "already has results or any other file is refused (exit 2). OUT is complete or absent: the\n"
+                    "merge is written beside it (OUT.tmp-XXXXXX) and renamed onto it at the end.\n"))
     return 0;
   std::string out;
   if (vm.count("out")) out = vm["out"].as<std::string>();
@@ -99,6 +100,12 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   if (out.empty() || positional.empty()) throw UsageError("merge: give OUT and at least one SHARD_DIR");
   if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
     throw UsageError("merge: " + out + " already holds results; merge into a new directory");
+  // The merge is made beside OUT and renamed onto it (records::StagedDir): OUT must be new or
+  // an empty directory, never one with files of someone else's that the rename would replace.
+  if (const std::vector<std::string> in = records::directoryEntries(out); !in.empty())
+    throw UsageError("merge: " + out + " is not empty (it holds " + in.front() +
+                     (in.size() > 1 ? " and " + amos::plural(in.size() - 1, "more entry", "more entries") : "") +
+                     "); merge into a new or empty directory");
 
   struct Shard {
     std::string dir;
@@ -124,6 +131,24 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     if (!rf.duplicates.empty()) throw UsageError("merge: " + d + " records '" + rf.duplicates.front() + "' twice");
     s.records = rf.records;
     shards.push_back(std::move(s));
+  }
+  // Every manifest's config must be the one of its hash: the comparisons below trust the
+  // hashes, and the merge runs on the grid's config. A manifest of the same hash whose config
+  // is intact names the fields edited.
+  auto intact = [](const Shard& s) {
+    try {
+      storedConfig(s.manifest, s.dir + "/manifest.json");
+      return true;
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+  };
+  for (const Shard& s : shards) {
+    if (intact(s)) continue;
+    const json* hashed = nullptr;
+    for (const Shard& o : shards)
+      if (&o != &s && o.manifest["config_hash"] == s.manifest["config_hash"] && intact(o)) hashed = &o.manifest;
+    storedConfig(s.manifest, s.dir + "/manifest.json", hashed);  // throws, naming the file
   }
   // The grid is the largest directory's (of equal ones, learning: the largest budget's); the
   // others are its shards or sub-grids of it.
@@ -224,18 +249,10 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     std::cerr << "amos merge: note: " << amos::plural(n, "record") << " of " << dirs.first << (n == 1 ? " is" : " are") << " also in " << dirs.second
               << " (identical); each counted once\n";
   const std::string firstManifest = grid.dir + "/manifest.json";
-  ExperimentConfig cfg = ExperimentConfig::fromJson(first["config"], firstManifest + ": config");
-  try {
-    validate(cfg);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(firstManifest + ": config: " + e.what());
-  }
+  ExperimentConfig cfg = storedConfig(first, firstManifest);  // checked above
   json m = first;
   if (budget != gridBudget) {  // the grid's configuration at the merge's budget, and its hash as amos run makes it
     const std::string desc = dataFingerprint(first, "description"), el = dataFingerprint(first, "electrical");
-    if (configHashOf(cfg, desc, el) != first.value("config_hash", ""))
-      throw std::runtime_error("merge: " + firstManifest + ": its config_hash is not the one this amos computes for "
-                               "its config; cannot raise its budget");
     cfg.time_limit_s = budget;
     m["config"]["time_limit_s"] = budget;
     m["config_hash"] = configHashOf(cfg, desc, el);
@@ -274,34 +291,34 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   std::sort(all.begin(), all.end(), [&](const json* a, const json* b) {
     return order[(*a)["key"].get<std::string>()] < order[(*b)["key"].get<std::string>()];
   });
-  records::makeDirectories(out);
-  // One merge per output: a second one into the same directory is refused while this runs.
-  const OwnerLock lock(out + "/.lock", "merged results directory " + out);
-  if (fileExists(out + "/manifest.json") || fileExists(out + "/records.jsonl"))
-    throw UsageError("merge: " + out + " already holds results; merge into a new directory");
+  // Complete or absent: everything is written into a temporary beside OUT, renamed onto it at
+  // the end (a merge killed or out of space midway leaves OUT as it was, and the same merge
+  // then runs again). One merge per OUT: a second one is refused while this one runs.
+  records::StagedDir stage(out, "the merged results");
+  const std::string to = stage.path();
   {
     std::string text;
     for (const json* r : all) text += r->dump() + "\n";
-    records::writeFileAtomic(out + "/records.jsonl", text);
+    records::writeFileAtomic(to + "/records.jsonl", text);
   }
   // Kept time series: copied; of a smaller budget's input only those of the records taken.
   const auto copyOptions = fs::copy_options::recursive | fs::copy_options::skip_existing;
   for (const Shard& s : shards) {
     if (!fs::exists(s.dir + "/series")) continue;
     if (!smaller.count(s.dir)) {
-      fs::copy(s.dir + "/series", out + "/series", copyOptions);
+      fs::copy(s.dir + "/series", to + "/series", copyOptions);
       continue;
     }
     for (const json& r : s.records) {
       const std::string rel = r.contains("series") && r["series"].is_string() ? r["series"].get<std::string>() : "";
       if (rel.rfind("series/", 0) != 0 || rel.find("..") != std::string::npos || !fs::exists(s.dir + "/" + rel)) continue;
-      fs::create_directories(out + "/" + rel);
-      fs::copy(s.dir + "/" + rel, out + "/" + rel, copyOptions);
+      fs::create_directories(to + "/" + rel);
+      fs::copy(s.dir + "/" + rel, to + "/" + rel, copyOptions);
     }
   }
   std::vector<json> recs;
   for (const json* r : all) recs.push_back(*r);
-  writeTables(out, cfg, recs);
+  writeTables(to, cfg, recs);
 
   std::string started = first.value("started", ""), finished;
   json from = json::array();
@@ -332,7 +349,8 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   m["complete"] = missing.empty();
   m["missing"] = missing.size();
   m.erase("sessions");
-  records::writeFileAtomic(out + "/manifest.json", m.dump(2) + "\n");
+  records::writeFileAtomic(to + "/manifest.json", m.dump(2) + "\n");
+  stage.commit();
   std::cout << "merged " << all.size() << " of " << amos::plural(runs.size(), "run") << " of " << cfg.experiment << " from "
             << amos::plural(shards.size(), "directory", "directories") << " into " << out << (missing.empty() ? "" : " (incomplete)") << "\n";
   return 0;

@@ -6,6 +6,7 @@
 #include "experiments/Weights.h"
 #include "model/Description.h"
 #include "model/SimRobot.h"
+#include "records/FileSystem.h"
 #include "records/Hash.h"
 
 #include <sys/stat.h>
@@ -19,11 +20,6 @@ using nlohmann::json;
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path) {
   return configHashOf(cfg, records::fileHash(description_path), records::fileHash(electrical_path));
-}
-
-std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
-                         const std::string& electrical_fnv1a) {
-  return records::fnv1aHex(cfg.hash() + ":" + description_fnv1a + ":" + electrical_fnv1a);
 }
 
 json physicsJson(const ExperimentConfig& cfg, const std::string& description_path) {
@@ -69,23 +65,16 @@ json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std
           {"sessions", json::array()}};
 }
 
-std::string configDifferences(const json& a, const json& b) {
-  std::string d;
-  for (const auto& [k, v] : a.items()) {
-    if (k == "weights_file") continue;
-    if (!b.contains(k) || b[k] != v)
-      d += (d.empty() ? "" : "; ") + k + ": " + v.dump() + " vs " + (b.contains(k) ? b[k].dump() : "absent");
-  }
-  for (const auto& [k, v] : b.items())
-    if (!a.contains(k)) d += (d.empty() ? "" : "; ") + k + ": absent vs " + v.dump();
-  return d;
-}
-
 void checkResumable(const json& manifest, const ExperimentConfig& cfg, const std::string& hash, const std::string& shard,
                     const std::string& dir) {
   if (manifest.value("experiment", "") != cfg.experiment)
     throw UsageError("run: " + dir + " holds results of experiment '" + manifest.value("experiment", "") +
                      "'; use another --out");
+  // The stored config must be the one of its hash before the hash stands for it (a config
+  // edited under its old hash would resume as one configuration and be recorded as another);
+  // this configuration, when it has that hash, names the fields edited.
+  const json hashed = {{"config", cfg.toJson()}};
+  storedConfig(manifest, dir + "/manifest.json", manifest.value("config_hash", "") == hash ? &hashed : nullptr);
   if (manifest.value("config_hash", "") != hash) {
     std::string diff = manifest.contains("config") && manifest["config"].is_object()
                            ? configDifferences(manifest["config"], cfg.toJson())
@@ -115,6 +104,20 @@ std::optional<json> checkResultsManifest(const std::string& dir, const Experimen
   if (::stat(recordsPath.c_str(), &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > 0))
     throw UsageError("run: " + dir + " has records.jsonl but no manifest.json: cannot tell which configuration "
                      "made those records; restore the manifest, move records.jsonl away, or use another --out");
+  // No manifest: a new directory, or one a run began (its lock, an empty records.jsonl, a
+  // manifest's temporary). Anything else is not amos's: a run would write records, a manifest
+  // and tables/ among the files there (a tables/heatmap.csv of the user's was overwritten).
+  std::vector<std::string> foreign;
+  for (const std::string& e : records::directoryEntries(dir))
+    if (e != ".lock" && e != "records.jsonl" && e.rfind("manifest.json.tmp", 0) != 0) foreign.push_back(e);
+  if (!foreign.empty()) {
+    std::string names;
+    for (size_t i = 0; i < foreign.size() && i < 3; ++i) names += (i ? ", " : "") + foreign[i];
+    if (foreign.size() > 3) names += " and " + std::to_string(foreign.size() - 3) + " more";
+    throw UsageError("run: --out " + dir + " is not empty and not an amos results directory (it holds " + names +
+                     " but no manifest.json); amos run writes its records, manifest and tables/ into --out: give a "
+                     "new or empty directory");
+  }
   return manifest;
 }
 

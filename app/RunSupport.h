@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/Experiment.h"
+#include "experiments/ManifestConfig.h"  // configHashOf, configDifferences, storedConfig
 
 namespace amos::app {
 
@@ -14,9 +15,6 @@ namespace amos::app {
 // weights table was found, but with its fingerprint) and the robot and electrical data files.
 std::string configHash(const ExperimentConfig& cfg, const std::string& description_path,
                        const std::string& electrical_path);
-// The same from the data files' fingerprints (a manifest's data.description/electrical.fnv1a).
-std::string configHashOf(const ExperimentConfig& cfg, const std::string& description_fnv1a,
-                         const std::string& electrical_fnv1a);
 
 // The manifest's "physics": the integrator and the step the experiment's runs take (its
 // control rate's period split by the description's max_step_s), so that results made at
@@ -28,14 +26,17 @@ nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash,
                            const std::string& shard, const std::vector<std::string>& args, const std::string& started);
 
 // Throws UsageError unless `manifest` (of an existing results directory) was made with
-// this configuration hash and shard; names the fields that differ.
+// this configuration hash and shard; names the fields that differ. A manifest whose config
+// is not the one of its own hash is refused first (std::runtime_error, storedConfig).
 void checkResumable(const nlohmann::json& manifest, const ExperimentConfig& cfg, const std::string& hash,
                     const std::string& shard, const std::string& dir);
 
 // The checks of an --out directory before a run (and by --list, which must refuse what a
 // run refuses): its manifest, when there is one, must be resumable with this configuration
 // and shard, and its records runs of the slice. Records without a manifest are refused
-// (UsageError). Returns the manifest, or nothing for a new directory. Writes nothing.
+// (UsageError), and so is a directory with anything in it but what a run begins with (.lock,
+// an empty records.jsonl): one that is not amos's. Returns the manifest, or nothing for a
+// new or empty directory. Writes nothing.
 std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const ExperimentConfig& cfg,
                                               const std::string& hash, const std::string& shard,
                                               const std::vector<RunSpec>& slice);
@@ -43,8 +44,5 @@ std::optional<nlohmann::json> checkResultsDir(const std::string& dir, const Expe
 // lock: amos run then reads the records itself and refuses foreign keys as it does so.
 std::optional<nlohmann::json> checkResultsManifest(const std::string& dir, const ExperimentConfig& cfg,
                                                    const std::string& hash, const std::string& shard);
-
-// "a: 1 vs 2; b: ..." for the top-level fields of two configuration objects that differ.
-std::string configDifferences(const nlohmann::json& a, const nlohmann::json& b);
 
 }  // namespace amos::app

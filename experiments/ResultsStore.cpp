@@ -1,7 +1,9 @@
 #include "experiments/ResultsStore.h"
+#include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
 #include "records/AtomicFile.h"
+#include "records/NoFollow.h"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -22,6 +24,7 @@ namespace amos::app {
 
 RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   RecordsFile out;
+  if (truncate_partial) records::refuseLink(path);  // the writer's own read: it cuts and appends
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (!exists && errno == ENOENT) return out;
@@ -49,7 +52,7 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
     if (l.empty()) continue;
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(l);
+      j = parseJson(l, path + ":" + std::to_string(line));
     } catch (const nlohmann::json::exception& e) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": not a JSON record (" + e.what() + ")");
     }
@@ -68,7 +71,7 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
 }
 
 RecordWriter::RecordWriter(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = records::openNoFollow(path, O_WRONLY | O_APPEND | O_CREAT);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot open for appending: " + std::strerror(errno));
 }
 
@@ -153,7 +156,7 @@ nlohmann::json machineInfo() {
 nlohmann::json readJsonFile(const std::string& path) {
   const std::string text = readFileLimited(path, kJsonFileLimit);
   try {
-    return nlohmann::json::parse(text);
+    return parseJson(text, path);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON: " + e.what());
   }
