@@ -112,7 +112,10 @@ TEST(MergeAtomic, KilledOrOutOfSpaceMidwayTheSameMergeThenSucceeds) {
     waitAmos(pid, out + "_log", 30);
     resume(out, "SIGKILL after " + std::to_string(ms) + " ms");
   }
-  // ... and as soon as the temporary has records.jsonl, has tables/, has manifest.json
+  // ... and as soon as the temporary has records.jsonl, has tables/, has manifest.json (again,
+  // a few rounds at most, until one kill lands midway: on a loaded machine the merge may
+  // outrun the watcher)
+  for (int round = 0; round < 8 && (round == 0 || midway == 0); ++round)
   for (const char* file : {"records.jsonl", "tables", "manifest.json"}) {
     const std::string out = t.path() + "/killed" + std::to_string(n++);
     const pid_t pid = spawnAmos(mergeArgs(out), out + "_log");
