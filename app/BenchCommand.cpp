@@ -71,7 +71,10 @@ int benchCommand(const std::vector<std::string>& args) {
   const int seeds = vm["seeds"].as<int>(), jobs = vm["jobs"].as<int>();
   const int trials = vm["trials"].as<int>(), reps = vm["reps"].as<int>();
   if (seeds < 2 || seeds > 100) throw UsageError("bench: --seeds must be in [2, 100]");
-  if (trials < 1 || trials > 1000) throw UsageError("bench: --trials must be in [1, 1000]");
+  if (trials < 2 || trials > 1000) throw UsageError("bench: --trials must be in [2, 1000]");
+  for (const char* o : {"trials", "seeds", "reps", "no-learning", "jobs"})
+    if (vm.count(o) && !vm[o].defaulted() && !vm.count("accuracy"))
+      throw UsageError(std::string("bench: --") + o + " goes with --accuracy");
   if (reps < 2 || reps > 100) throw UsageError("bench: --reps must be in [2, 100]");
   if (jobs < 1 || jobs > 256) throw UsageError("bench: --jobs must be in [1, 256]");
   const int pairs = vm["pairs"].as<int>();
@@ -143,7 +146,7 @@ int benchCommand(const std::vector<std::string>& args) {
     ao.jobs = jobs;
     ao.max_step_s = maxStep;
     ao.learning = !vm.count("no-learning");
-    const AccuracyReport acc = runAccuracyGates(desc, ao);
+    const AccuracyReport acc = runAccuracyGates(model::defaultDescriptionPath(), ao);
     j["accuracy"] = acc.toJson();
     human << std::setprecision(3) << "accuracy gates: the study's findings at h = " << acc.h_s * 1e3 << " ms against h/2 = "
           << acc.half_s * 1e3 << " ms (10 Hz; I_q fitted " << std::setprecision(4) << acc.iq_h_a << " vs "

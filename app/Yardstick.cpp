@@ -1,6 +1,7 @@
 #include "app/Yardstick.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,10 +43,12 @@ double childCpuSeconds(const std::string& command) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("yardstick: fork: ") + std::strerror(errno));
   if (pid == 0) {
+    signal(SIGXFSZ, SIG_DFL);  // amos ignores it (its writes report EFBIG); the child gets the default
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0) {
       dup2(null, STDOUT_FILENO);
       dup2(null, STDERR_FILENO);
+      close(null);
     }
     execvp(argv[0], argv.data());
     const int e = errno;
@@ -72,10 +75,15 @@ double childCpuSeconds(const std::string& command) {
 YardstickResult runYardstick(const std::string& command, int pairs, const std::function<double()>& amosRun) {
   YardstickResult r;
   r.command = command;
-  for (int i = 0; i < pairs; ++i) {
+  for (int i = 0; i < pairs; ++i) {  // the order alternates, so neither always runs on a warmed cache
     YardstickPair p;
-    p.amos_cpu_s = amosRun();
-    p.other_cpu_s = childCpuSeconds(command);
+    if (i % 2 == 0) {
+      p.amos_cpu_s = amosRun();
+      p.other_cpu_s = childCpuSeconds(command);
+    } else {
+      p.other_cpu_s = childCpuSeconds(command);
+      p.amos_cpu_s = amosRun();
+    }
     r.pairs.push_back(p);
   }
   return r;

@@ -28,7 +28,7 @@ struct YardstickResult {
 // non-zero.
 double childCpuSeconds(const std::string& command);
 
-// `pairs` times: amosRun() (returns its CPU seconds), then the command.
+// `pairs` times amosRun() (returns its CPU seconds) and the command, in alternating order.
 YardstickResult runYardstick(const std::string& command, int pairs, const std::function<double()>& amosRun);
 
 }  // namespace amos::app

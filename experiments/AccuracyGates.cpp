@@ -18,6 +18,7 @@
 #include "experiments/GateStats.h"
 #include "experiments/Weights.h"
 #include "records/Stats.h"
+#include "energetics/EnergyAccumulator.h"
 #include "energetics/ServoElectrical.h"
 
 namespace amos::app {
@@ -29,15 +30,18 @@ constexpr double kEpsilonTarget = 23.6;  // the real robot's flat walk at 27 Hz 
 
 // The Fig. 12 cells of the gate: gait, height, configuration. Tetrapod's and fast
 // tripod's heights are their limits with the learned weights in results/study (the
-// highest step climbed in more than half of the trials: 13 and 8 cm).
+// highest step climbed in more than half of the trials: 13 and 8 cm); wave 9 and 15 cm,
+// tetrapod 6 cm and slow tripod 5 cm are cells whose rate there lies between 0.5 and 0.7,
+// where a changed step can show in either direction (a cell at 0 or 1 only shows a collapse).
 struct Cell {
   const char* gait;
   double h_m;
   const char* config;
 };
-constexpr Cell kCells[] = {{"wave", 0.08, "learned"},     {"wave", 0.12, "learned"},        {"wave", 0.15, "learned"},
-                           {"tetrapod", 0.13, "learned"}, {"fast-tripod", 0.08, "learned"}, {"wave", 0.04, "off"},
-                           {"wave", 0.06, "off"}};
+constexpr Cell kCells[] = {{"wave", 0.08, "learned"},        {"wave", 0.09, "learned"},     {"wave", 0.12, "learned"},
+                           {"wave", 0.15, "learned"},        {"tetrapod", 0.06, "learned"}, {"tetrapod", 0.13, "learned"},
+                           {"slow-tripod", 0.05, "learned"}, {"fast-tripod", 0.08, "learned"},
+                           {"wave", 0.04, "off"},            {"wave", 0.06, "off"}};
 constexpr double kLearnHeights[] = {0.08, 0.11};
 
 // Runs tasks on `jobs` threads; the first exception of any task is rethrown once every
@@ -47,12 +51,14 @@ void runAll(std::vector<std::function<void()>>& tasks, int jobs) {
   std::mutex printing;
   std::vector<std::exception_ptr> errors(tasks.size());
   const size_t tenth = std::max<size_t>(1, tasks.size() / 10);
+  std::atomic<bool> failed{false};
   auto worker = [&] {
-    for (size_t i; (i = next++) < tasks.size();) {
+    for (size_t i; !failed && (i = next++) < tasks.size();) {  // the first failure stops the rest
       try {
         tasks[i]();
       } catch (...) {
         errors[i] = std::current_exception();
+        failed = true;
       }
       const size_t d = ++done;
       if (d % tenth == 0 || d == tasks.size()) {
@@ -87,11 +93,11 @@ ExperimentConfig narrowed(const std::string& name, const std::vector<double>& he
   return c;
 }
 
-RunContext contextFor(const model::Description& d, const ExperimentConfig& cfg, double max_step_s,
-                      const energetics::ElectricalParams& ep) {
+RunContext contextFor(const std::string& descriptionPath, const model::Description& d, const ExperimentConfig& cfg,
+                      double max_step_s, const energetics::ElectricalParams& ep) {
   RunContext ctx;
   ctx.cfg = cfg;
-  ctx.description_path = model::defaultDescriptionPath();
+  ctx.description_path = descriptionPath;  // the trials load it, the learning runs take ctx.desc
   ctx.desc = d;
   ctx.electrical = ep;
   ctx.max_step_s = max_step_s;
@@ -126,8 +132,9 @@ json AccuracyReport::toJson() const {
           {"gates", g},        {"cpu_s", cpu_s},        {"pass", pass()}};
 }
 
-AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptions& o) {
+AccuracyReport runAccuracyGates(const std::string& descriptionPath, const AccuracyOptions& o) {
   const std::clock_t c0 = std::clock();
+  const model::Description d = model::loadDescription(descriptionPath);
   const double h = o.max_step_s > 0 ? o.max_step_s : d.simulation.max_step_s;
   const double steps[2] = {h, h / 2};
   const double front = d.trunk.length / 2;
@@ -149,7 +156,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
     g.runs = makeRuns(cc, front);
     groups.push_back(std::move(g));
   }
-  contexts.push_back({contextFor(d, heat, steps[0], ep), contextFor(d, heat, steps[1], ep)});
+  contexts.push_back({contextFor(descriptionPath, d, heat, steps[0], ep), contextFor(descriptionPath, d, heat, steps[1], ep)});
   const size_t heatGroups = groups.size();
 
   // Experiment 2's learning runs: rho1*.
@@ -163,7 +170,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
       g.runs = makeRuns(lc, front);
       groups.push_back(std::move(g));
     }
-  contexts.push_back({contextFor(d, learn, steps[0], ep), contextFor(d, learn, steps[1], ep)});
+  contexts.push_back({contextFor(descriptionPath, d, learn, steps[0], ep), contextFor(descriptionPath, d, learn, steps[1], ep)});
   const size_t learnGroups = groups.size();
 
   // Experiment 6: P_t per omega on the carpet and on flat ground.
@@ -174,7 +181,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
     g.runs = makeRuns(energy, front);
     groups.push_back(std::move(g));
   }
-  contexts.push_back({contextFor(d, energy, steps[0], ep), contextFor(d, energy, steps[1], ep)});
+  contexts.push_back({contextFor(descriptionPath, d, energy, steps[0], ep), contextFor(descriptionPath, d, energy, steps[1], ep)});
 
   auto ctxOf = [&](size_t gi) -> std::array<RunContext, 2>& {
     return contexts[gi < heatGroups ? 0 : gi < learnGroups ? 1 : 2];
@@ -196,6 +203,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
   for (int s = 0; s < 2; ++s)
     tasks.push_back([&, s] {
       EnergyRunSetup su = flatReferenceSetup(ep, 27.0);
+      su.description_path = descriptionPath;
       su.sim.max_step_s = steps[s];
       const EnergyRunResult r = runEnergyTrial(su);
       if (r.trial.outcome != "success")
@@ -208,9 +216,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
   rep.h_s = model::physicsStep(0.1, steps[0]);
   rep.half_s = model::physicsStep(0.1, steps[1]);
   double iq[2];
-  for (int s = 0; s < 2; ++s)
-    iq[s] = fitQuiescent(flat[s].energy_ws, ep.quiescent_current_a, kEpsilonTarget, flat[s].mg_n, flat[s].distance_m, U,
-                         kMotors, flat[s].duration_s);
+  for (int s = 0; s < 2; ++s) iq[s] = energetics::fitQuiescentCurrent(flat[s], ep.quiescent_current_a, kEpsilonTarget);
   rep.iq_h_a = iq[0];
   rep.iq_half_a = iq[1];
 
@@ -239,7 +245,8 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
       int conv[2] = {0, 0};
       for (int s = 0; s < 2; ++s)
         for (const json& rec : g.records[s]) {
-          v[s].push_back(rec.at("rho1").get<double>());
+          if (!rec.contains("rho1") || !rec["rho1"].is_number()) continue;  // diverged: its own gate
+          v[s].push_back(rec["rho1"].get<double>());
           conv[s] += rec.value("converged", false);
         }
       GateResult r;
@@ -261,6 +268,7 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
         for (size_t k = 0; k < g.runs.size(); ++k) {
           const json& rec = g.records[s][k];
           const RunParams& p = g.runs[k].params;
+          if (!rec.contains("energy_ws") || !rec["energy_ws"].is_number()) continue;  // diverged: its own gate
           std::ostringstream name;
           name << p.obstacle_name.value_or(p.obstacle) << " omega " << p.omega.value_or(1.0);
           byCase[name.str()][s].push_back(energyAtQuiescent(rec.at("energy_ws").get<double>(), ep.quiescent_current_a, iq[s],
@@ -282,6 +290,22 @@ AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptio
       }
     }
   }
+  // A run that diverged is no sample of a finding: none may, at either step.
+  int diverged[2] = {0, 0}, runs = 0;
+  for (const Group& g : groups)
+    for (int s = 0; s < 2; ++s)
+      for (const json& rec : g.records[s]) diverged[s] += rec.value("outcome", "") == "diverged";
+  for (const Group& g : groups) runs += static_cast<int>(g.runs.size());
+  GateResult dv;
+  dv.name = "no diverged run";
+  dv.metric = "diverged runs (of every gate's runs)";
+  dv.rule = "none at either step";
+  dv.n = runs;
+  dv.at_h = diverged[0];
+  dv.at_half = diverged[1];
+  dv.pass = diverged[0] == 0 && diverged[1] == 0;
+  rep.gates.push_back(dv);
+
   GateResult e;
   e.name = "epsilon flat 1 m, 27 Hz";
   e.metric = "specific resistance with the shipped quiescent current";

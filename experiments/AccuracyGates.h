@@ -7,14 +7,15 @@
 // distance is no measure of a step's accuracy. What the study's readers take from a run is
 // a success rate, a learned weight or an energy; those are compared, over the same seeds
 // at both steps, with the rules of GateStats.h:
-//   - success rates of Fig. 12 cells (experiment 4's trial, `trials` per cell): wave 8, 12
-//     and 15 cm, tetrapod and fast tripod at their limits (13 and 8 cm in results/study),
-//     all with the shipped table; BJC off at 4 and 6 cm;
+//   - success rates of Fig. 12 cells (experiment 4's trial, `trials` per cell): wave 8, 9,
+//     12 and 15 cm, tetrapod 6 and 13 cm, slow tripod 5 cm, fast tripod 8 cm (the limits and
+//     mid-range cells of results/study), all with the shipped table; BJC off at 4 and 6 cm;
 //   - rho1* of experiment 2's learning runs (wave 8 and 11 cm, `seeds` runs);
 //   - P_t per omega of experiment 6 (carpet 11 cm, 27 Hz, `reps` repetitions), each step
 //     with its own fit of the one calibrated parameter (the servos' quiescent current) to
 //     the flat walk's 23.6, as `amos calibrate-energy` would make it;
-//   - epsilon of the 27 Hz flat walk at h with the shipped parameters: 23.6 +- 1 %.
+//   - epsilon of the 27 Hz flat walk at h with the shipped parameters: 23.6 +- 1 %;
+//   - no run diverged.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -55,6 +56,8 @@ struct AccuracyReport {
   nlohmann::json toJson() const;
 };
 
-AccuracyReport runAccuracyGates(const model::Description& d, const AccuracyOptions& o);
+// The gates for the description file at `descriptionPath` (every run loads it, so the
+// report is of one model).
+AccuracyReport runAccuracyGates(const std::string& descriptionPath, const AccuracyOptions& o);
 
 }  // namespace amos::app

@@ -49,10 +49,4 @@ double energyAtQuiescent(double energy_ws, double iq0_a, double iq_a, double sup
   return energy_ws + supply_v * motors * (iq_a - iq0_a) * duration_s;
 }
 
-double fitQuiescent(double energy_ws, double iq0_a, double target, double mg_n, double distance_m, double supply_v,
-                    int motors, double duration_s) {
-  const double motorsOnly = energy_ws - supply_v * motors * iq0_a * duration_s;
-  return (target * mg_n * distance_m - motorsOnly) / (supply_v * motors * duration_s);
-}
-
 }  // namespace amos::app

@@ -5,7 +5,7 @@
 //   learned rho1* (runs): the mean at h lies within one SD of the h/2 ensemble's mean;
 //   energy P_t (repetitions): the means differ by at most the tolerance, or by at most two
 //     standard errors of their difference (then n cannot tell them apart).
-// Pure functions, unit-tested in tests/records/test_gate_stats.cpp.
+// Pure functions, unit-tested in tests/run/test_gate_stats.cpp.
 #pragma once
 
 #include <vector>
@@ -39,10 +39,5 @@ bool meansAgree(const std::vector<double>& a, const std::vector<double>& b, doub
 // The one calibrated electrical parameter: energy is affine in the servos' quiescent
 // current I_q (the mechanics do not depend on it), E(I_q) = E(I_q0) + U * motors * (I_q - I_q0) * T.
 double energyAtQuiescent(double energy_ws, double iq0_a, double iq_a, double supply_v, int motors, double duration_s);
-
-// I_q that gives the flat reference walk the specific resistance `target`, from one trial
-// run with I_q0: (target * m g * distance - E_motors) / (U * motors * T).
-double fitQuiescent(double energy_ws, double iq0_a, double target, double mg_n, double distance_m, double supply_v,
-                    int motors, double duration_s);
 
 }  // namespace amos::app

@@ -68,7 +68,7 @@ struct Description {
     double control_period_s, max_step_s, gravity, start_height;
     // The contacts' normal spring-damper in the step: explicit (the default: what the
     // study's results were made with; distorts climbs from ~2 ms on) or implicit
-    // (linearised, stable at any step). docs/model.md, "Integration".
+    // (linearised; still walks at 9.3 ms, where explicit blows up). docs/model.md, "Integration".
     bool implicit_contact_normal = false;
     std::array<double, 19> neutral_command;  // standing posture, motor order
   } simulation{};

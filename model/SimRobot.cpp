@@ -45,8 +45,8 @@ SimRobot::SimRobot(const Description& d, const SimOptions& opt)
     : desc_(d), opt_(opt), terrain_(makeTerrain(opt.obstacle, d.trunk.length / 2)),
       period_(opt.control_period_s > 0 ? opt.control_period_s : d.simulation.control_period_s), matter_(system_), forces_(system_), rng_(opt.seed) {
   const double maxStep = opt.max_step_s > 0 ? opt.max_step_s : d.simulation.max_step_s;
-  substeps_ = std::max(1, static_cast<int>(std::ceil(period_ / maxStep - 1e-9)));
-  h_ = period_ / substeps_;
+  h_ = physicsStep(period_, maxStep);
+  substeps_ = static_cast<int>(std::lround(period_ / h_));
   if (opt_.noise < 0) opt_.noise = d.sensors.noise_amplitude;
   implicitContact_ = d.simulation.implicit_contact_normal;
   build();

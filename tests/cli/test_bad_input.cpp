@@ -247,6 +247,9 @@ const std::vector<BadInput>& cases() {
       {"BenchSeedsOne", {"bench", "--seeds", "1"}, 2, "--seeds"},  // one run has no SD to compare within
       {"BenchTrialsZero", {"bench", "--trials", "0"}, 2, "--trials"},
       {"BenchNoLearningWithValue", {"bench", "--no-learning=1"}, 2, "--no-learning"},
+      {"BenchTrialsOne", {"bench", "--trials", "1", "--accuracy"}, 2, "--trials must be in [2, 1000]"},
+      {"BenchTrialsWithoutAccuracy", {"bench", "--trials", "5"}, 2, "--trials goes with --accuracy"},
+      {"BenchNoLearningWithoutAccuracy", {"bench", "--no-learning"}, 2, "--no-learning goes with --accuracy"},
       {"BenchRepsOne", {"bench", "--reps", "1"}, 2, "--reps"},
       {"BenchPairsWithoutYardstick", {"bench", "--pairs", "2"}, 2, "--pairs goes with --yardstick"},
       {"BenchPairsZero", {"bench", "--pairs", "0", "--yardstick", "true"}, 2, "--pairs"},

@@ -187,7 +187,7 @@ TEST(SimRobot, ContactJacobianRowsEqualSimbodysStationJacobian) {
   EXPECT_GT(checked, 100);
 }
 
-// Why the contact normal is implicit: at a 9.3 ms step (4 per 27 Hz period) the explicit
+// What the implicit contact normal is for: at a 9.3 ms step (4 per 27 Hz period) the explicit
 // spring-damper of a foot (about 0.15 kg along its leg through the rotors: h^2 k/m + 2 h c/m
 // > 4) blows up within a second of walking; the implicit one walks on.
 TEST(SimRobot, ImplicitContactWalksAtAStepWhereTheExplicitOneDiverges) {
@@ -206,4 +206,41 @@ TEST(SimRobot, ImplicitContactWalksAtAStepWhereTheExplicitOneDiverges) {
   };
   EXPECT_TRUE(std::isnan(walk(false)));
   EXPECT_GT(walk(true), 0.05);
+}
+
+// The implicit step against a fine explicit reference: the robot dropped onto its feet
+// (impact, then rest). At 3 ms the implicit normal follows the 0.1 ms explicit trunk height
+// through the impact and to rest within 1.0 mm; with the sign of the stiffness correction
+// (h k vn J') flipped it is 4.0 mm off, hence the 2 mm bound.
+TEST(SimRobot, ImplicitContactDropFollowsAFineExplicitReference) {
+  auto drop = [](bool implicit, double maxStep) {
+    Description d = desc();
+    d.simulation.implicit_contact_normal = implicit;
+    d.simulation.start_height = 0.03;
+    SimOptions o;
+    o.max_step_s = maxStep;
+    SimRobot r(d, o);
+    std::vector<double> z;
+    for (int k = 0; k < 20; ++k) {  // 20 control periods: the fall, the impact, at rest
+      r.command(neutral());
+      r.advance();
+      z.push_back(r.trunkPose().z);
+    }
+    return z;
+  };
+  const std::vector<double> ref = drop(false, 0.0001), imp = drop(true, 0.003);
+  double worst = 0;
+  for (size_t k = 0; k < ref.size(); ++k) worst = std::max(worst, std::abs(imp[k] - ref[k]));
+  EXPECT_LT(worst, 0.002) << "trunk height off the 0.1 ms reference by " << worst << " m";
+}
+
+TEST(SimRobot, PhysicsStepSplitsTheControlPeriodEvenly) {
+  EXPECT_DOUBLE_EQ(physicsStep(0.1, 0.0015), 0.1 / 67);
+  EXPECT_DOUBLE_EQ(physicsStep(1.0 / 27, 0.0015), 1.0 / 27 / 25);
+  EXPECT_DOUBLE_EQ(physicsStep(0.1, 0.1), 0.1);
+  EXPECT_DOUBLE_EQ(physicsStep(0.1, 0.0034), 0.1 / 30);
+  SimOptions o;
+  o.max_step_s = 0.0034;
+  o.control_period_s = 0.1;
+  EXPECT_DOUBLE_EQ(SimRobot(desc(), o).stepSize(), 0.1 / 30);
 }

@@ -61,7 +61,4 @@ TEST(GateStats, MeansAgreeWithinToleranceOrTwoStandardErrors) {
 TEST(GateStats, QuiescentCurrentIsTheOneAffineParameter) {
   // 19 servos at 5 V for 40 s: 0.01 A more per servo is 38 W s more.
   EXPECT_NEAR(energyAtQuiescent(1000, 0.06, 0.07, 5.0, 19, 40.0), 1038.0, 1e-9);
-  // The fit hits its target: E(I_q) / (m g d) = target.
-  const double iq = fitQuiescent(1000, 0.06, 23.6, 56.9, 1.0, 5.0, 19, 40.0);
-  EXPECT_NEAR(energyAtQuiescent(1000, 0.06, iq, 5.0, 19, 40.0) / 56.9, 23.6, 1e-9);
 }
