@@ -49,6 +49,7 @@ int benchCommand(const std::vector<std::string>& args) {
       ("obstacle", po::value<std::string>()->default_value("step:h=0.08,d=0.75"), "obstacle SPEC of the closed-loop trial")
       ("rho1", po::value<double>()->default_value(0.5), "BJC weight rho1 of the closed-loop trial")
       ("max-step", po::value<double>(), "largest physics step [s] (default: the description's)")
+      ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json)")
       ("learning-seconds", po::value<double>()->default_value(600.0), "simulated seconds of the learning run (0: none)")
       ("accuracy", "run the accuracy gates: the study's findings at h and h/2 (exit 1 if one fails)")
       ("trials", po::value<int>()->default_value(20), "--accuracy: Fig. 12 trials per cell and step")
@@ -87,7 +88,9 @@ int benchCommand(const std::vector<std::string>& args) {
     if (!model::kMaxStepS.contains(maxStep)) throw UsageError("bench: --max-step must be in " + std::string(model::kMaxStepS.text));
   }
 
-  const model::Description desc = model::loadDescription(model::defaultDescriptionPath());
+  const std::string descPath =
+      vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath();
+  const model::Description desc = model::loadDescription(descPath);
   BenchTrialSpec spec;
   spec.seconds = seconds;
   spec.obstacle = vm["obstacle"].as<std::string>();
@@ -146,7 +149,7 @@ int benchCommand(const std::vector<std::string>& args) {
     ao.jobs = jobs;
     ao.max_step_s = maxStep;
     ao.learning = !vm.count("no-learning");
-    const AccuracyReport acc = runAccuracyGates(model::defaultDescriptionPath(), ao);
+    const AccuracyReport acc = runAccuracyGates(descPath, ao);
     j["accuracy"] = acc.toJson();
     human << std::setprecision(3) << "accuracy gates: the study's findings at h = " << acc.h_s * 1e3 << " ms against h/2 = "
           << acc.half_s * 1e3 << " ms (10 Hz; I_q fitted " << std::setprecision(4) << acc.iq_h_a << " vs "

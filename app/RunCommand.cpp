@@ -114,7 +114,9 @@ int runCommand(const std::vector<std::string>& argsIn) {
       ("weights", po::value<std::string>(), "learned-weights table (default: data/learned_weights.json)")
       ("series", po::value<std::string>(), "time series to keep: none, first (rep 0 of each cell), all")
       ("duration", po::value<double>(), "transfer: seconds of amos robot per run")
-      ("energy-resolution", po::value<std::string>(), "trials: step (servo bus at every physics step) or period (control-period means, ~6x cheaper)");
+      ("energy-resolution", po::value<std::string>(), "trials: step (servo bus at every physics step) or period (control-period means, ~6x cheaper)")
+      ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json); part of the config hash")
+      ("electrical", po::value<std::string>(), "servo electrical parameters JSON (default: data/servo_electrical.json); part of the config hash");
   po::variables_map vm;
   if (!parseOptions("run", "NAME [options] --out DIR", o, args, vm,
                     "\nNAME: convergence | weights | complex | heatmap | transfer | energy (docs/experiments.md).\n"
@@ -186,9 +188,11 @@ int runCommand(const std::vector<std::string>& argsIn) {
 
   // --- data: description, electrical parameters, weights table
   RunContext ctx;
-  ctx.description_path = model::defaultDescriptionPath();
+  ctx.description_path =
+      vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath();
   ctx.desc = model::loadDescription(ctx.description_path);
-  const std::string elPath = energetics::defaultParameterFile();
+  const std::string elPath =
+      vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
   ctx.electrical = energetics::loadElectricalParams(elPath);
   if (cfg.needsWeights()) {  // --list too: it checks what a run checks
     ResolvedWeights w = resolveWeights(

@@ -59,6 +59,17 @@ ServoOutput ServoForce::evaluate(const State& s) const {
   return out;
 }
 
+ServoOutput midpoint(const ServoOutput& a, const ServoOutput& b) {
+  ServoOutput m;
+  for (int i = 0; i < kMotors; ++i) {
+    m.torque[i] = 0.5 * (a.torque[i] + b.torque[i]);
+    m.omega[i] = 0.5 * (a.omega[i] + b.omega[i]);
+    m.duty[i] = 0.5 * (a.duty[i] + b.duty[i]);
+    m.angle[i] = 0.5 * (a.angle[i] + b.angle[i]);
+  }
+  return m;
+}
+
 void ServoForce::addForces(const State& s, const ServoOutput& o, Vector& mobilityForces) const {
   const Indices& ix = indices(s);
   for (int i = 0; i < kMotors; ++i) {

@@ -31,6 +31,9 @@ struct ServoOutput {
   std::array<double, kMotors> torque{}, omega{}, duty{}, angle{};
 };
 
+// The mean of two outputs, field by field: a step's midpoint value to second order.
+ServoOutput midpoint(const ServoOutput& a, const ServoOutput& b);
+
 class ServoForce : public SimTK::Force::Custom::Implementation {
  public:
   ServoForce(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::GeneralForceSubsystem& forces,

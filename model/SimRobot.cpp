@@ -146,8 +146,12 @@ void SimRobot::build() {
              S.no_load_speed_rad_s / (bj ? S.bj_gear_ratio : 1.0), S.position_gain_per_rad, rg[0], rg[1],
              S.stop_stiffness, S.stop_dissipation};
   }
+  // The rotor's reflected inertia, and the back-EMF damping c = tau_stall / omega_0 taken by
+  // the trapezoid rule: -c (u0 + u1) / 2 = -c u0 - (h c / 2) du. Backward Euler (h c) would
+  // under-damp at first order in h: servos answering a target jump in the air then lose
+  // 3.6 % of their duty^2 integral at 4 ms, the trapezoid 0.6 % (test_simrobot).
   for (int m = 0; m < kMotors; ++m)
-    armature_[m] = S.reflectedInertia(motorKind(m) == JointKind::BJ) + h_ * sj[m].stall_torque / sj[m].no_load_speed;
+    armature_[m] = S.reflectedInertia(motorKind(m) == JointKind::BJ) + 0.5 * h_ * sj[m].stall_torque / sj[m].no_load_speed;
   auto* servo = new ServoForce(matter_, forces_, sj);
   servo_ = servo;
   Force::Custom(forces_, servo);
@@ -335,23 +339,30 @@ void SimRobot::advance() {
     auto t = std::chrono::steady_clock::now();
     refactorMassMatrix();
     lap(profiling_, t, profile_.dynamics_s);
+    t = std::chrono::steady_clock::now();
+    ServoOutput o0 = servo_->evaluate(state_);
+    lap(profiling_, t, profile_.actuation_s);
     for (int i = 0; i < substeps_; ++i) {
-      t = std::chrono::steady_clock::now();
-      const ServoOutput o = servo_->evaluate(state_);
-      lap(profiling_, t, profile_.actuation_s);
-      if (stepListener_) stepListener_(h_, o);
-      lap(profiling_, t, profile_.listener_s);
-      for (int m = 0; m < kMotors; ++m) {
-        acc.torque_nm[m] += o.torque[m] / substeps_;
-        acc.omega_rad_s[m] += o.omega[m] / substeps_;
-        acc.duty[m] += o.duty[m] / substeps_;
-      }
-      step(o);
+      step(o0);
       // Every substep: a blown-up state must not reach the step listener (the energetics
       // integrates the servo outputs) nor the next substep.
       t = std::chrono::steady_clock::now();
       checkFinite();
       lap(profiling_, t, profile_.checks_s);
+      const ServoOutput o1 = servo_->evaluate(state_);
+      // The step's duty and speed at its midpoint (the mean of both ends): held at the
+      // start value instead, the energy would carry an O(h) bias, since within a control
+      // period the servos' error decays after every target jump (docs/model.md).
+      const ServoOutput mid = midpoint(o0, o1);
+      lap(profiling_, t, profile_.actuation_s);
+      if (stepListener_) stepListener_(h_, mid);
+      lap(profiling_, t, profile_.listener_s);
+      for (int m = 0; m < kMotors; ++m) {
+        acc.torque_nm[m] += mid.torque[m] / substeps_;
+        acc.omega_rad_s[m] += mid.omega[m] / substeps_;
+        acc.duty[m] += mid.duty[m] / substeps_;
+      }
+      o0 = o1;
       if (profiling_) ++profile_.steps;
     }
     if (profiling_) ++profile_.periods;

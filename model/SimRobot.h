@@ -100,9 +100,10 @@ class SimRobot : public RobotIO {
   SimTK::Vector stationJacobianRowFromSimbody(SimTK::MobilizedBodyIndex body, const SimTK::Vec3& station_b,
                                               const SimTK::Vec3& normal) const;
   int substeps() const { return substeps_; }
-  // Optional: called once per physics step inside advance(), before the step is taken,
-  // with the step size and the servo output (angle, speed, duty, torque) that drives that
-  // step, e.g. for energetics at the physics step. Empty function: none.
+  // Optional: called once per physics step inside advance(), after the step is taken,
+  // with the step size and the servo output (angle, speed, duty, torque) at the step's
+  // midpoint (the mean of its two ends, same targets), e.g. for energetics at the physics
+  // step. Empty function: none.
   using StepListener = std::function<void(double h, const ServoOutput&)>;
   void setStepListener(StepListener f) { stepListener_ = std::move(f); }
   double weight() const;  // m g [N]

@@ -244,3 +244,32 @@ TEST(SimRobot, PhysicsStepSplitsTheControlPeriodEvenly) {
   o.control_period_s = 0.1;
   EXPECT_DOUBLE_EQ(SimRobot(desc(), o).stepSize(), 0.1 / 30);
 }
+
+// The servos' own dynamics at a large step: servos in the air (no contact, a smooth
+// problem) answering a jump of every target, and the integral of duty^2 + (omega/omega_0)^2
+// that their copper loss grows with, against a 0.1 ms reference. The back-EMF damping by
+// the trapezoid rule keeps it within 1 % at 4 ms (0.6 %); by backward Euler it was 3.6 %
+// off.
+TEST(SimRobot, ServoTransientAtALargeStepFollowsAFineReference) {
+  auto integral = [](double maxStep) {
+    Description d = desc();
+    d.simulation.start_height = 0.5;  // 0.2 s of free fall: no contact
+    SimOptions o;
+    o.max_step_s = maxStep;
+    SimRobot r(d, o);
+    double sum = 0;
+    r.setStepListener([&](double h, const ServoOutput& s) {
+      for (int m = 0; m < kMotors; ++m) sum += h * (s.duty[m] * s.duty[m] + std::pow(s.omega[m] / 6.16, 2));
+    });
+    MotorFrame jump = neutral();
+    for (double& c : jump.cmd) c = std::clamp(c + 0.3, -1.0, 1.0);
+    for (int k = 0; k < 2; ++k) {
+      r.command(k == 0 ? jump : neutral());
+      r.advance();
+    }
+    return sum;
+  };
+  const double ref = integral(0.0001), coarse = integral(0.004);
+  EXPECT_GT(ref, 1.0);  // the jump saturates the servos for a while
+  EXPECT_LT(std::abs(coarse - ref), 0.01 * ref) << "at 4 ms " << coarse << ", at 0.1 ms " << ref;
+}

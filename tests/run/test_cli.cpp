@@ -165,6 +165,29 @@ TEST(Run, ResumeRefusesAnotherConfiguration) {
   EXPECT_NE(r.err.find("shard 0/8"), std::string::npos) << r.err;
 }
 
+// --description: the run uses that robot, the manifest says which file and which physics,
+// and a resume with another description is refused (its hash is part of the config's).
+TEST(Run, ADescriptionFileIsUsedRecordedAndGuardsTheResume) {
+  TempDir t;
+  json d = json::parse(readFile(std::string(AMOS_DATA_DIR) + "/amos2.json"));
+  d["simulation"]["max_step_s"] = 0.003;
+  d["simulation"]["contact_normal"] = "implicit";
+  const std::string desc = t.path() + "/robot.json", out = t.path() + "/r";
+  writeFile(desc, d.dump(2));
+  Result r = runAmos(tinyHeatmap(out, {"--shard", "0/8", "--description", desc}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json m = json::parse(readFile(out + "/manifest.json"));
+  EXPECT_EQ(m["physics"]["contact_normal"], "implicit");
+  EXPECT_DOUBLE_EQ(m["physics"]["max_step_s"].get<double>(), 0.003);
+  EXPECT_NE(m["data"]["description"]["path"].get<std::string>().find("robot.json"), std::string::npos) << m.dump();
+  r = runAmos(tinyHeatmap(out, {"--shard", "0/8"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("different configuration"), std::string::npos) << r.err;
+  r = runAmos(tinyHeatmap(t.path() + "/none", {"--description", t.path() + "/missing.json"}));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+}
+
 // Issue 33, class 1: an --out (or merge OUT) that holds files and is not amos's is refused
 // before anything is written (a user's tables/heatmap.csv was overwritten); an empty one, or
 // one a run began (only its lock), is used.
