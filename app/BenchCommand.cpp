@@ -13,6 +13,7 @@
 #include "sim/Bench.h"
 #include "app/Cli.h"
 #include "model/Obstacles.h"
+#include "model/SimRobot.h"
 #include "common/Plural.h"
 
 namespace amos::app {
@@ -109,7 +110,7 @@ int benchCommand(const std::vector<std::string>& args) {
   j["trial"] = {{"controller", "neural"}, {"gait", "wave"}, {"bjc", "ico"}, {"rho1", rho1},
                 {"obstacle", spec.obstacle}, {"noise", spec.noise}, {"energy", "exact, every physics step"},
                 {"control_rate_hz", spec.control_rate_hz}};
-  j["integrator"] = "semi-implicit Euler, fixed step";
+  j["integrator"] = model::kIntegrator;
   j["threads"] = 1;
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;

@@ -24,7 +24,7 @@ std::string configHash(const ExperimentConfig& cfg, const std::string& descripti
 
 json physicsJson(const ExperimentConfig& cfg, const std::string& description_path) {
   const model::Description d = model::loadDescription(description_path);
-  return {{"integrator", "semi-implicit Euler, fixed step"},
+  return {{"integrator", model::kIntegrator},
           {"contact_normal", d.simulation.implicit_contact_normal ? "implicit" : "explicit"},
           {"max_step_s", d.simulation.max_step_s},
           {"step_s", model::physicsStep(1.0 / cfg.control_rate_hz, d.simulation.max_step_s)}};

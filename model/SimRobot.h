@@ -49,6 +49,13 @@ struct BodyPose {
 // keeps it <= max_step_s (so a control period is a whole number of steps).
 double physicsStep(double period_s, double max_step_s);
 
+// The stepper's name and revision, as manifests and amos bench record it. Revision 1 (every
+// result in results/study) took the back-EMF damping by backward Euler and gave the energy
+// the servo output at each step's start; revision 2 takes the trapezoid rule and the step's
+// midpoint (docs/model.md, Integration).
+inline constexpr const char* kIntegrator =
+    "semi-implicit Euler, fixed step, revision 2 (back-EMF by the trapezoid rule, energy at step midpoints)";
+
 struct SimOptions {
   std::string obstacle = "none";
   std::uint64_t seed = 1;
