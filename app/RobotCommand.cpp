@@ -71,12 +71,6 @@ nlohmann::json statsJson(const bridge::SerialRobot& robot) {
           {"nan_commands", st.nan_commands}};
 }
 
-nlohmann::json summaryJson(const bridge::CurrentSummary& s) {
-  return {{"records", s.records},          {"fresh_records", s.fresh_records}, {"duration_s", s.duration_s},
-          {"energy_ws", s.energy_ws},      {"charge_as", s.charge_as},         {"mean_current_a", s.mean_current_a},
-          {"mean_power_w", s.mean_power_w}, {"peak_current_a", s.peak_current_a}};
-}
-
 // The study's controller on what it sees of the real robot (controllerView).
 class RobotController : public TrialController {
  public:
@@ -140,7 +134,10 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
             << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
             << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
             << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";
-  if (logger)
+  if (logger && sum.measured_records == 0)
+    human << "current: not measured (no valid answer from the robot); wrote " << logger->path() << " and " << logger->path()
+          << ".summary.json\n";
+  else if (logger)
     human << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy "
               << sum.energy_ws << " W·s over " << sum.duration_s << " s; wrote " << logger->path() << " and "
               << logger->path() << ".summary.json\n";
@@ -149,7 +146,7 @@ int report(const std::string& cmd, const std::string& port, const LinkRun& r, co
                         {"control_rate_hz", rate}, {"link", statsJson(robot)}};
     if (logger) {
       j["log"] = logger->path();
-      j["log_summary"] = summaryJson(sum);
+      j["log_summary"] = bridge::summaryJson(sum);
     }
     for (auto& [k, v] : extra.items()) j[k] = v;
     std::cout << j.dump() << "\n";

@@ -10,6 +10,20 @@
 
 namespace amos::bridge {
 
+nlohmann::json summaryJson(const CurrentSummary& s) {
+  // Without a valid answer nothing was measured: null, not the zeros of an empty link.
+  auto measured = [&](double v) { return s.measured_records > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"records", s.records},
+          {"fresh_records", s.fresh_records},
+          {"measured_records", s.measured_records},
+          {"duration_s", s.duration_s},
+          {"energy_ws", measured(s.energy_ws)},
+          {"charge_as", measured(s.charge_as)},
+          {"mean_current_a", measured(s.mean_current_a)},
+          {"mean_power_w", measured(s.mean_power_w)},
+          {"peak_current_a", measured(s.peak_current_a)}};
+}
+
 CurrentLogger::CurrentLogger(const std::string& path, const SerialConfig& cfg, double flush_interval_s)
     : path_(path), codec_(cfg), supply_v_(cfg.supply_voltage_v), flush_interval_s_(flush_interval_s) {
   records::openOutput(out_, path);  // not through a link
@@ -48,27 +62,35 @@ void CurrentLogger::log(double t_s, std::uint64_t cycle, bool fresh, const Motor
   for (int ch = 0; ch < kChannels; ++ch) out_ << ',' << static_cast<int>(raw[ch]);
   out_ << '\n';
 
-  // Summary.
-  if (!have_prev_) {
-    first_t_ = t_s;
-    sum_.peak_current_a = i;
-  } else {
-    const double dt = t_s - prev_t_;
-    if (dt > 0) {
-      sum_.energy_ws += 0.5 * (p + prev_p_) * dt;
-      sum_.charge_as += 0.5 * (i + prev_i_) * dt;
-    }
-  }
-  sum_.peak_current_a = std::max(sum_.peak_current_a, i);
+  // Summary. Before the first valid answer the raw channels are the link's initial zeros,
+  // not a measurement (count 0 would read as -67.6 A): those records count, but not in the
+  // current and energy figures (issue 33, class 14).
   ++sum_.records;
   if (fresh) ++sum_.fresh_records;
+  if (!have_prev_) first_t_ = t_s;
   sum_.duration_s = t_s - first_t_;
-  if (sum_.duration_s > 0) {
-    sum_.mean_current_a = sum_.charge_as / sum_.duration_s;
-    sum_.mean_power_w = sum_.energy_ws / sum_.duration_s;
-  } else {
-    sum_.mean_current_a = i;
-    sum_.mean_power_w = p;
+  if (fresh || measuring_) {
+    if (!measuring_) {
+      measured_t0_ = t_s;
+      sum_.peak_current_a = i;
+    } else {
+      const double dt = t_s - prev_t_;
+      if (dt > 0) {
+        sum_.energy_ws += 0.5 * (p + prev_p_) * dt;
+        sum_.charge_as += 0.5 * (i + prev_i_) * dt;
+      }
+    }
+    measuring_ = true;
+    ++sum_.measured_records;
+    sum_.peak_current_a = std::max(sum_.peak_current_a, i);
+    const double measured_s = t_s - measured_t0_;
+    if (measured_s > 0) {
+      sum_.mean_current_a = sum_.charge_as / measured_s;
+      sum_.mean_power_w = sum_.energy_ws / measured_s;
+    } else {
+      sum_.mean_current_a = i;
+      sum_.mean_power_w = p;
+    }
   }
   prev_t_ = t_s;
   prev_i_ = i;
@@ -88,16 +110,9 @@ CurrentSummary CurrentLogger::finish() {
   finished_ = true;
   out_.flush();
   out_.close();
-  nlohmann::json j = {{"records", sum_.records},
-                      {"fresh_records", sum_.fresh_records},
-                      {"duration_s", sum_.duration_s},
-                      {"energy_ws", sum_.energy_ws},
-                      {"charge_as", sum_.charge_as},
-                      {"mean_current_a", sum_.mean_current_a},
-                      {"mean_power_w", sum_.mean_power_w},
-                      {"peak_current_a", sum_.peak_current_a},
-                      {"supply_voltage_v", supply_v_},
-                      {"log", path_}};
+  nlohmann::json j = summaryJson(sum_);
+  j["supply_voltage_v"] = supply_v_;
+  j["log"] = path_;
   std::ofstream s;
   records::openOutput(s, path_ + ".summary.json");
   s << j.dump(2) << '\n';

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "bridge/Codec.h"
@@ -27,13 +28,19 @@ namespace amos::bridge {
 struct CurrentSummary {
   std::uint64_t records = 0;
   std::uint64_t fresh_records = 0;
+  std::uint64_t measured_records = 0;  // from the first valid answer on (the current figures' records)
   double duration_s = 0.0;       // last t_s − first t_s
+  // Over the measured records only (0, null in JSON, when there are none):
   double energy_ws = 0.0;        // ∫ P dt, trapezoidal over consecutive records
   double charge_as = 0.0;        // ∫ I dt
-  double mean_current_a = 0.0;   // charge / duration (the single value if only one record)
+  double mean_current_a = 0.0;   // charge / measured duration (the single value if only one record)
   double mean_power_w = 0.0;
   double peak_current_a = 0.0;
 };
+
+// The summary as JSON (FILE.summary.json, amos robot --json's log_summary): the current
+// figures are null when no answer was valid.
+nlohmann::json summaryJson(const CurrentSummary& s);
 
 class CurrentLogger {
  public:
@@ -58,6 +65,8 @@ class CurrentLogger {
   std::ofstream out_;
   bool finished_ = false;
   bool have_prev_ = false;
+  bool measuring_ = false;  // a valid answer has come
+  double measured_t0_ = 0.0;
   double first_t_ = 0.0, prev_t_ = 0.0, prev_i_ = 0.0, prev_p_ = 0.0, last_flush_t_ = 0.0;
   std::uint64_t flushes_ = 0;
   CurrentSummary sum_;

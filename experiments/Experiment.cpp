@@ -50,10 +50,11 @@ int wholeInt(const json& v) {
 }
 
 // Reads the fields present in j into cfg (unknown keys are errors).
-void readFields(const json& j, ExperimentConfig& c, const std::string& where) {
+// The quick block is read at the top level only (a "quick" inside it is an unknown field).
+void readFields(const json& j, ExperimentConfig& c, const std::string& where, bool top = true) {
   if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");
   for (const auto& [k, v] : j.items()) {
-    if (k == "quick" || k == "_note" || k.rfind("_", 0) == 0) continue;
+    if ((top && k == "quick") || k == "_note" || k.rfind("_", 0) == 0) continue;
     if (!kKeys.count(k)) throw std::runtime_error(where + ": unknown field '" + k + "'");
     const std::string f = where + "." + k;
     try {
@@ -190,9 +191,14 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
   }
   ExperimentConfig c;
   readFields(j, c, path);
-  if (quick) {
-    if (!j.contains("quick")) throw std::runtime_error(path + ": has no \"quick\" block for --quick");
-    readFields(j["quick"], c, path + ".quick");
+  // The quick block is read with or without --quick, so that an unknown key or a wrong type in
+  // it is found when the file is written, not when --quick is first given (issue 33, class 14).
+  if (j.contains("quick")) {
+    ExperimentConfig q = c;
+    readFields(j["quick"], q, path + ".quick", false);
+    if (quick) c = std::move(q);
+  } else if (quick) {
+    throw std::runtime_error(path + ": has no \"quick\" block for --quick");
   }
   // A relative table path names a file beside the experiment file (as data/experiments/
   // energy.json names ../learned_weights_11cm_wave.json), so it holds from any working

@@ -13,7 +13,9 @@
 
 #include "records/AtomicFile.h"
 #include "model/Description.h"
+#include "world/Gaits.h"
 #include "world/Obstacles.h"
+#include "experiments/Experiment.h"
 
 namespace amos::app {
 namespace {
@@ -50,6 +52,39 @@ int count(const nlohmann::json& cell, const char* key, const std::string& where)
   const double v = number(cell, key, where, false);
   if (!(v >= 0 && v <= 1e9) || v != std::floor(v)) throw std::runtime_error(where + "." + key + ": must be a whole number >= 0");
   return static_cast<int>(v);
+}
+
+// A text field: absent or null gives the fallback; any other type is an error.
+std::string text(const nlohmann::json& cell, const char* key, const std::string& where, const std::string& fallback = "") {
+  if (!cell.contains(key) || cell[key].is_null()) return fallback;
+  if (!cell[key].is_string()) throw std::runtime_error(where + "." + key + ": expected a string");
+  return cell[key].get<std::string>();
+}
+
+// What a cell says must hold together (issue 33, class 14): its gait is the gait of its c,
+// its counts and fraction agree, its spreads and times are possible.
+void checkCell(const WeightsCell& c, bool has_fraction, const std::string& where) {
+  if (!c.gait.empty()) {
+    const world::Gait* g = world::findGait(c.gait);
+    if (!g) throw std::runtime_error(where + ".gait: unknown gait \"" + c.gait + "\" (" + world::gaitNames(", ") + ")");
+    if (std::fabs(g->c - c.c) > 1e-9)
+      throw std::runtime_error(where + ".gait: \"" + c.gait + "\" is c = " + formatNumber(g->c) + ", but the cell's c is " +
+                               formatNumber(c.c));
+  }
+  if (c.basis != "converged" && c.basis != "all")
+    throw std::runtime_error(where + ".basis: must be \"converged\" or \"all\", got \"" + c.basis + "\"");
+  if (c.n_converged > c.n)
+    throw std::runtime_error(where + ".n_converged: " + std::to_string(c.n_converged) + " converged runs of n = " +
+                             std::to_string(c.n) + " (at most n)");
+  if (!(c.converged_fraction >= 0 && c.converged_fraction <= 1))
+    throw std::runtime_error(where + ".converged_fraction: must be in [0, 1]");
+  if (has_fraction && c.n > 0 && std::fabs(c.converged_fraction - double(c.n_converged) / c.n) > 1e-6)
+    throw std::runtime_error(where + ".converged_fraction: " + formatNumber(c.converged_fraction) + " is not n_converged/n = " +
+                             std::to_string(c.n_converged) + "/" + std::to_string(c.n));
+  if (c.sd < 0) throw std::runtime_error(where + ".sd: must be >= 0");  // NaN (null) is allowed: fewer than two runs
+  for (const auto& [key, v] : {std::pair<const char*, const std::optional<double>&>{"convergence_time_mean_s", c.convergence_time_mean_s},
+                               {"convergence_time_sd_s", c.convergence_time_sd_s}})
+    if (v && !(*v >= 0 && *v <= 1e9)) throw std::runtime_error(where + "." + key + ": must be in [0, 1e9] s");
 }
 
 }  // namespace
@@ -92,6 +127,7 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
   if (!j.contains("format") || j["format"] != kFormat)
     throw std::runtime_error(source + ": format must be \"" + kFormat + "\"");
   t.mu = number(j, "mu", source);
+  if (!(t.mu >= 0 && t.mu <= 10)) throw std::runtime_error(source + ": mu: must be in [0, 10] (as --mu)");
   if (!j.contains("cells") || !j["cells"].is_array() || j["cells"].empty())
     throw std::runtime_error(source + ": cells must be a non-empty array");
   for (size_t i = 0; i < j["cells"].size(); ++i) {
@@ -106,15 +142,19 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
     c.n = count(cj, "n", where);
     c.n_converged = count(cj, "n_converged", where);
     c.converged_fraction = number(cj, "converged_fraction", where, false);
-    if (cj.contains("gait") && cj["gait"].is_string()) c.gait = cj["gait"].get<std::string>();
-    if (cj.contains("basis") && cj["basis"].is_string()) c.basis = cj["basis"].get<std::string>();
-    if (cj.contains("convergence_time_mean_s") && cj["convergence_time_mean_s"].is_number())
-      c.convergence_time_mean_s = cj["convergence_time_mean_s"].get<double>();
-    if (cj.contains("convergence_time_sd_s") && cj["convergence_time_sd_s"].is_number())
-      c.convergence_time_sd_s = cj["convergence_time_sd_s"].get<double>();
+    c.gait = text(cj, "gait", where);
+    c.basis = text(cj, "basis", where, "converged");
+    if (cj.contains("convergence_time_mean_s") && !cj["convergence_time_mean_s"].is_null())
+      c.convergence_time_mean_s = number(cj, "convergence_time_mean_s", where);
+    if (cj.contains("convergence_time_sd_s") && !cj["convergence_time_sd_s"].is_null())
+      c.convergence_time_sd_s = number(cj, "convergence_time_sd_s", where);
     if (!(c.h_m >= 0 && c.h_m <= 1)) throw std::runtime_error(where + ".h_m: must be in [0, 1] m");
     if (!(c.c > 0 && c.c <= 0.19)) throw std::runtime_error(where + ".c: must be in (0, 0.19]");
     if (!(c.mean >= 0 && c.mean <= 100)) throw std::runtime_error(where + ".mean: rho1 must be in [0, 100]");
+    const bool has_fraction = cj.contains("converged_fraction") && !cj["converged_fraction"].is_null();
+    checkCell(c, has_fraction, where);
+    if (!has_fraction && c.n > 0) c.converged_fraction = double(c.n_converged) / c.n;  // as written back
+
     for (const WeightsCell& o : t.cells)
       if (o.h_m == c.h_m && o.c == c.c) throw std::runtime_error(where + ": a second cell for the same (h_m, c)");
     t.cells.push_back(c);

@@ -19,6 +19,7 @@ class JsonFields {
   double inRange(const std::string& path, double lo, double hi) const;
   std::string string(const std::string& path) const;
   [[noreturn]] void fail(const std::string& path, const std::string& what) const;
+  const std::string& file() const { return file_; }
 
  private:
   const nlohmann::json& root_;

@@ -1,5 +1,10 @@
 #include "render/RobotPose.h"
 
+#include <cmath>
+#include <utility>
+
+#include "plot/Gnuplot.h"
+
 namespace amos::reports {
 namespace {
 
@@ -56,6 +61,33 @@ Pose poseAt(const CsvTable& ts, std::size_t row, const std::string& body) {
 void requirePoseColumns(const CsvTable& ts) {
   for (const char* b : {"rear", "front"})
     for (const char* k : {"_x", "_z", "_qw"}) ts.index(std::string(b) + k);
+  checkPoseRows(ts);
+}
+
+// Before any frame is drawn (issue 33, classes 14 and 15): time going backwards would draw
+// frames out of order (the frame plan assumes increasing time), and a NaN pose would reach
+// gnuplot as "x range is invalid", naming neither the file nor the line.
+void checkPoseRows(const CsvTable& ts) {
+  std::vector<std::pair<int, std::string>> pose;  // column, name
+  std::vector<std::string> bodies = {"rear", "front"};
+  for (const char* leg : kLegs)
+    for (const char* seg : {"_coxa", "_femur", "_tibia"}) bodies.push_back(std::string(leg) + seg);
+  for (const std::string& b : bodies)
+    for (const char* k : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"})
+      if (ts.has(b + k)) pose.push_back({ts.col.at(b + k), b + k});
+  const std::string time = ts.header.empty() ? "time" : ts.header[0];
+  for (std::size_t r = 0; r < ts.rows.size(); ++r) {
+    const std::string at = ts.path + ":" + std::to_string(r < ts.lines.size() ? ts.lines[r] : static_cast<int>(r) + 2);
+    const double t = ts.rows[r][0];
+    if (!std::isfinite(t)) throw InputError(at + ": " + time + " is not a number (a time series needs a time on every row)");
+    if (r > 0 && !(t > ts.rows[r - 1][0]))
+      throw InputError(at + ": " + time + " " + num(t) + " is not after " + num(ts.rows[r - 1][0]) +
+                       " on the row before (time must increase from row to row)");
+    for (const auto& [c, name] : pose)
+      if (!std::isfinite(ts.rows[r][c]))
+        throw InputError(at + ": " + name + " is " + (std::isnan(ts.rows[r][c]) ? "NaN" : "infinite") +
+                         " (every pose column must hold a finite number to draw the robot)");
+  }
 }
 
 V3 frontTip(const CsvTable& ts, std::size_t row, const RobotGeometry& g) {

@@ -50,7 +50,9 @@ V3 frontTip(const CsvTable& ts, std::size_t row, const RobotGeometry& g);
 V3 rearEnd(const CsvTable& ts, std::size_t row, const RobotGeometry& g);
 V3 footAt(const CsvTable& ts, std::size_t row, const RobotGeometry& g, int leg);  // leg 0..5: R0 R1 R2 L0 L1 L2
 
-// Throws InputError naming the file when a column the drawing needs is absent.
+// Throws InputError naming the file when a column the drawing needs is absent, or (checkPoseRows)
+// naming file and line when time does not increase or a pose value is not finite.
 void requirePoseColumns(const CsvTable& ts);
+void checkPoseRows(const CsvTable& ts);
 
 }  // namespace amos::reports

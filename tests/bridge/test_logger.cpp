@@ -107,3 +107,41 @@ TEST(CurrentLogger, FlushesAtLeastEverySecond) {
 TEST(CurrentLogger, UnwritablePathThrows) {
   EXPECT_THROW(CurrentLogger("/nonexistent-dir/x.csv", test::defaultConfig()), std::runtime_error);
 }
+
+// Issue 33, class 14: before the first valid answer the raw channels are the link's zeros
+// (count 0 reads as -67.6 A); they are not a measurement. No valid answer at all: the
+// current figures are null, not -67.6 A and -663 W·s.
+TEST(CurrentLogger, RecordsBeforeTheFirstValidAnswerAreNotAMeasurement) {
+  const SerialConfig& cfg = test::defaultConfig();
+  MotorFrame m;
+  RawSensors zero{}, raw{};
+  raw[cfg.current.channel - 1] = 150;
+  const double i = (150 * 5.0 / 256.0 - 2.5) / 0.037;
+  {
+    const std::string path = ::testing::TempDir() + "bridge_logger_nothing.csv";
+    CurrentLogger log(path, cfg);
+    for (int k = 0; k < 10; ++k) log.log(0.1 * k, k + 1, false, m, zero);
+    const CurrentSummary s = log.finish();
+    EXPECT_EQ(s.records, 10u);
+    EXPECT_EQ(s.measured_records, 0u);
+    std::ifstream js(path + ".summary.json");
+    const nlohmann::json j = nlohmann::json::parse(js);
+    EXPECT_EQ(j["records"].get<int>(), 10);
+    EXPECT_EQ(j["measured_records"].get<int>(), 0);
+    for (const char* k : {"energy_ws", "charge_as", "mean_current_a", "mean_power_w", "peak_current_a"})
+      EXPECT_TRUE(j[k].is_null()) << k << " = " << j[k];
+    EXPECT_EQ(lines(path).size(), 11u);  // the records are still logged as they came
+  }
+  {
+    const std::string path = ::testing::TempDir() + "bridge_logger_late.csv";
+    CurrentLogger log(path, cfg);
+    for (int k = 0; k < 3; ++k) log.log(0.1 * k, k + 1, false, m, zero);     // no answer yet
+    for (int k = 3; k < 8; ++k) log.log(0.1 * k, k + 1, k != 5, m, raw);      // answers (one kept)
+    const CurrentSummary s = log.finish();
+    EXPECT_EQ(s.measured_records, 5u);
+    EXPECT_NEAR(s.mean_current_a, i, 1e-9);
+    EXPECT_NEAR(s.peak_current_a, i, 1e-9);
+    EXPECT_NEAR(s.energy_ws, 5.0 * i * 0.4, 1e-9);  // from t = 0.3 to 0.7 only
+    EXPECT_NEAR(s.duration_s, 0.7, 1e-9);           // the log's own duration
+  }
+}

@@ -40,6 +40,13 @@ struct BadInput {
 
 void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
 
+// A time as the time series write it (no trailing zeros), for the messages the cases expect.
+std::string reports_num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 std::string repeat(const std::string& s, int n, const char* sep) {
   std::string out;
   for (int i = 0; i < n; ++i) out += (i ? sep : "") + s;
@@ -418,6 +425,26 @@ const std::vector<BadInput>& cases() {
       {"ReportDuplicateKeyRecord", {"report", "{tmp}/res_dupkeyrec", "--out", "{case}/b"}, 1, "records.jsonl:2: duplicate key \"time_s\""},
       {"ReportInputsDuplicateKey", {"report", "{tmp}/inputs_dup", "--out", "{case}/b"}, 1, "report_inputs.json: duplicate key \"inputs\""},
       {"ReportDescriptionDuplicateKey", {"report", "{tmp}/res_w", "--out", "{case}/b", "--description", "{tmp}/desc_dupkey.json"}, 1, "duplicate key \"trunk.mass\""},
+      // ---- issue 33, class 14: impossible values (physical ranges, names checked)
+      {"DescriptionTrunkMassTiny", {"trial", "--description", "{tmp}/desc_tinymass.json"}, 1, "trunk.mass: must be in [0.0001, 1000], got 1e-300"},
+      {"DescriptionIrRangeHuge", {"trial", "--description", "{tmp}/desc_irrange.json"}, 1, "sensors.ir.range: must be in [0.0001, 10], got 1e+308"},
+      {"DescriptionContactStiffnessHuge", {"trial", "--description", "{tmp}/desc_stiff.json"}, 1, "contact.stiffness_n_per_m"},
+      {"DescriptionUsMountUnknownName", {"trial", "--description", "{tmp}/desc_usname.json"}, 1, "sensors.us.mounts.0.name: must be \"right\" or \"left\", got \"middle\""},
+      {"DescriptionUsMountNameTwice", {"trial", "--description", "{tmp}/desc_ustwice.json"}, 1, "sensors.us.mounts.1.name: \"right\" twice"},
+      {"DescriptionIrBelowTheFoot", {"trial", "--description", "{tmp}/desc_irdist.json"}, 1, "sensors.ir.distance: must not exceed legs.foot.distance"},
+      {"ReportDescriptionTrunkMassTiny", {"report", "{tmp}/res_w", "--out", "{case}/b", "--description", "{tmp}/desc_tinymass.json"}, 1, "trunk.mass"},
+      {"WeightsGaitNotItsC", {"trial", "--weights", "{tmp}/w_gait.json"}, 1, "cells[0].gait: \"tetrapod\" is c = 0.06, but the cell's c is 0.03", true, "trial --weights"},
+      {"WeightsUnknownGait", {"trial", "--weights", "{tmp}/w_gaitname.json"}, 1, "cells[0].gait: unknown gait \"gallop\"", true, "trial --weights"},
+      {"WeightsConvergedAboveN", {"trial", "--weights", "{tmp}/w_nconv.json"}, 1, "cells[0].n_converged: 7 converged runs of n = 5", true, "trial --weights"},
+      {"WeightsFractionNotTheCounts", {"trial", "--weights", "{tmp}/w_frac.json"}, 1, "cells[0].converged_fraction", true, "trial --weights"},
+      {"WeightsMuNegative", {"trial", "--weights", "{tmp}/w_mu.json"}, 1, "mu: must be in [0, 10]", true, "trial --weights"},
+      {"RunWeightsGaitNotItsC", {"run", "heatmap", "--quick", "--weights", "{tmp}/w_gait.json", "--out", "{case}/r"}, 2, "cells[0].gait"},
+      {"RunExperimentFileQuickUnknownKey", {"run", "--experiment-file", "{tmp}/exp_quickkey.json", "--out", "{case}/r"}, 2, "exp_quickkey.json.quick: unknown field 'trails'"},
+      {"RunExperimentFileQuickWrongType", {"run", "--experiment-file", "{tmp}/exp_quicktype.json", "--list"}, 2, "exp_quicktype.json.quick.mu: wrong type"},
+      {"RenderTimeGoesBackwards", {"render", "{trials}/ts_back", "--out", "{case}/a.gif"}, 1, "ts_back/timeseries.csv:5: time_s 0.2 is not after 0.4"},
+      {"RenderTimeRepeated", {"render", "{trials}/ts_same", "--out", "{case}/a.gif"}, 1, "ts_same/timeseries.csv:3: time_s 0.1 is not after 0.1"},
+      // ---- issue 33, class 15: the message names the real cause
+      {"RenderPoseNaN", {"render", "{trials}/ts_nan", "--out", "{case}/a.gif"}, 1, "ts_nan/timeseries.csv:4: rear_x is NaN"},
       // ---- amos render (option values are checked before the trial is read)
       {"RenderNoTrial", {"render", "--out", "{case}/a.gif"}, 2, "TRIAL_DIR"},
       {"RenderTwoTrials", {"render", "{tmp}/adir", "{tmp}/adir", "--out", "{case}/a.gif"}, 2, "one TRIAL_DIR"},
@@ -626,10 +653,23 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
           header += "," + b + k;
           row += std::string(",") + (std::string(k) == "_qw" ? "1" : "0");
         }
-      for (const char* sub : {"/ts_ok", "/ts_bad", "/ts_cols", "/ts_badsummary"}) ASSERT_EQ(::mkdir((d + sub).c_str(), 0755), 0);
+      for (const char* sub : {"/ts_ok", "/ts_bad", "/ts_cols", "/ts_badsummary", "/ts_back", "/ts_same", "/ts_nan"})
+        ASSERT_EQ(::mkdir((d + sub).c_str(), 0755), 0);
       std::string text = header + "\n";
       for (int i = 1; i <= 20; ++i) text += std::to_string(0.1 * i) + row + "\n";
       writeFile(d + "/ts_ok/timeseries.csv", text);
+      // time going backwards on line 5, time repeated on line 3; a NaN pose on line 4
+      std::string back = header + "\n", same = header + "\n", nanPose = header + "\n";
+      for (double t : {0.1, 0.2, 0.4, 0.2, 0.5}) back += reports_num(t) + row + "\n";
+      for (double t : {0.1, 0.1, 0.2}) same += reports_num(t) + row + "\n";
+      for (int i = 1; i <= 5; ++i) {
+        std::string r = row;
+        if (i == 3) r.replace(r.find(",0"), 2, ",nan");  // rear_x
+        nanPose += std::to_string(0.1 * i) + r + "\n";
+      }
+      writeFile(d + "/ts_back/timeseries.csv", back);
+      writeFile(d + "/ts_same/timeseries.csv", same);
+      writeFile(d + "/ts_nan/timeseries.csv", nanPose);
       writeFile(d + "/ts_ok/summary.json", "{\"obstacle\": \"none\"}\n");
       writeFile(d + "/ts_bad/timeseries.csv", "time_s,rear_x\n0.1,1\n0.2,oops\n");
       writeFile(d + "/ts_cols/timeseries.csv", "time_s,x\n0.1,1\n0.2,2\n");
@@ -650,6 +690,27 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
     variant("desc_maxstep_tiny.json", [](nlohmann::json& j) { j["simulation"]["max_step_s"] = 5e-11; });
     variant("desc_gravity.json", [](nlohmann::json& j) { j["simulation"]["gravity"] = 0; });
     variant("desc_period.json", [](nlohmann::json& j) { j["simulation"]["control_period_s"] = 1e-6; });
+    // issue 33, class 14
+    variant("desc_tinymass.json", [](nlohmann::json& j) { j["trunk"]["mass"] = 1e-300; });
+    variant("desc_irrange.json", [](nlohmann::json& j) { j["sensors"]["ir"]["range"] = 1e308; });
+    variant("desc_stiff.json", [](nlohmann::json& j) { j["contact"]["stiffness_n_per_m"] = 1e300; });
+    variant("desc_usname.json", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["name"] = "middle"; });
+    variant("desc_ustwice.json", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][1]["name"] = "right"; });
+    variant("desc_irdist.json", [](nlohmann::json& j) { j["sensors"]["ir"]["distance"] = 0.5; });
+    {
+      const nlohmann::json w = nlohmann::json::parse(readFile(std::string(AMOS_DATA_DIR) + "/learned_weights.json"));
+      auto weights = [&](const char* name, auto&& edit) {
+        nlohmann::json j = w;
+        edit(j);
+        writeFile(d + "/" + name, j.dump(1));
+      };
+      // cells[0] is (h 0.01, wave, c 0.03, n 5, 5 converged)
+      weights("w_gait.json", [](nlohmann::json& j) { j["cells"][0]["gait"] = "tetrapod"; });
+      weights("w_gaitname.json", [](nlohmann::json& j) { j["cells"][0]["gait"] = "gallop"; });
+      weights("w_nconv.json", [](nlohmann::json& j) { j["cells"][0]["n_converged"] = 7; });
+      weights("w_frac.json", [](nlohmann::json& j) { j["cells"][0]["converged_fraction"] = 0.2; });
+      weights("w_mu.json", [](nlohmann::json& j) { j["mu"] = -1; });
+    }
     {  // a number no double holds: nlohmann throws out_of_range, not parse_error
       std::string text = desc.dump(1);
       const std::string key = "\"stall_torque_nm\": ";
@@ -688,6 +749,8 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
       writeFile(big_->path() + "/" + name, "");
       ASSERT_EQ(::truncate((big_->path() + "/" + name).c_str(), size), 0);
     }
+    writeFile(d + "/exp_quickkey.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "quick": {"trails": 1}})");
+    writeFile(d + "/exp_quicktype.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "quick": {"mu": "small"}})");
     writeFile(d + "/exp_noquick.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}"})");
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "experiments/Weights.h"
+#include "world/Gaits.h"
 #include "tests/fuzz/FuzzUtil.h"
 
 using namespace amos;
@@ -15,6 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!loaded) return 0;
   const app::WeightsTable& t = *loaded;
   AMOS_FUZZ_CHECK(!t.cells.empty());
+  for (const app::WeightsCell& c : t.cells) {  // a cell holds together (issue 33, class 14)
+    AMOS_FUZZ_CHECK(c.n_converged <= c.n && c.converged_fraction >= 0 && c.converged_fraction <= 1);
+    if (!c.gait.empty()) AMOS_FUZZ_CHECK(world::findGait(c.gait) && std::abs(world::findGait(c.gait)->c - c.c) <= 1e-9);
+  }
   std::vector<double> hs = {-1, 0, 0.02, 0.08, 0.5, 1, 10}, cs = {1e-9, 0.03, 0.1, 0.19, 5};
   for (const app::WeightsCell& c : t.cells) hs.push_back(c.h_m), cs.push_back(c.c);
   std::vector<std::pair<double, double>> points;

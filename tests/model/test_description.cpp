@@ -75,3 +75,59 @@ TEST(Description, ContactNormalIsExplicitUnlessTheFileSaysImplicit) {
   const auto impl = writeVariant("cn_implicit.json", [](nlohmann::json& j) { j["simulation"]["contact_normal"] = "implicit"; });
   EXPECT_TRUE(loadDescription(impl).simulation.implicit_contact_normal);
 }
+
+// Issue 33, class 14: every physical field has a physical range; the US mounts are what
+// their names say.
+TEST(Description, ImpossibleValuesAreRefusedNamingTheField) {
+  const std::pair<const char*, std::function<void(nlohmann::json&)>> cases[] = {
+      {"trunk.mass", [](nlohmann::json& j) { j["trunk"]["mass"] = 1e-300; }},
+      {"trunk.mass", [](nlohmann::json& j) { j["trunk"]["mass"] = 1e6; }},
+      {"trunk.length", [](nlohmann::json& j) { j["trunk"]["length"] = 1e308; }},
+      {"legs.femur.mass", [](nlohmann::json& j) { j["legs"]["femur"]["mass"] = 1e-300; }},
+      {"legs.foot.radius", [](nlohmann::json& j) { j["legs"]["foot"]["radius"] = 1e9; }},
+      {"sensors.ir.range", [](nlohmann::json& j) { j["sensors"]["ir"]["range"] = 1e308; }},
+      {"sensors.us.range", [](nlohmann::json& j) { j["sensors"]["us"]["range"] = 1e308; }},
+      {"sensors.ir.distance", [](nlohmann::json& j) { j["sensors"]["ir"]["distance"] = 0.2; }},  // below the foot
+      {"sensors.foot_contact.full_scale_n", [](nlohmann::json& j) { j["sensors"]["foot_contact"]["full_scale_n"] = 1e-300; }},
+      {"servo.stall_torque_nm", [](nlohmann::json& j) { j["servo"]["stall_torque_nm"] = 1e300; }},
+      {"servo.no_load_speed_rad_s", [](nlohmann::json& j) { j["servo"]["no_load_speed_rad_s"] = 1e-300; }},
+      {"servo.stop_dissipation_s_per_m", [](nlohmann::json& j) { j["servo"]["stop_dissipation_s_per_m"] = 1e300; }},
+      {"contact.stiffness_n_per_m", [](nlohmann::json& j) { j["contact"]["stiffness_n_per_m"] = 1e-300; }},
+      {"contact.tangential_damping_n_s_per_m", [](nlohmann::json& j) { j["contact"]["tangential_damping_n_s_per_m"] = 1e300; }},
+      {"contact.knee_sphere_radius", [](nlohmann::json& j) { j["contact"]["knee_sphere_radius"] = 1e300; }},
+      {"sensors.us.mounts.0.position", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["position"][1] = 1e308; }},
+      {"sensors.us.mounts.0.name", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["name"] = "centre"; }},
+      {"sensors.us.mounts.1.name: \"left\" twice", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][0]["name"] = "left"; }},
+      {"sensors.us.mounts.1", [](nlohmann::json& j) { j["sensors"]["us"]["mounts"][1] = 3; }},
+  };
+  int k = 0;
+  for (const auto& [field, edit] : cases) {
+    const std::string path = writeVariant("impossible_" + std::to_string(k++) + ".json", edit);
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find(path + ": "), std::string::npos) << e;
+    EXPECT_NE(e.find(field), std::string::npos) << field << ": " << e;
+  }
+  // The divergence tests' absurd robots stay loadable (they must reach the simulation).
+  const auto stiff = writeVariant("stiff_ok.json", [](nlohmann::json& j) {
+    j["contact"]["stiffness_n_per_m"] = 1e9;
+    j["servo"]["stall_torque_nm"] = 1e4;
+    j["servo"]["position_gain_per_rad"] = 1e6;
+    j["servo"]["stop_stiffness_nm_per_rad"] = 1e9;
+  });
+  EXPECT_EQ(errorOf(stiff), "") << errorOf(stiff);
+}
+
+TEST(Description, UsMountsAreAssignedByNameNotByOrder) {
+  const auto swapped = writeVariant("us_swapped.json", [](nlohmann::json& j) {
+    auto& m = j["sensors"]["us"]["mounts"];
+    std::swap(m[0], m[1]);
+  });
+  const Description a = loadDescription(amos::model::defaultDescriptionPath()), b = loadDescription(swapped);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(b.sensors.us[i].name, a.sensors.us[i].name);
+    EXPECT_EQ(b.sensors.us[i].yaw_deg, a.sensors.us[i].yaw_deg);
+    EXPECT_EQ(b.sensors.us[i].position, a.sensors.us[i].position);
+  }
+  EXPECT_EQ(a.sensors.us[0].name, "right");
+  EXPECT_LT(a.sensors.us[0].position[1], 0);  // right is -y
+}

@@ -455,6 +455,56 @@ TEST(Weights, CountsMustBeWholeNumbers) {
   std::remove(p.c_str());
 }
 
+// Issue 33, class 14: a cell must hold together (gait and c, counts, fraction, spreads); the
+// committed tables do.
+TEST(Weights, CellsThatContradictThemselvesAreRefused) {
+  const std::string ok = R"("h_m": 0.05, "c": 0.03, "mean": 0.1)";
+  const std::pair<std::string, std::string> cases[] = {
+      {R"("gait": "tetrapod")", "cells[0].gait: \"tetrapod\" is c = 0.06, but the cell's c is 0.03"},
+      {R"("gait": "gallop")", "cells[0].gait: unknown gait \"gallop\""},
+      {R"("gait": 3)", "cells[0].gait: expected a string"},
+      {R"("n": 5, "n_converged": 6)", "cells[0].n_converged: 6 converged runs of n = 5 (at most n)"},
+      {R"("n_converged": 1)", "cells[0].n_converged: 1 converged runs of n = 0"},
+      {R"("n": 5, "n_converged": 5, "converged_fraction": 0.4)", "cells[0].converged_fraction: 0.4 is not n_converged/n = 5/5"},
+      {R"("converged_fraction": 1.5)", "cells[0].converged_fraction: must be in [0, 1]"},
+      {R"("sd": -0.1)", "cells[0].sd: must be >= 0"},
+      {R"("basis": "some")", "cells[0].basis: must be \"converged\" or \"all\""},
+      {R"("convergence_time_mean_s": -5)", "cells[0].convergence_time_mean_s: must be in [0, 1e9] s"},
+      {R"("convergence_time_sd_s": "long")", "cells[0].convergence_time_sd_s: expected a number"},
+  };
+  const std::string p = writeTemp("w.json", "");
+  for (const auto& [extra, message] : cases) {
+    writeTemp("w.json", R"({"format": "amos-weights-1", "mu": 0.01, "cells": [{)" + ok + ", " + extra + "}]}");
+    const std::string e = errorOf([&] { loadWeights(p); });
+    EXPECT_NE(e.find(p + ": " + message), std::string::npos) << extra << ": " << e;
+  }
+  writeTemp("w.json", R"({"format": "amos-weights-1", "mu": 1e300, "cells": [{)" + ok + "}]}");
+  EXPECT_NE(errorOf([&] { loadWeights(p); }).find("mu: must be in [0, 10]"), std::string::npos);
+  // A custom c has no gait; a named gait at its own c, with counts that agree, is fine.
+  writeTemp("w.json", R"({"format": "amos-weights-1", "mu": 0.01, "cells": [{"h_m": 0.05, "c": 0.1, "mean": 0.1, "gait": ""},
+      {"h_m": 0.05, "c": 0.18, "mean": 0.1, "gait": "fast-tripod", "n": 4, "n_converged": 3, "converged_fraction": 0.75}]})");
+  EXPECT_EQ(errorOf([&] { loadWeights(p); }), "");
+  for (const char* f : {"learned_weights.json", "learned_weights_11cm_wave.json"})
+    EXPECT_EQ(errorOf([&] { loadWeights(amos::dataDir() + "/" + f); }), "") << f;
+  std::remove(p.c_str());
+}
+
+// Issue 33, class 14: the quick block is read without --quick too (an unknown key or a
+// wrong type in it is found at once); a "quick" inside it is unknown.
+TEST(Experiments, TheQuickBlockIsCheckedWithoutQuick) {
+  const std::string base = R"("experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}")";
+  const std::string p = writeTemp("exp.json", "{" + base + R"(, "quick": {"trails": 1}})");
+  EXPECT_NE(errorOf([&] { loadExperiment(p, false); }).find(p + ".quick: unknown field 'trails'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadExperiment(p, true); }).find(p + ".quick: unknown field 'trails'"), std::string::npos);
+  writeTemp("exp.json", "{" + base + R"(, "quick": {"quick": {"trials": 1}}})");
+  EXPECT_NE(errorOf([&] { loadExperiment(p, false); }).find(p + ".quick: unknown field 'quick'"), std::string::npos);
+  writeTemp("exp.json", "{" + base + R"(, "trials": 7, "quick": {"trials": 2}})");
+  EXPECT_EQ(loadExperiment(p, false).trials, 7);  // read, not applied
+  EXPECT_EQ(loadExperiment(p, true).trials, 2);
+  for (const std::string& name : experimentNames()) EXPECT_EQ(errorOf([&] { loadExperiment(experimentFilePath(name), false); }), "") << name;
+  std::remove(p.c_str());
+}
+
 // Issue 16, class 3: every reader caps what it reads, naming the file and the limit; a
 // sparse file over the limit is refused without being read.
 TEST(Readers, FilesOverTheirLimitAreTooLarge) {
