@@ -1,4 +1,5 @@
 #include "bridge/Config.h"
+#include "common/WholeNumber.h"
 #include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
@@ -88,9 +89,9 @@ class Reader {
     return d;
   }
   int integer(const json& v, const std::string& field, int lo, int hi) const {
-    if (!v.is_number_integer() && !v.is_number_unsigned())
-      fail(field, "expected an integer, got " + v.dump());
-    const long long i = v.get<long long>();
+    const auto w = wholeNumber(v);  // 20.0 is 20
+    if (!w) fail(field, "expected an integer, got " + v.dump());
+    const long long i = *w;
     if (i < lo || i > hi)
       fail(field, std::to_string(i) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
     return static_cast<int>(i);

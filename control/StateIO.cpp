@@ -1,4 +1,5 @@
 #include "control/StateIO.h"
+#include "common/WholeNumber.h"
 #include "common/ParseJson.h"
 #include "common/ReadFile.h"
 #include "records/AtomicFile.h"
@@ -59,8 +60,9 @@ struct Reader {
   }
   void integer(const char* k, long& v) const {
     const json& x = at(k);
-    if (!x.is_number_integer()) fail(k, "must be an integer");
-    v = x.get<long>();
+    const auto w = wholeNumber(x);  // 20.0 is 20
+    if (!w || *w < std::numeric_limits<long>::min() || *w > std::numeric_limits<long>::max()) fail(k, "must be an integer");
+    v = static_cast<long>(*w);
   }
   void integer(const char* k, int& v) const {
     long l = 0;

@@ -1,6 +1,7 @@
 #include "experiments/Experiment.h"
 #include "model/Bounds.h"
 #include "common/ParseJson.h"
+#include "common/WholeNumber.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -35,21 +36,21 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 }
 
 // Whole numbers of a JSON file, checked before converting (a double beyond the target type,
-// or a negative number for an unsigned one, must not reach the conversion).
+// or a negative number for an unsigned one, must not reach the conversion); 20.0 is 20
+// (common/WholeNumber.h).
 std::uint64_t wholeUnsigned(const json& v) {
-  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
-  if (!v.is_number_unsigned()) throw std::runtime_error("must be >= 0");
-  return v.get<std::uint64_t>();
+  if (v.is_number() && v.get<double>() < 0) throw std::runtime_error("must be >= 0");
+  const auto u = wholeUnsignedNumber(v);
+  if (!u) throw std::runtime_error("must be a whole number");
+  return *u;
 }
 int wholeInt(const json& v) {
-  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
-  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 2147483647ull
-                             : (v.get<std::int64_t>() < -2147483647ll || v.get<std::int64_t>() > 2147483647ll))
-    throw std::runtime_error("out of range");
-  return static_cast<int>(v.get<std::int64_t>());
+  const auto w = wholeNumber(v);
+  if (!w || *w < -2147483647ll || *w > 2147483647ll)
+    throw std::runtime_error("must be a whole number in [-2147483647, 2147483647], got " + v.dump());
+  return static_cast<int>(*w);
 }
 
-// Reads the fields present in j into cfg (unknown keys are errors).
 // The quick block is read at the top level only (a "quick" inside it is an unknown field).
 void readFields(const json& j, ExperimentConfig& c, const std::string& where, bool top = true) {
   if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");

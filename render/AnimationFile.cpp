@@ -45,9 +45,9 @@ AnimationFormat animationFormat(const std::string& path) {
 }
 
 void checkAnimationTools(AnimationFormat f, const AnimationTools& tools) {
-  if (!programExists(tools.gnuplot)) throw std::runtime_error("cannot run '" + tools.gnuplot + "' (not installed? " + kGnuplotHint + ")");
-  if (f == AnimationFormat::kMp4 && !programExists(tools.ffmpeg))
-    throw std::runtime_error("cannot run '" + tools.ffmpeg + "' (not installed? " + kFfmpegHint + ")");
+  if (const std::string p = programProblem(tools.gnuplot, kGnuplotHint); !p.empty()) throw std::runtime_error(p);
+  if (f == AnimationFormat::kMp4)
+    if (const std::string p = programProblem(tools.ffmpeg, kFfmpegHint); !p.empty()) throw std::runtime_error(p);
 }
 
 void writeAnimation(const Animation& a, AnimationFormat f, double fps, const std::string& out, const AnimationTools& tools) {

@@ -1,5 +1,6 @@
 // Fig. 6B: CPG frequency against c from the controller alone (amos cpg --out).
 #include "reports/sections/Builders.h"
+#include "common/WholeNumber.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,10 +58,10 @@ std::optional<Section> cpgSection(const SectionInput& si) {
     marks.push_back({num(v.c), num(v.f10, "%.6g"), num(v.f27, "%.6g"), gait.name});
   }
   const json& cy = g.doc.contains("cycles") ? g.doc["cycles"] : json();
-  if (!cy.is_number_integer() || cy.get<long>() < 2) throw InputError(file + ": \"cycles\" must be a whole number >= 2");
+  if (!amos::wholeNumber(cy) || *amos::wholeNumber(cy) < 2) throw InputError(file + ": \"cycles\" must be a whole number >= 2");
   if (g.doc.contains("control_rates_hz") && g.doc["control_rates_hz"] != json({10.0, 27.0}))
     throw InputError(file + ": \"control_rates_hz\" must be [10, 27] (the loops amos cpg measures at)");
-  const long cycles = cy.get<long>();
+  const long cycles = static_cast<long>(*amos::wholeNumber(cy));
   const std::string nText = "n = " + amos::plural(rows.size(), "value") + " of c, each the mean of " +
                             amos::plural(static_cast<std::size_t>(cycles), "period") + " (deterministic, no noise)";
   std::ostringstream p;

@@ -445,6 +445,11 @@ const std::vector<BadInput>& cases() {
       {"RenderTimeRepeated", {"render", "{trials}/ts_same", "--out", "{case}/a.gif"}, 1, "ts_same/timeseries.csv:3: time_s 0.1 is not after 0.1"},
       // ---- issue 33, class 15: the message names the real cause
       {"RenderPoseNaN", {"render", "{trials}/ts_nan", "--out", "{case}/a.gif"}, 1, "ts_nan/timeseries.csv:4: rear_x is NaN"},
+      {"RenderGnuplotNotExecutable", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--gnuplot", "{tmp}/afile"}, 1, "afile': not executable"},
+      {"RenderGnuplotIsDirectory", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--gnuplot", "{tmp}/adir"}, 1, "adir': is a directory"},
+      {"RenderGnuplotNotInPath", {"render", "{trials}/ts_ok", "--out", "{case}/a.gif", "--gnuplot", "amos-no-such-gnuplot"}, 1, "not found in PATH (not installed?"},
+      {"ReportGnuplotNotExecutable", {"report", "{tmp}/res_w", "--out", "{case}/b", "--gnuplot", "{tmp}/afile"}, 1, "afile': not executable"},
+      {"RunExperimentFileTrialsFractional", {"run", "--experiment-file", "{tmp}/exp_trials_frac.json", "--out", "{case}/r"}, 2, "trials: must be a whole number in [-2147483647, 2147483647], got 20.5"},
       // ---- amos render (option values are checked before the trial is read)
       {"RenderNoTrial", {"render", "--out", "{case}/a.gif"}, 2, "TRIAL_DIR"},
       {"RenderTwoTrials", {"render", "{tmp}/adir", "{tmp}/adir", "--out", "{case}/a.gif"}, 2, "one TRIAL_DIR"},
@@ -749,6 +754,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {
       writeFile(big_->path() + "/" + name, "");
       ASSERT_EQ(::truncate((big_->path() + "/" + name).c_str(), size), 0);
     }
+    writeFile(d + "/exp_trials_frac.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "trials": 20.5})");
     writeFile(d + "/exp_quickkey.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "quick": {"trails": 1}})");
     writeFile(d + "/exp_quicktype.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}", "quick": {"mu": "small"}})");
     writeFile(d + "/exp_noquick.json", R"({"experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}"})");

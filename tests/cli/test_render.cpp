@@ -130,12 +130,48 @@ TEST_F(Render, SameInputGivesTheSameBytesAndNoScratchIsLeft) {
     EXPECT_EQ(f.find(".tmp-"), std::string::npos) << f;
 }
 
+// Issue 33, class 15: a tool given as a relative path is the caller's (gnuplot runs in a
+// scratch directory, where ./wrap.sh names nothing); a tool that cannot start says why, and
+// a tool's own exit 127 is its failure, not "not installed".
+TEST_F(Render, ToolsAreFoundFromTheCallersDirectoryAndTheirFailuresNamed) {
+  if (!haveTool("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string cwd = path("tools");
+  std::filesystem::create_directories(cwd);
+  writeFile(cwd + "/wrap.sh", "#!/bin/sh\nexec gnuplot \"$@\"\n");
+  writeFile(cwd + "/plain.sh", "#!/bin/sh\nexec gnuplot \"$@\"\n");
+  writeFile(cwd + "/exits127.sh", "#!/bin/sh\necho 'inner: command not found' >&2\nexit 127\n");
+  std::filesystem::permissions(cwd + "/wrap.sh", std::filesystem::perms::owner_all);
+  std::filesystem::permissions(cwd + "/exits127.sh", std::filesystem::perms::owner_all);
+  const std::vector<std::string> base = {"render", trial(), "--out", cwd + "/w.gif", "--fps", "2", "--to", "1", "--size", "320x240"};
+  auto with = [&](const std::string& gnuplot) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), {"--gnuplot", gnuplot});
+    return runAmos(a, 240.0, cwd);
+  };
+  const RunResult ok = with("./wrap.sh");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(exists(cwd + "/w.gif"));
+  const RunResult plain = with("./plain.sh");
+  EXPECT_EQ(plain.exit_code, 1);
+  EXPECT_NE(plain.err.find("cannot run './plain.sh': not executable"), std::string::npos) << plain.err;
+  const RunResult none = with("./none.sh");
+  EXPECT_NE(none.err.find("cannot run './none.sh': No such file or directory"), std::string::npos) << none.err;
+  const RunResult inner = with("./exits127.sh");
+  EXPECT_EQ(inner.exit_code, 1);
+  EXPECT_NE(inner.err.find("failed"), std::string::npos) << inner.err;
+  EXPECT_NE(inner.err.find("inner: command not found"), std::string::npos) << inner.err;
+  EXPECT_EQ(inner.err.find("not installed"), std::string::npos) << inner.err;
+}
+
 TEST_F(Render, Mp4NeedsFfmpeg) {
   const RunResult missing = runAmos({"render", trial(), "--out", path("m.mp4"), "--ffmpeg", path("no-ffmpeg")}, 60.0);
   EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.err.find("cannot run '" + path("no-ffmpeg") + "' (not installed? Debian: apt-get install ffmpeg"),
-            std::string::npos)
+  EXPECT_NE(missing.err.find("cannot run '" + path("no-ffmpeg") + "': No such file or directory"), std::string::npos)
       << missing.err;
+  const RunResult absent = runAmos({"render", trial(), "--out", path("m.mp4"), "--ffmpeg", "amos-no-such-ffmpeg"}, 60.0);
+  EXPECT_NE(absent.err.find("cannot run 'amos-no-such-ffmpeg': not found in PATH (not installed? Debian: apt-get install ffmpeg"),
+            std::string::npos)
+      << absent.err;
   EXPECT_FALSE(exists(path("m.mp4")));
   if (!haveTool("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed: MP4 output not exercised";
   const RunResult r = runAmos({"render", trial(), "--out", path("m.mp4"), "--fps", "10", "--to", "2"}, 240.0);

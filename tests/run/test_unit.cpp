@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/DataDir.h"
+#include "common/WholeNumber.h"
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentTables.h"
 #include "experiments/ResultsStore.h"
@@ -502,6 +503,32 @@ TEST(Experiments, TheQuickBlockIsCheckedWithoutQuick) {
   EXPECT_EQ(loadExperiment(p, false).trials, 7);  // read, not applied
   EXPECT_EQ(loadExperiment(p, true).trials, 2);
   for (const std::string& name : experimentNames()) EXPECT_EQ(errorOf([&] { loadExperiment(experimentFilePath(name), false); }), "") << name;
+  std::remove(p.c_str());
+}
+
+// Issue 33, class 15: 20.0 is the whole number 20 (a JSON writer may make any number a
+// double); 20.5, 1e300 and -1.0 for a seed are still refused, naming the field.
+TEST(Experiments, WholeNumbersWrittenAsDoublesAreWholeNumbers) {
+  const std::string base = R"("experiment": "weights", "heights_m": [0.05], "gaits": ["wave"], "obstacle": "step:h={h}")";
+  const std::string p = writeTemp("exp.json", "{" + base + R"(, "trials": 20.0, "seed": 7.0})");
+  const ExperimentConfig c = loadExperiment(p, false);
+  EXPECT_EQ(c.trials, 20);
+  EXPECT_EQ(c.seed, 7u);
+  writeTemp("exp.json", "{" + base + R"(, "trials": 20, "seed": 7})");
+  EXPECT_EQ(loadExperiment(p, false).hash(), c.hash());  // the same configuration
+  for (const auto& [field, text] : {std::pair<const char*, const char*>{"trials", R"("trials": 20.5)"},
+                                    {"trials", R"("trials": 1e300)"},
+                                    {"seed", R"("seed": -1.0)"},
+                                    {"seed", R"("seed": 1.5)"}}) {
+    writeTemp("exp.json", "{" + base + ", " + text + "}");
+    EXPECT_NE(errorOf([&] { loadExperiment(p, false); }).find(p + "." + field + ": "), std::string::npos) << text;
+  }
+  EXPECT_EQ(amos::wholeNumber(nlohmann::json(20.0)), 20);
+  EXPECT_EQ(amos::wholeNumber(nlohmann::json(-3.0)), -3);
+  EXPECT_FALSE(amos::wholeNumber(nlohmann::json(20.5)));
+  EXPECT_FALSE(amos::wholeNumber(nlohmann::json(1e300)));
+  EXPECT_FALSE(amos::wholeNumber(nlohmann::json("20")));
+  EXPECT_FALSE(amos::wholeUnsignedNumber(nlohmann::json(-1.0)));
   std::remove(p.c_str());
 }
 
