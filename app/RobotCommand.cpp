@@ -5,7 +5,8 @@
 // with a CurrentLogger row per cycle. Stop: --duration (a number of cycles = duration·rate),
 // SIGINT/SIGTERM/SIGHUP (the flag is looked at once per cycle; amos robot then writes the safe
 // posture), a disconnect or too many cycles without an answer (exit 1, the log is finished
-// and complete up to the last cycle).
+// and complete up to the last cycle), a log write that fails (the safe posture first, then
+// exit 1 naming the records the file holds, issue 33 class 3).
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -92,6 +93,7 @@ class LinkJudge : public PeriodLimit {
   Verdict failed(const RobotIO&, const std::exception& e) override {
     if (dynamic_cast<const bridge::DisconnectedError*>(&e)) return {"disconnected", e.what()};
     if (dynamic_cast<const bridge::NoAnswerError*>(&e)) return {"no-answer", e.what()};
+    if (dynamic_cast<const bridge::LogWriteError*>(&e)) return {"log-failed", e.what()};
     return {"error", e.what()};
   }
 };
@@ -107,7 +109,7 @@ LinkRun runLink(bridge::SerialRobot& robot, long max_cycles, TrialController* co
   LinkRun r;
   r.cycles = end.periods;
   const std::string& o = end.verdict.outcome;
-  if (o == "disconnected" || o == "no-answer" || o == "error") {
+  if (o == "disconnected" || o == "no-answer" || o == "error" || o == "log-failed") {
     r.stop = o;
     r.message = end.verdict.reason;
   } else if (StopSignals::requested()) {
@@ -119,34 +121,51 @@ LinkRun runLink(bridge::SerialRobot& robot, long max_cycles, TrialController* co
 int report(const std::string& cmd, const std::string& port, const LinkRun& r, const bridge::SerialRobot& robot,
            bridge::CurrentLogger* logger, double rate, bool json, nlohmann::json extra) {
   const bridge::SerialRobotStats& st = robot.stats();
-  const bool failed = r.stop == "disconnected" || r.stop == "no-answer" || r.stop == "error";
   bridge::CurrentSummary sum;
-  if (logger) sum = logger->finish();
-  if (failed) {
+  if (logger) sum = logger->finish();  // the records on disk, also after a failed write
+  const bool logFailed = logger && logger->failed();
+  const bool failed = r.stop == "disconnected" || r.stop == "no-answer" || r.stop == "error" || logFailed;
+  if (r.stop == "disconnected" || r.stop == "no-answer" || r.stop == "error") {
     std::cerr << "amos " << cmd << ": error: " << (r.stop == "disconnected" ? "the robot disconnected: " : "")
               << r.message << " (after " << amos::plural(st.cycles, "cycle") << ")";
-    if (logger) std::cerr << "; the log " << logger->path() << " is complete up to there (" << amos::plural(sum.records, "record") << ")";
+    if (logger && !logFailed)
+      std::cerr << "; the log " << logger->path() << " is complete up to there (" << amos::plural(sum.records, "record") << ")";
     std::cerr << "\n";
   }
+  // A log that could not be written: what the file holds, exactly (issue 33, class 3); the
+  // robot was sent its safe posture first (robotCommand).
+  if (logFailed)
+    std::cerr << "amos " << cmd << ": error: " << logger->writeError() << " (the run stopped after "
+              << amos::plural(st.cycles, "cycle") << (extra.contains("safe_posture") ? "; safe posture " + extra["safe_posture"].get<std::string>() : "")
+              << ")\n";
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = json ? std::cerr : std::cout;
   human << std::fixed << std::setprecision(3) << cmd << ": " << amos::plural(st.cycles, "cycle") << " at " << rate << " Hz, "
             << st.valid << " answers valid, " << st.skipped << " skipped (incomplete " << st.framer.incomplete
             << ", too long " << st.framer.too_long << ", no sync " << st.framer.no_sync << ", implausible "
             << st.framer.implausible << "), " << st.overruns << " overruns; stopped by " << r.stop << "\n";
-  if (logger && sum.measured_records == 0)
-    human << "current: not measured (no valid answer from the robot); wrote " << logger->path() << " and " << logger->path()
-          << ".summary.json\n";
-  else if (logger)
-    human << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy "
-              << sum.energy_ws << " W·s over " << sum.duration_s << " s; wrote " << logger->path() << " and "
-              << logger->path() << ".summary.json\n";
+  if (logger) {
+    if (sum.measured_records == 0)
+      human << "current: not measured (no valid answer from the robot)";
+    else
+      human << "current: mean " << sum.mean_current_a << " A, peak " << sum.peak_current_a << " A, energy " << sum.energy_ws
+            << " W·s over " << sum.duration_s << " s";
+    // What is on disk, no more: the records written, the summary only if it was.
+    human << "; " << (logFailed ? "the log holds " : "wrote ") << amos::plural(sum.records, "record") << " to " << logger->path();
+    if (!logger->summaryPath().empty())
+      human << " and its summary " << logger->summaryPath();
+    else
+      human << "; no summary: " << logger->summaryError();
+    human << "\n";
+  }
   if (json) {
     nlohmann::json j = {{"command", cmd}, {"port", port}, {"stop", r.stop}, {"message", r.message},
                         {"control_rate_hz", rate}, {"link", statsJson(robot)}};
     if (logger) {
       j["log"] = logger->path();
       j["log_summary"] = bridge::summaryJson(sum);
+      j["log_summary_file"] = logger->summaryPath().empty() ? nlohmann::json(nullptr) : nlohmann::json(logger->summaryPath());
+      if (logFailed) j["log_error"] = logger->writeError();
     }
     for (auto& [k, v] : extra.items()) j[k] = v;
     std::cout << j.dump() << "\n";
@@ -191,7 +210,8 @@ int robotCommand(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parseOptions("robot", "--port DEV [options]", o, args, vm,
                     "\nCtrl-C (or SIGTERM, SIGHUP) ends the run: servos to the data file's safe posture, log finished, exit 0.\n"
-                    "A disconnect or a silent robot ends it with exit 1 and a complete log.\n"))
+                    "A disconnect or a silent robot ends it with exit 1 and a complete log; a log that cannot be\n"
+                    "written (disk full) ends it with the safe posture, exit 1 and the number of records on disk.\n"))
     return 0;
   if (!vm.count("port")) throw UsageError("robot: --port DEV is required");
   const control::ControllerConfig ccfg = controllerConfigFromOptions(vm, "robot");
@@ -216,7 +236,9 @@ int robotCommand(const std::vector<std::string>& args) {
   RobotController controller(ccfg);
   LinkRun r = runLink(*robot, max_cycles, &controller);
   std::string posture = "not sent (link failed)";
-  if (r.stop == "duration" || r.stop == "signal") {
+  // A failed log write stops the run, but the link is fine: the robot is stopped safely
+  // before anything is reported.
+  if (r.stop == "duration" || r.stop == "signal" || r.stop == "log-failed") {
     try {
       robot->safePosture();
       posture = "sent";

@@ -287,6 +287,57 @@ TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
   }
 }
 
+// Issue 33, class 3: a log write that fails (a file-size limit, as a full disk) stops the run,
+// the robot is sent its safe posture first, and what amos reports is what the file holds: whole
+// records only (the cut one removed), their number in the message, the --json and the summary.
+// A device as the log (/dev/full) gets no summary file beside it.
+TEST_F(Commands, FailedLogWriteStopsSafelyAndReportsWhatIsOnDisk) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  // ulimit -f counts 512-byte blocks: 40 of them hold about 55 records (2 s at 27 Hz).
+  Subprocess limited({"/bin/sh", "-c", "ulimit -f 40 && exec \"$0\" \"$@\"", kAmos, "robot", "--port", dev, "--duration", "10",
+                      "--log", path("full.csv"), "--json"},
+                     path("full.out"), path("full.err"));
+  EXPECT_EQ(limited.wait(40), 1);
+  EXPECT_EQ(stopEmulator(), 0);
+  const std::string err = readFile(path("full.err"));
+  const nlohmann::json j = jsonOf("full");
+  EXPECT_EQ(j["stop"], "log-failed");
+  EXPECT_EQ(j["safe_posture"], "sent");
+  const std::string text = readFile(path("full.csv"));
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "a cut record was left";
+  const Csv log = readCsv(path("full.csv"));
+  expectComplete(log);
+  const long n = static_cast<long>(log.rows.size());
+  EXPECT_GT(n, 5);
+  EXPECT_LT(n, j["link"]["cycles"].get<long>());
+  EXPECT_EQ(j["log_summary"]["records"].get<long>(), n);
+  EXPECT_NE(err.find(path("full.csv") + ": cannot write a record: File too large; it holds the header and the first " +
+                     std::to_string(n) + " records, each whole"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(j["log_error"].get<std::string>().find("File too large"), std::string::npos);
+  const nlohmann::json s = nlohmann::json::parse(readFile(path("full.csv.summary.json")));
+  EXPECT_EQ(s["records"].get<long>(), n);
+  EXPECT_TRUE(s.contains("write_error"));
+  // The emulator received one motor frame more than the robot's cycles: the safe posture.
+  const std::string emu = readFile(path("emulate.err"));
+  const auto at = emu.find("motor frames ");
+  ASSERT_NE(at, std::string::npos) << emu;
+  EXPECT_EQ(std::stol(emu.substr(at + 13)), j["link"]["cycles"].get<long>() + 1) << emu;
+
+  const std::string dev2 = startEmulator({});
+  ASSERT_FALSE(dev2.empty());
+  EXPECT_EQ(run("devfull", {"robot", "--port", dev2, "--duration", "2", "--log", "/dev/full", "--json"}), 1);
+  EXPECT_EQ(stopEmulator(), 0);
+  const std::string err2 = readFile(path("devfull.err"));
+  EXPECT_NE(err2.find("/dev/full: cannot write the header: No space left on device; nothing was written to it"), std::string::npos)
+      << err2;
+  EXPECT_FALSE(std::ifstream("/dev/full.summary.json").good()) << "a file was created beside the device";
+  EXPECT_NE(readFile(path("emulate.err")).find("motor frames 0,"), std::string::npos) << "the robot was moved";
+}
+
 TEST_F(Commands, LogSendsRequestsOnly) {
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());

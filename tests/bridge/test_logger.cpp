@@ -1,6 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -106,6 +113,76 @@ TEST(CurrentLogger, FlushesAtLeastEverySecond) {
 
 TEST(CurrentLogger, UnwritablePathThrows) {
   EXPECT_THROW(CurrentLogger("/nonexistent-dir/x.csv", test::defaultConfig()), std::runtime_error);
+}
+
+// Issue 33, class 3: a device that refuses every byte; no summary file beside it.
+TEST(CurrentLogger, ADeviceThatRefusesWritesIsNamedAndGetsNoSiblingFile) {
+  try {
+    CurrentLogger log("/dev/full", test::defaultConfig());
+    ADD_FAILURE() << "the header's write did not fail";
+  } catch (const LogWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full: cannot write the header: No space left on device; nothing was written to it"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::ifstream("/dev/full.summary.json").good());
+  // /dev/null takes everything: a log, but no summary beside it.
+  CurrentLogger null("/dev/null", test::defaultConfig());
+  MotorFrame m;
+  RawSensors raw{};
+  null.log(0, 1, true, m, raw);
+  null.finish();
+  EXPECT_FALSE(null.regularFile());
+  EXPECT_EQ(null.summaryPath(), "");
+  EXPECT_NE(null.summaryError().find("not a regular file"), std::string::npos);
+  EXPECT_FALSE(std::ifstream("/dev/null.summary.json").good());
+}
+
+// Issue 33, class 3: under a file-size limit (in a child, SIGXFSZ ignored as amos's main does)
+// the record cut by the failure is removed, and the error, summary() and the summary file
+// all give the records the file holds.
+TEST(CurrentLogger, AFailedWriteLeavesWholeRecordsAndSaysHowMany) {
+  const std::string path = ::testing::TempDir() + "bridge_logger_fsize.csv";
+  std::remove((path + ".summary.json").c_str());
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit rl {20000, 20000};
+    ::setrlimit(RLIMIT_FSIZE, &rl);
+    int code = 3;
+    try {
+      CurrentLogger log(path, test::defaultConfig(), 0.2);
+      MotorFrame m;
+      RawSensors raw{};
+      raw[test::defaultConfig().current.channel - 1] = 140;
+      for (int k = 0; k < 10000; ++k) log.log(0.037 * k, k + 1, true, m, raw);
+    } catch (const LogWriteError& e) {
+      const std::string w = e.what();
+      code = w.find("cannot write a record: File too large; it holds the header and the first ") != std::string::npos ? 0 : 4;
+    } catch (...) {
+      code = 5;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "3: no failure, 4: wrong message, 5: another exception";
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  EXPECT_LE(text.size(), 20000u);
+  EXPECT_EQ(text.back(), '\n');
+  const auto l = lines(path);
+  const std::size_t cols = split(l[0]).size();
+  for (const std::string& r : l) EXPECT_EQ(split(r).size(), cols);
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(path + ".summary.json"));
+  EXPECT_EQ(j["records"].get<std::size_t>(), l.size() - 1);
+  EXPECT_NE(j["write_error"].get<std::string>().find("the first " + std::to_string(l.size() - 1) + " records, each whole"),
+            std::string::npos)
+      << j["write_error"];
+  EXPECT_NEAR(j["duration_s"].get<double>(), 0.037 * (l.size() - 2), 1e-6);
 }
 
 // Issue 33, class 14: before the first valid answer the raw channels are the link's zeros
