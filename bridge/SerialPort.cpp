@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <poll.h>
 #include <pty.h>
 #include <sys/ioctl.h>
@@ -91,10 +92,21 @@ SerialPort SerialPort::open(const std::string& device, int baud) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int e = errno;
+    if (e == EBUSY)  // TIOCEXCL of another process
+      throw SerialError(device + ": in use by another process (opened in exclusive mode); one host per robot");
     throw SerialError(device + ": cannot open: " + std::strerror(e));
   }
   p.fd_.reset(fd);
   if (!::isatty(fd)) throw SerialError(device + ": not a terminal device");
+  // One host per robot (issue 33, class 5): two processes writing motor frames to one port
+  // interleave them. TIOCEXCL does not stop root; a flock on the device does, whatever path
+  // (a /dev/serial/by-id link) names it. Released when the descriptor closes, also on a crash.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    if (e == EWOULDBLOCK)
+      throw SerialError(device + ": in use by another process (another amos robot or amos log holds its lock); one host per robot");
+    throw SerialError(device + ": cannot lock: " + std::strerror(e));
+  }
   ::ioctl(fd, TIOCEXCL);  // best effort: keep other programs off the robot's port
 
   termios t;

@@ -338,6 +338,26 @@ TEST_F(Commands, FailedLogWriteStopsSafelyAndReportsWhatIsOnDisk) {
   EXPECT_NE(readFile(path("emulate.err")).find("motor frames 0,"), std::string::npos) << "the robot was moved";
 }
 
+// Issue 33, class 5: a second amos robot (or amos log) on a port one already drives is refused
+// at once (exit 1, nothing sent); the first runs on undisturbed.
+TEST_F(Commands, TwoHostsCannotShareOnePort) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  Subprocess first({kAmos, "robot", "--port", dev, "--duration", "3", "--log", path("first.csv"), "--json"}, path("first.out"),
+                   path("first.err"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  EXPECT_EQ(run("second", {"robot", "--port", dev, "--duration", "1", "--log", path("second.csv")}), 1);
+  EXPECT_NE(readFile(path("second.err")).find(dev + ": in use by another process"), std::string::npos)
+      << readFile(path("second.err"));
+  EXPECT_EQ(run("listener", {"log", "--port", dev, "--duration", "1", "--log", path("listener.csv")}), 1);
+  EXPECT_NE(readFile(path("listener.err")).find("in use by another process"), std::string::npos);
+  ASSERT_EQ(first.wait(20), 0) << readFile(path("first.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("first");
+  EXPECT_EQ(j["link"]["cycles"], 81);
+  EXPECT_EQ(j["link"]["skipped"].get<int>(), 0) << "the second host disturbed the first";
+}
+
 TEST_F(Commands, LogSendsRequestsOnly) {
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());

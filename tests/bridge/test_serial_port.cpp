@@ -26,6 +26,28 @@ TEST(SerialPort, OpenErrorsAreClear) {
   EXPECT_THROW(SerialPort::open(pty.slavePath(), 12345), SerialError);
 }
 
+// Issue 33, class 5: one host per port. The second open (as root too, which TIOCEXCL does not
+// stop; by another path to the same device too) is refused while the first holds it.
+TEST(SerialPort, ASecondOpenOfTheSamePortIsRefusedWhileTheFirstHoldsIt) {
+  Pty pty;
+  const std::string link = ::testing::TempDir() + "amos_port_link";
+  ::unlink(link.c_str());
+  ASSERT_EQ(::symlink(pty.slavePath().c_str(), link.c_str()), 0);
+  {
+    SerialPort first = SerialPort::open(pty.slavePath());
+    for (const std::string& path : {pty.slavePath(), link}) {
+      try {
+        SerialPort second = SerialPort::open(path);
+        ADD_FAILURE() << path << " opened twice";
+      } catch (const SerialError& e) {
+        EXPECT_NE(std::string(e.what()).find(path + ": in use by another process"), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_NO_THROW(SerialPort::open(link));  // released with the first
+  ::unlink(link.c_str());
+}
+
 TEST(SerialPort, RawBytesBothWaysOverAPty) {
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath(), 57600);
