@@ -5,15 +5,14 @@
 #include <vector>
 
 #include "common/SplitFields.h"
+#include "common/StopFlag.h"
 
 namespace amos::app {
 
 volatile std::sig_atomic_t StopSignals::signo_ = 0;
 
-std::atomic<bool>& StopSignals::flag() {
-  static std::atomic<bool> f{false};
-  return f;
-}
+// The one flag of common/StopFlag.h, so that the readers below app/ see a stop too.
+std::atomic<bool>& StopSignals::flag() { return amos::stopRequested(); }
 
 void StopSignals::handler(int sig) {
   signo_ = sig;

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "common/StopFlag.h"
 
 namespace {
 
@@ -79,6 +81,10 @@ int runMain(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "amos " << e.what() << "\n";
     return 2;
+  } catch (const amos::Interrupted& e) {  // a read given up for a stop signal (common/StopFlag.h)
+    const int sig = StopSignals::signal();
+    std::cerr << "amos " << cmd << ": stopped by " << StopSignals::name(sig) << ": " << e.what() << "\n";
+    return 128 + (sig > 0 ? sig : SIGTERM);
   } catch (const std::exception& e) {
     std::cerr << "amos " << cmd << ": error: " << e.what() << "\n";
     return 1;

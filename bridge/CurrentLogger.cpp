@@ -32,7 +32,8 @@ nlohmann::json summaryJson(const CurrentSummary& s) {
 
 CurrentLogger::CurrentLogger(const std::string& path, const SerialConfig& cfg, double flush_interval_s)
     : path_(path), codec_(cfg), supply_v_(cfg.supply_voltage_v), flush_interval_s_(flush_interval_s) {
-  fd_ = records::openNoFollow(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC);  // not through a link
+  // Not through a link; a FIFO is a stream to its reader (none: refused at once, not a hang).
+  fd_ = records::openNoFollow(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644, true);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
   struct stat st {};
   regular_ = ::fstat(fd_, &st) == 0 && S_ISREG(st.st_mode);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -15,6 +16,8 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "common/StopFlag.h"
 
 namespace amos {
 
@@ -45,32 +48,51 @@ inline FileTooLarge fileTooLarge(const std::string& path, std::uint64_t limit) {
 // The whole content of PATH, at most LIMIT bytes. Throws std::runtime_error naming the
 // file: cannot open (with errno's text), a directory, a read error, or FileTooLarge. A
 // regular file is judged by its size before anything is read (a sparse 100 GB file is
-// refused at once); anything else (a device, a pipe) is read up to the limit.
+// refused at once); anything else (a device, a pipe) is read up to the limit. A FIFO (or the
+// pipe of a shell's <(...)) is read once, to its end, however late its writer comes (issue 33,
+// class 8: it read as empty when the writer was late); the wait and the reading give up
+// promptly on a stop signal (Interrupted, common/StopFlag.h).
 inline std::string readFileLimited(const std::string& path, std::uint64_t limit) {
-  // O_NONBLOCK: opening a FIFO without a writer must not hang (it then reads as empty);
-  // cleared at once, so a pipe with a writer is read to its end as before.
+  // O_NONBLOCK: opening a FIFO without a writer must not hang in open(2), where no signal
+  // flag is looked at; the wait is in poll(2) below. Cleared for anything else.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
   struct Closer {
     int fd;
     ~Closer() { ::close(fd); }
   } closer{fd};
-  const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0)
-    throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw std::runtime_error(path + ": cannot read: is a directory");
+  const bool pipe = S_ISFIFO(st.st_mode);
+  if (!pipe) {
+    const int flags = ::fcntl(fd, F_GETFL);
+    if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0)
+      throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+  }
   if (S_ISREG(st.st_mode)) {
     if (static_cast<std::uint64_t>(st.st_size) > limit) throw fileTooLarge(path, limit);
   }
   std::string text;
   if (S_ISREG(st.st_mode)) text.reserve(static_cast<std::size_t>(st.st_size));
   char buf[65536];
-  for (;;) {
+  for (std::uint64_t chunks = 0;; ++chunks) {
+    if (pipe) {
+      // Data or the end (POLLHUP: every writer gone, after one came); until then, wait in
+      // slices that look at the stop flag. Linux reports no POLLHUP before a writer came.
+      pollfd p{fd, POLLIN, 0};
+      for (;;) {
+        const int r = ::poll(&p, 1, 200);
+        if (r > 0) break;
+        if (r < 0 && errno != EINTR) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+        throwIfStopRequested(path + ": " + (text.empty() ? "waiting for the FIFO's writer" : "reading the FIFO"));
+      }
+    } else if (chunks % 256 == 255) {  // every 16 MiB: a stop signal is acted on promptly
+      throwIfStopRequested(path + ": reading");
+    }
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR || (pipe && errno == EAGAIN)) continue;
       throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
     }
     if (n == 0) break;

@@ -1,5 +1,7 @@
 #include "records/Hash.h"
 
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <iomanip>
 #include <sstream>
@@ -24,6 +26,14 @@ std::string fnv1aHex(const std::string& bytes) {
   return os.str();
 }
 
-std::string fileHash(const std::string& path) { return fnv1aHex(readFileLimited(path, kJsonFileLimit)); }
+std::string fileHash(const std::string& path) {
+  // The fingerprint is a second read of a file the command has read already: a FIFO would
+  // wait for a second writer, or give another content (issue 33, class 8).
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISFIFO(st.st_mode))
+    throw std::runtime_error(path + ": is a FIFO; this command reads it twice (its content, then its fingerprint for the "
+                             "record of the data it used): give a regular file");
+  return fnv1aHex(readFileLimited(path, kJsonFileLimit));
+}
 
 }  // namespace amos::records

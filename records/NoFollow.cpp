@@ -21,9 +21,26 @@ void refuseLink(const std::string& path) {
   if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) throw LinkRefused(path);
 }
 
-int openNoFollow(const std::string& path, int flags, mode_t mode) {
-  const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC, mode);
+int openNoFollow(const std::string& path, int flags, mode_t mode, bool fifo_ok) {
+  // Opened for writing with O_NONBLOCK: a FIFO without a reader fails at once (ENXIO)
+  // instead of blocking in open(2) for ever (issue 33, class 8).
+  const bool writing = (flags & (O_WRONLY | O_RDWR)) != 0;
+  const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC | (writing ? O_NONBLOCK : 0), mode);
   if (fd < 0 && errno == ELOOP) throw LinkRefused(path);
+  if (fd < 0 && errno == ENXIO)
+    throw WriteError(path + ": a FIFO with no reader" +
+                     std::string(fifo_ok ? " (start its reader first, or give a regular file)" : "; amos writes a regular file here: remove it"));
+  if (fd < 0 || !writing) return fd;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) && !fifo_ok) {
+    ::close(fd);
+    throw WriteError(path + ": is a FIFO, not a regular file; amos writes a regular file here (it appends, cuts back or "
+                            "renames it): remove it, or use another path");
+  }
+  if (!(flags & O_NONBLOCK)) {
+    const int fl = ::fcntl(fd, F_GETFL);
+    if (fl >= 0) ::fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+  }
   return fd;
 }
 

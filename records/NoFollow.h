@@ -23,7 +23,9 @@ struct LinkRefused : WriteError {
 void refuseLink(const std::string& path);
 
 // open(2) with O_NOFOLLOW added; a link is LinkRefused, other failures return -1 (errno).
-int openNoFollow(const std::string& path, int flags, mode_t mode = 0644);
+// Opened for writing, a FIFO never blocks: without a reader it is a WriteError at once; with
+// one it is refused (WriteError) unless fifo_ok (a stream such as amos robot's log).
+int openNoFollow(const std::string& path, int flags, mode_t mode = 0644, bool fifo_ok = false);
 
 // The stream opened (mode: out, trunc or app) on path, created first without following a
 // link; throws LinkRefused, or std::runtime_error naming the path and the errno text.

@@ -3,6 +3,10 @@
 // cleanly, validate reproduces the emulator's current. Every wait has a timeout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <sys/stat.h>
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -356,6 +360,37 @@ TEST_F(Commands, TwoHostsCannotShareOnePort) {
   const nlohmann::json j = jsonOf("first");
   EXPECT_EQ(j["link"]["cycles"], 81);
   EXPECT_EQ(j["link"]["skipped"].get<int>(), 0) << "the second host disturbed the first";
+}
+
+// Issue 33, class 8: a FIFO as amos robot's log is a stream to its reader: without one the
+// command fails at once (it blocked for ever after opening the port), with one the reader gets
+// every record and no summary file is made beside the FIFO.
+TEST_F(Commands, ALogFifoWithoutAReaderFailsAtOnceAndWithOneIsAStream) {
+  const std::string fifo = path("log.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run("noreader", {"robot", "--port", dev, "--duration", "1", "--log", fifo}, 10), 1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_NE(readFile(path("noreader.err")).find(fifo + ": a FIFO with no reader (start its reader first"), std::string::npos)
+      << readFile(path("noreader.err"));
+  std::string got;
+  std::thread reader([&] {
+    const int fd = ::open(fifo.c_str(), O_RDONLY);
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    ::close(fd);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(run("reader", {"robot", "--port", dev, "--duration", "1", "--log", fifo, "--json"}, 20), 0)
+      << readFile(path("reader.err"));
+  reader.join();
+  EXPECT_EQ(stopEmulator(), 0);
+  EXPECT_EQ(std::count(got.begin(), got.end(), '\n'), 1 + 27) << "header and one record per cycle";
+  const nlohmann::json j = jsonOf("reader");
+  EXPECT_TRUE(j["log_summary_file"].is_null());
+  EXPECT_FALSE(std::ifstream(fifo + ".summary.json").good());
 }
 
 TEST_F(Commands, LogSendsRequestsOnly) {

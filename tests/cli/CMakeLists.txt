@@ -1,7 +1,7 @@
 # The amos executable on bad input, numerical faults and kills, run as a subprocess
 # (docs/reliability.md). Every case has a hard timeout inside the test as well.
 add_executable(cli_tests Subprocess.cpp test_bad_input.cpp test_each_run_once.cpp test_faults.cpp test_json_output.cpp
-  test_install_layout.cpp test_progress.cpp test_render.cpp)
+  test_install_layout.cpp test_progress.cpp test_render.cpp test_fifo_input.cpp)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AMOS_EXE="$<TARGET_FILE:amos>" AMOS_DATA_DIR="${AMOS_DATA_DIR}")

@@ -2,7 +2,7 @@
 # the records store in-process (run_unit_tests); resume after SIGKILL, shard + merge, refusals
 # and tables from tiny real runs through the amos executable (run_cli_tests, label cli);
 # --quick of an experiment end to end (label long).
-add_executable(run_unit_tests test_unit.cpp test_gate_stats.cpp test_json_input.cpp)
+add_executable(run_unit_tests test_unit.cpp test_gate_stats.cpp test_json_input.cpp test_fifo.cpp)
 target_link_libraries(run_unit_tests PRIVATE amos_app GTest::gtest_main)
 gtest_discover_tests(run_unit_tests TEST_PREFIX "run." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
