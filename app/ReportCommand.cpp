@@ -65,7 +65,7 @@ int reportCommand(const std::vector<std::string>& args) {
   reports::ReportResult r;
   try {
     r = reports::makeReport(ro, std::cerr);
-  } catch (const reports::Interrupted& e) {
+  } catch (const amos::Interrupted& e) {  // also while the inputs are read
     std::cerr << "amos report: stopped by " << StopSignals::name(StopSignals::signal()) << ": " << e.what()
               << "\n";
     return 128 + StopSignals::signal();

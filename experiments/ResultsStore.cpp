@@ -1,4 +1,5 @@
 #include "experiments/ResultsStore.h"
+#include "common/StopFlag.h"
 #include "common/ParseJson.h"
 #include "common/ReadFile.h"
 
@@ -49,6 +50,7 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
     const std::string l = text.substr(pos, nl - pos);
     pos = nl + 1;
     ++line;
+    if (line % 4096 == 0) throwIfStopRequested(path + ": reading (at line " + std::to_string(line) + ")");  // promptly
     if (l.empty()) continue;
     nlohmann::json j;
     try {

@@ -20,6 +20,8 @@ std::string readWhole(const std::string& path) {
   // larger limit for all (report inputs are what amos itself wrote).
   try {
     return readFileLimited(path, kLineFileLimit);
+  } catch (const amos::Interrupted&) {  // a stop signal, not a bad file
+    throw;
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());
   }

@@ -1,4 +1,5 @@
 #include "reports/Inputs.h"
+#include "common/StopFlag.h"
 #include "reports/RunDedup.h"
 #include "common/ParseJson.h"
 #include "common/Plural.h"
@@ -88,6 +89,7 @@ ResultsDir readResultsDir(const fs::path& dir) {
     bool complete = true;
     std::vector<std::string> lines = splitLines(text, &complete);
     for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (i % 4096 == 4095) throwIfStopRequested(rec.string() + ": reading (at line " + std::to_string(i + 1) + ")");
       const std::string where = rec.string() + ":" + std::to_string(i + 1);
       if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
       const bool last = i + 1 == lines.size();
@@ -162,15 +164,22 @@ ResultsDir readResultsDir(const fs::path& dir) {
 Inputs readInputs(const std::vector<std::string>& paths) {
   Inputs in;
   if (paths.empty()) throw InputError("no results given");
-  std::map<std::string, std::string> canonical;  // of the paths read so far
+  // Of the paths read so far: a directory given again is read once, with one note for all its
+  // repeats (issue 33, class 9: one note per repeat made 32 000 notes, each through PathNames).
+  std::map<std::string, std::string> canonical;
+  std::map<std::string, std::pair<std::string, long>> repeats;  // first path -> (first repeat, count)
+  std::vector<std::string> repeatOrder;
   for (const std::string& p : paths) {
+    throwIfStopRequested("reading the inputs (at " + p + ")");
     const fs::path dir(p);
     std::error_code ec;
     if (!fs::exists(dir, ec)) throw InputError(p + ": no such file or directory");
     if (!fs::is_directory(dir, ec)) throw InputError(p + ": not a directory (give the directory that holds the results)");
     const std::string c = fs::canonical(dir, ec).string();
     if (!ec && canonical.count(c)) {
-      in.notes.push_back(p + ": the same directory as " + canonical[c] + "; read once");
+      auto [it, added] = repeats.try_emplace(canonical[c], p, 0);
+      if (added) repeatOrder.push_back(canonical[c]);
+      ++it->second.second;
       continue;
     }
     canonical[c] = p;
@@ -216,6 +225,11 @@ Inputs readInputs(const std::vector<std::string>& paths) {
       throw InputError(p + ": not a results directory: none of manifest.json, records.jsonl (amos run), validation.json "
                            "(amos validate), cpg_rhythm.json (amos cpg), learning.csv (amos learn), summary.json/timeseries.csv (amos trial)");
     }
+  }
+  for (const std::string& first : repeatOrder) {
+    const auto& [again, n] = repeats[first];
+    in.notes.push_back(again + ": the same directory as " + first + "; read once" +
+                       (n > 1 ? " (given " + std::to_string(n) + " more times)" : ""));
   }
   dedupRuns(in);
   for (const auto& t : in.trials)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <functional>
 
 namespace amos::reports {
 namespace fs = std::filesystem;
@@ -42,26 +43,35 @@ PathNames::PathNames(const std::vector<std::string>& inputs) {
     if (!ec) add(canon.string(), shown);
     if (given != shown) add(given, shown);
   }
-  std::sort(subs_.begin(), subs_.end(), [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  std::sort(lengths_.begin(), lengths_.end(), std::greater<std::size_t>());
 }
-std::string PathNames::text(const std::string& in) const {
-  std::string s = in;
-  for (const auto& [from, to] : subs_) {
-    for (std::size_t pos = 0; (pos = s.find(from, pos)) != std::string::npos;) {
-      const std::size_t end = pos + from.size();
-      // whole path components only: "/a/res" is not a prefix of "/a/results"
-      if ((end < s.size() && !isEnd(s[end])) || (pos > 0 && !isStart(s[pos - 1]))) {
-        pos = end;
-        continue;
+std::string PathNames::text(const std::string& s) const {
+  // Left to right, the longest input path at each place: whole path components only ("/a/res"
+  // is not a prefix of "/a/results"), as the replacements go.
+  std::string o;
+  o.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    bool hit = false;
+    if ((o.empty() || isStart(o.back())) && firsts_[static_cast<unsigned char>(s[i])]) {
+      for (const std::size_t L : lengths_) {
+        const std::size_t end = i + L;
+        if (end > s.size() || (end < s.size() && !isEnd(s[end]))) continue;
+        const auto it = subs_.find(s.substr(i, L));
+        if (it == subs_.end()) continue;
+        o += it->second;
+        i = end;
+        hit = true;
+        break;
       }
-      s.replace(pos, from.size(), to);
-      pos += to.size();
     }
+    if (!hit) o += s[i++];
   }
-  return fileNamesOnly(s);
+  return fileNamesOnly(o);
 }
 void PathNames::add(const std::string& from, const std::string& to) {
-  if (!from.empty() && from != "/") subs_.push_back({from, to});
+  if (from.empty() || from == "/" || !subs_.emplace(from, to).second) return;
+  if (std::find(lengths_.begin(), lengths_.end(), from.size()) == lengths_.end()) lengths_.push_back(from.size());
+  firsts_.set(static_cast<unsigned char>(from[0]));
 }
 bool PathNames::pathChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '~' || c == '+'; }
 bool PathNames::isStart(char c) { return !pathChar(c) && c != '/'; }

@@ -2,8 +2,9 @@
 // bundle writes goes through PathNames (reports/Bundle).
 #pragma once
 
+#include <bitset>
 #include <string>
-#include <utility>
+#include <unordered_map>
 #include <vector>
 
 namespace amos::reports {
@@ -21,7 +22,11 @@ class PathNames {
   static bool isStart(char c);
   static bool isEnd(char c);
   static std::string fileNamesOnly(const std::string& s);
-  std::vector<std::pair<std::string, std::string>> subs_;
+  // Linear in the text and the inputs (issue 33, class 9: with 32 000 inputs every file of the
+  // bundle was scanned once per input): one pass over the text, a hash lookup per length.
+  std::unordered_map<std::string, std::string> subs_;  // from -> to (the first given wins)
+  std::vector<std::size_t> lengths_;                   // distinct lengths of the froms, longest first
+  std::bitset<256> firsts_;                            // first characters of the froms
 };
 
 }  // namespace amos::reports

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/StopFlag.h"
+
 namespace amos::reports {
 
 struct ReportOptions {
@@ -23,8 +25,10 @@ struct ReportOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-struct Interrupted : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// One kind with the readers' (common/StopFlag.h), so that a stop while the inputs are read
+// ends the command the same way.
+struct Interrupted : amos::Interrupted {
+  using amos::Interrupted::Interrupted;
 };
 
 struct ReportResult {

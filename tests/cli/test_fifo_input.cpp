@@ -5,7 +5,10 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <chrono>
 #include <string>
@@ -46,6 +49,37 @@ TEST(FifoInput, AnOutputThatMustBeAFileRefusesAFifo) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(fifo + ": a FIFO with no reader; amos writes a regular file here"), std::string::npos) << r.err;
   EXPECT_LT(r.wall_s, 10.0);
+}
+
+}  // namespace amos::clitest
+
+namespace amos::clitest {
+
+// Issue 33, class 9: SIGTERM while amos report reads a large records file ends it promptly
+// (it was acted on only when reading ended), with the stop's exit code and no bundle.
+TEST(StopWhileReading, ReportStopsPromptlyOnSigterm) {
+  TempDir dir;
+  const std::string res = dir.path() + "/big";
+  ASSERT_EQ(::mkdir(res.c_str(), 0755), 0);
+  writeFile(res + "/manifest.json", R"({"experiment": "weights", "config_hash": "x"})");
+  {
+    std::string line = R"({"key": "k", "experiment": "weights", "kind": "learn", "rho1": 0.1, "pad": ")" + std::string(1500, 'x') + "\"}";
+    std::string text;
+    for (int k = 0; k < 60000; ++k) text += R"({"key": "k)" + std::to_string(k) + line.substr(9) + "\n";
+    writeFile(res + "/records.jsonl", text);  // about 100 MB
+  }
+  const pid_t pid = spawnAmos({"report", res, "--out", dir.path() + "/bundle"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  for (int i = 0; i < 100 && ::waitpid(pid, &status, WNOHANG) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (took >= 5) ::kill(pid, SIGKILL), ::waitpid(pid, &status, 0);
+  EXPECT_LT(took, 2.0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal";
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_FALSE(exists(dir.path() + "/bundle"));
 }
 
 }  // namespace amos::clitest

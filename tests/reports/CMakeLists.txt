@@ -15,6 +15,6 @@ gtest_discover_tests(test_report_stats DISCOVERY_TIMEOUT 30)
 
 # Each run counted once across the inputs (reports/RunDedup.h), and a directory naming its
 # inputs (reports/InputList.h), in-process.
-add_executable(test_report_dedup test_run_dedup.cpp)
+add_executable(test_report_dedup test_run_dedup.cpp test_linear_inputs.cpp)
 target_link_libraries(test_report_dedup PRIVATE amos_reports GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(test_report_dedup DISCOVERY_TIMEOUT 30)
