@@ -1,6 +1,7 @@
 #include "experiments/Experiment.h"
 #include "model/Bounds.h"
 #include "common/ParseJson.h"
+#include "common/WholeNumber.h"
 #include "common/ReadFile.h"
 
 #include <algorithm>
@@ -35,25 +36,26 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
 }
 
 // Whole numbers of a JSON file, checked before converting (a double beyond the target type,
-// or a negative number for an unsigned one, must not reach the conversion).
+// or a negative number for an unsigned one, must not reach the conversion); 20.0 is 20
+// (common/WholeNumber.h).
 std::uint64_t wholeUnsigned(const json& v) {
-  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
-  if (!v.is_number_unsigned()) throw std::runtime_error("must be >= 0");
-  return v.get<std::uint64_t>();
+  if (v.is_number() && v.get<double>() < 0) throw std::runtime_error("must be >= 0");
+  const auto u = wholeUnsignedNumber(v);
+  if (!u) throw std::runtime_error("must be a whole number");
+  return *u;
 }
 int wholeInt(const json& v) {
-  if (!v.is_number_integer()) throw std::runtime_error("must be a whole number");
-  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 2147483647ull
-                             : (v.get<std::int64_t>() < -2147483647ll || v.get<std::int64_t>() > 2147483647ll))
-    throw std::runtime_error("out of range");
-  return static_cast<int>(v.get<std::int64_t>());
+  const auto w = wholeNumber(v);
+  if (!w || *w < -2147483647ll || *w > 2147483647ll)
+    throw std::runtime_error("must be a whole number in [-2147483647, 2147483647], got " + v.dump());
+  return static_cast<int>(*w);
 }
 
-// Reads the fields present in j into cfg (unknown keys are errors).
-void readFields(const json& j, ExperimentConfig& c, const std::string& where) {
+// The quick block is read at the top level only (a "quick" inside it is an unknown field).
+void readFields(const json& j, ExperimentConfig& c, const std::string& where, bool top = true) {
   if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");
   for (const auto& [k, v] : j.items()) {
-    if (k == "quick" || k == "_note" || k.rfind("_", 0) == 0) continue;
+    if ((top && k == "quick") || k == "_note" || k.rfind("_", 0) == 0) continue;
     if (!kKeys.count(k)) throw std::runtime_error(where + ": unknown field '" + k + "'");
     const std::string f = where + "." + k;
     try {
@@ -190,9 +192,14 @@ ExperimentConfig loadExperiment(const std::string& path, bool quick) {
   }
   ExperimentConfig c;
   readFields(j, c, path);
-  if (quick) {
-    if (!j.contains("quick")) throw std::runtime_error(path + ": has no \"quick\" block for --quick");
-    readFields(j["quick"], c, path + ".quick");
+  // The quick block is read with or without --quick, so that an unknown key or a wrong type in
+  // it is found when the file is written, not when --quick is first given (issue 33, class 14).
+  if (j.contains("quick")) {
+    ExperimentConfig q = c;
+    readFields(j["quick"], q, path + ".quick", false);
+    if (quick) c = std::move(q);
+  } else if (quick) {
+    throw std::runtime_error(path + ": has no \"quick\" block for --quick");
   }
   // A relative table path names a file beside the experiment file (as data/experiments/
   // energy.json names ../learned_weights_11cm_wave.json), so it holds from any working

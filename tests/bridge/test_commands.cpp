@@ -3,6 +3,10 @@
 // cleanly, validate reproduces the emulator's current. Every wait has a timeout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <sys/stat.h>
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -285,6 +289,108 @@ TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
     EXPECT_EQ(static_cast<long>(log.rows.size()), j["log_summary"]["records"].get<long>());
     EXPECT_TRUE(nlohmann::json::parse(readFile(path(name + ".csv.summary.json")))["energy_ws"].is_number());
   }
+}
+
+// Issue 33, class 3: a log write that fails (a file-size limit, as a full disk) stops the run,
+// the robot is sent its safe posture first, and what amos reports is what the file holds: whole
+// records only (the cut one removed), their number in the message, the --json and the summary.
+// A device as the log (/dev/full) gets no summary file beside it.
+TEST_F(Commands, FailedLogWriteStopsSafelyAndReportsWhatIsOnDisk) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  // ulimit -f counts 512-byte blocks: 40 of them hold about 55 records (2 s at 27 Hz).
+  Subprocess limited({"/bin/sh", "-c", "ulimit -f 40 && exec \"$0\" \"$@\"", kAmos, "robot", "--port", dev, "--duration", "10",
+                      "--log", path("full.csv"), "--json"},
+                     path("full.out"), path("full.err"));
+  EXPECT_EQ(limited.wait(40), 1);
+  EXPECT_EQ(stopEmulator(), 0);
+  const std::string err = readFile(path("full.err"));
+  const nlohmann::json j = jsonOf("full");
+  EXPECT_EQ(j["stop"], "log-failed");
+  EXPECT_EQ(j["safe_posture"], "sent");
+  const std::string text = readFile(path("full.csv"));
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "a cut record was left";
+  const Csv log = readCsv(path("full.csv"));
+  expectComplete(log);
+  const long n = static_cast<long>(log.rows.size());
+  EXPECT_GT(n, 5);
+  EXPECT_LT(n, j["link"]["cycles"].get<long>());
+  EXPECT_EQ(j["log_summary"]["records"].get<long>(), n);
+  EXPECT_NE(err.find(path("full.csv") + ": cannot write a record: File too large; it holds the header and the first " +
+                     std::to_string(n) + " records, each whole"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(j["log_error"].get<std::string>().find("File too large"), std::string::npos);
+  const nlohmann::json s = nlohmann::json::parse(readFile(path("full.csv.summary.json")));
+  EXPECT_EQ(s["records"].get<long>(), n);
+  EXPECT_TRUE(s.contains("write_error"));
+  // The emulator received one motor frame more than the robot's cycles: the safe posture.
+  const std::string emu = readFile(path("emulate.err"));
+  const auto at = emu.find("motor frames ");
+  ASSERT_NE(at, std::string::npos) << emu;
+  EXPECT_EQ(std::stol(emu.substr(at + 13)), j["link"]["cycles"].get<long>() + 1) << emu;
+
+  const std::string dev2 = startEmulator({});
+  ASSERT_FALSE(dev2.empty());
+  EXPECT_EQ(run("devfull", {"robot", "--port", dev2, "--duration", "2", "--log", "/dev/full", "--json"}), 1);
+  EXPECT_EQ(stopEmulator(), 0);
+  const std::string err2 = readFile(path("devfull.err"));
+  EXPECT_NE(err2.find("/dev/full: cannot write the header: No space left on device; nothing was written to it"), std::string::npos)
+      << err2;
+  EXPECT_FALSE(std::ifstream("/dev/full.summary.json").good()) << "a file was created beside the device";
+  EXPECT_NE(readFile(path("emulate.err")).find("motor frames 0,"), std::string::npos) << "the robot was moved";
+}
+
+// Issue 33, class 5: a second amos robot (or amos log) on a port one already drives is refused
+// at once (exit 1, nothing sent); the first runs on undisturbed.
+TEST_F(Commands, TwoHostsCannotShareOnePort) {
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  Subprocess first({kAmos, "robot", "--port", dev, "--duration", "3", "--log", path("first.csv"), "--json"}, path("first.out"),
+                   path("first.err"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  EXPECT_EQ(run("second", {"robot", "--port", dev, "--duration", "1", "--log", path("second.csv")}), 1);
+  EXPECT_NE(readFile(path("second.err")).find(dev + ": in use by another process"), std::string::npos)
+      << readFile(path("second.err"));
+  EXPECT_EQ(run("listener", {"log", "--port", dev, "--duration", "1", "--log", path("listener.csv")}), 1);
+  EXPECT_NE(readFile(path("listener.err")).find("in use by another process"), std::string::npos);
+  ASSERT_EQ(first.wait(20), 0) << readFile(path("first.err"));
+  EXPECT_EQ(stopEmulator(), 0);
+  const nlohmann::json j = jsonOf("first");
+  EXPECT_EQ(j["link"]["cycles"], 81);
+  EXPECT_EQ(j["link"]["skipped"].get<int>(), 0) << "the second host disturbed the first";
+}
+
+// Issue 33, class 8: a FIFO as amos robot's log is a stream to its reader: without one the
+// command fails at once (it blocked for ever after opening the port), with one the reader gets
+// every record and no summary file is made beside the FIFO.
+TEST_F(Commands, ALogFifoWithoutAReaderFailsAtOnceAndWithOneIsAStream) {
+  const std::string fifo = path("log.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  const std::string dev = startEmulator({});
+  ASSERT_FALSE(dev.empty());
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(run("noreader", {"robot", "--port", dev, "--duration", "1", "--log", fifo}, 10), 1);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_NE(readFile(path("noreader.err")).find(fifo + ": a FIFO with no reader (start its reader first"), std::string::npos)
+      << readFile(path("noreader.err"));
+  std::string got;
+  std::thread reader([&] {
+    const int fd = ::open(fifo.c_str(), O_RDONLY);
+    char buf[4096];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) got.append(buf, static_cast<std::size_t>(n));
+    ::close(fd);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(run("reader", {"robot", "--port", dev, "--duration", "1", "--log", fifo, "--json"}, 20), 0)
+      << readFile(path("reader.err"));
+  reader.join();
+  EXPECT_EQ(stopEmulator(), 0);
+  EXPECT_EQ(std::count(got.begin(), got.end(), '\n'), 1 + 27) << "header and one record per cycle";
+  const nlohmann::json j = jsonOf("reader");
+  EXPECT_TRUE(j["log_summary_file"].is_null());
+  EXPECT_FALSE(std::ifstream(fifo + ".summary.json").good());
 }
 
 TEST_F(Commands, LogSendsRequestsOnly) {
