@@ -65,6 +65,7 @@ foreach(m control energetics model bridge sim experiments reports app)
   endif()
 endforeach()
 
+# Before the tests: they check the man pages it makes (target amos_man).
+include(cmake/Packaging.cmake)
 enable_testing()
 add_subdirectory(tests)
-include(cmake/Packaging.cmake)

@@ -39,7 +39,7 @@ void printFigures(std::ostream& out, const char* what, const BenchFigures& f) {
 }  // namespace
 
 int benchCommand(const std::vector<std::string>& args);
-const CommandRegistration kRegistration{"bench", "measure the simulation's real-time factor, its breakdown and accuracy",
+const CommandRegistration kRegistration{"bench", "time the simulation: real-time factor, breakdown, accuracy",
                                         benchCommand};
 
 int benchCommand(const std::vector<std::string>& args) {

@@ -98,18 +98,18 @@ std::string utcNow() {
 
 int calibrateEnergyCommand(const std::vector<std::string>& args);
 const CommandRegistration kCalibrateEnergyRegistration{
-    "calibrate-energy", "fit the servo boards' quiescent current to the real robot's epsilon = 23.6",
+    "calibrate-energy", "fit the servo boards' quiescent current to epsilon = 23.6",
     calibrateEnergyCommand};
 
 int calibrateEnergyCommand(const std::vector<std::string>& args) {
   po::options_description o("calibrate-energy options");
   o.add_options()
-      ("target", po::value<double>()->default_value(23.6), "specific resistance of the real robot walking 1 m, wave gait, no obstacle")
+      ("target", po::value<double>()->default_value(23.6, "23.6"), "specific resistance of the real robot walking 1 m, wave gait, no obstacle")
       ("control-rate", po::value<double>()->default_value(27.0), "control rate of the fitted trial [Hz] (27: the real robot's serial loop, where the 23.6 was measured)")
       ("compare-rate", po::value<double>()->default_value(10.0), "also report the fit at this rate (10: amos trial's default); 0: skip")
-      ("max-plausible", po::value<double>()->default_value(0.2), "largest quiescent current per servo [A] still called plausible")
+      ("max-plausible", po::value<double>()->default_value(0.2, "0.2"), "largest quiescent current per servo [A] still called plausible")
       ("electrical", po::value<std::string>(), "parameter file with the prior (default: data/servo_electrical.json)")
-      ("out", po::value<std::string>()->default_value(defaultFitRecordPath()), "fit record (JSON)")
+      ("out", po::value<std::string>()->default_value(defaultFitRecordPath(), "DATA/calibration/energy_fit.json"), "fit record (JSON); DATA: the data directory (share/amos when installed)")
       ("json", "print the record as one JSON object on the last stdout line");
   po::variables_map vm;
   if (!parseOptions("calibrate-energy", "[options]", o, args, vm,

@@ -20,7 +20,7 @@ namespace amos::app {
 namespace {
 
 int cpgCommand(const std::vector<std::string>& args);
-const CommandRegistration reg{"cpg", "Fig. 6B: the CPG's frequency against c, from the controller alone", cpgCommand};
+const CommandRegistration reg{"cpg", "Fig. 6B: the CPG's frequency against c (controller alone)", cpgCommand};
 
 constexpr double kRatesHz[] = {10.0, 27.0};  // the original simulation's loop, the real robot's
 
@@ -28,7 +28,7 @@ int cpgCommand(const std::vector<std::string>& args) {
   po::options_description o("cpg options");
   o.add_options()
       ("out", po::value<std::string>(), "output directory (required) for cpg_rhythm.json and cpg_rhythm.csv")
-      ("c-step", po::value<double>()->default_value(0.005), "spacing of the c grid, from c-step up to 0.19 (0.005 puts the six gaits on it)")
+      ("c-step", po::value<double>()->default_value(0.005, "0.005"), "spacing of the c grid, from c-step up to 0.19 (0.005 puts the six gaits on it)")
       ("settle-steps", po::value<int>()->default_value(2000), "CPG steps dropped before measuring (the transient onto the limit cycle)")
       ("cycles", po::value<int>()->default_value(20), "periods measured per c")
       ("json", "print the result as one JSON object on the last stdout line");

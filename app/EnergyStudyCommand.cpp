@@ -47,7 +47,7 @@ std::string csvNum(double v) {
 
 int energyStudyCommand(const std::vector<std::string>& args);
 const CommandRegistration kEnergyStudyRegistration{
-    "energy-study", "experiment 6: energy and specific resistance over the 11 cm carpet-covered obstacle (learned rho1 x 0.1, 1, 10)",
+    "energy-study", "experiment 6 in one process: energy over the 11 cm carpet",
     energyStudyCommand};
 
 int energyStudyCommand(const std::vector<std::string>& args) {

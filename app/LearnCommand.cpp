@@ -32,7 +32,7 @@ int learnCommand(const std::vector<std::string>& args) {
   po::options_description o("learn options");
   o.add_options()
       ("obstacle", po::value<std::string>(), "obstacle SPEC (amos trial --help); default step:h=0.08,d=0.75, with --autonomous arena:h=0.08,d=0.75")
-      ("gait", po::value<std::string>(), (world::gaitNames("|") + " (default wave)").c_str())
+      ("gait", po::value<std::string>(), ("one of " + world::gaitNames(", ") + " (default wave)").c_str())
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (paper: 0.01 experiments 1-2, 0.1 experiment 3)")
       ("rho1", po::value<double>(), "initial rho1 (default 0)")

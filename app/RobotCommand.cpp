@@ -177,7 +177,7 @@ int robotCommand(const std::vector<std::string>& args) {
   po::options_description o("robot options");
   o.add_options()
       ("port", po::value<std::string>(), "serial device (required), e.g. /dev/ttyUSB0 or the path amos emulate printed")
-      ("gait", po::value<std::string>(), (world::gaitNames("|") + " (default wave)").c_str())
+      ("gait", po::value<std::string>(), ("one of " + world::gaitNames(", ") + " (default wave)").c_str())
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("bjc", po::value<std::string>()->default_value("ico"), "ico or off (BJ held at its normal angle)")
       ("rho1", po::value<double>(), "ICO weight rho1 (default 0)")

@@ -78,7 +78,7 @@ void warnUncoveredCells(const std::string& experiment, const WeightsTable& t, co
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args);
-const CommandRegistration kRunRegistration{"run", "run one of the six experiments (parallel, resumable, sharded)",
+const CommandRegistration kRunRegistration{"run", "run one of the six experiments: parallel, resumable, sharded",
                                            runCommand};
 
 int runCommand(const std::vector<std::string>& argsIn) {

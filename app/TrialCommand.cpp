@@ -48,7 +48,7 @@ int trialCommand(const std::vector<std::string>& args) {
   po::options_description o("trial options");
   o.add_options()
       ("controller", po::value<std::string>()->default_value("neural"), "neural (the study's controller) or open-loop (sinusoidal tripod)")
-      ("gait", po::value<std::string>(), (world::gaitNames("|") + " (default wave)").c_str())
+      ("gait", po::value<std::string>(), ("one of " + world::gaitNames(", ") + " (default wave)").c_str())
       ("c", po::value<double>(), "CPG parameter c in (0, 0.19], instead of --gait")
       ("obstacle", po::value<std::string>()->default_value("none"), "obstacle SPEC, see below")
       ("bjc", po::value<std::string>()->default_value("ico"), "ico: backbone joint control with the ICO weight rho1; off: BJ held at its normal angle")

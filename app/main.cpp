@@ -1,5 +1,6 @@
 // amos: the command-line entry point. Each subcommand lives in its *Command.cpp and
 // registers itself (see Cli.h).
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -12,12 +13,15 @@
 
 namespace {
 
+// One column for the summaries, two spaces after the longest name: help2man reads each line
+// as a table row only when name and summary are apart by at least two spaces.
 void usage(std::ostream& out) {
-  out << "usage: amos <command> [options]   (amos <command> --help for its options)\ncommands:\n";
-  for (const auto& [name, info] : amos::app::commandRegistry()) {
-    out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << info.summary << "\n";
-  }
-  out << "options: --help, --version\n";
+  const auto& registry = amos::app::commandRegistry();
+  std::size_t width = 0;
+  for (const auto& entry : registry) width = std::max(width, entry.first.size());
+  out << "usage: amos <command> [options]   (amos <command> --help for its options)\n\ncommands:\n";
+  for (const auto& [name, info] : registry) out << "  " << name << std::string(width + 2 - name.size(), ' ') << info.summary << "\n";
+  out << "\noptions: --help, --version\n";
 }
 
 // stdout that could not be written (a full device, a closed pipe) is a failure: the

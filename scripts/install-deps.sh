@@ -6,7 +6,9 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
       libsimbody-dev libeigen3-dev libsundials-dev libboost-program-options-dev
-      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man python3-jsonschema)
+      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man python3-jsonschema file)
+# file: `cpack -G DEB` runs it on every installed file (dpkg-shlibdeps' input); a minimal
+# Debian 12 does not have it.
 # python3-jsonschema: the tests validate every JSON file amos writes against docs/schemas/
 # (tests/schemas/check_outputs.py); Debian 12 has no C++ JSON Schema validator.
 # Not ffmpeg: `amos render` writes GIF with gnuplot alone; MP4 would need ffmpeg, 76 packages and
