@@ -203,7 +203,10 @@ Pty::Pty() {
   int m = -1, s = -1;
   if (::openpty(&m, &s, nullptr, nullptr, nullptr) != 0) {
     const int e = errno;
-    throw SerialError(std::string("openpty: ") + std::strerror(e));
+    // ENODEV/ENOENT: /dev/ptmx has no devpts instance behind it, or there is no /dev/ptmx.
+    const bool none = e == ENODEV || e == ENOENT;
+    throw SerialError(std::string("openpty: ") + std::strerror(e) +
+                      (none ? " (no pseudo-terminals here: devpts must be mounted on /dev/pts)" : ""));
   }
   master_.reset(m);
   slave_.reset(s);
@@ -219,6 +222,15 @@ Pty::Pty() {
   slave_path_ = name;
   const int fl = ::fcntl(m, F_GETFL);
   ::fcntl(m, F_SETFL, fl | O_NONBLOCK);
+}
+
+std::string ptyUnavailable() {
+  try {
+    Pty probe;
+  } catch (const SerialError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace amos::bridge

@@ -79,6 +79,8 @@ class SerialPort {
 // be opened with SerialPort::open like a real device. The Pty keeps its own slave descriptor
 // open so the master does not see hang-ups while the host side (re)opens the path; closing
 // the master makes every slave reader/writer get DisconnectedError.
+// Throws SerialError "openpty: REASON" (with a hint when there are no pseudo-terminals at
+// all: a chroot or container without devpts on /dev/pts).
 class Pty {
  public:
   Pty();
@@ -91,5 +93,9 @@ class Pty {
   UniqueFd master_, slave_;
   std::string slave_path_;
 };
+
+// Empty when a pseudo-terminal can be opened here now, else why not (Pty's message): amos
+// emulate and the tests that run it need one.
+std::string ptyUnavailable();
 
 }  // namespace amos::bridge

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Subprocess.h"
+#include "tests/bridge/PtySkip.h"
 
 using amos::bridge::test::Csv;
 using amos::bridge::test::lastLine;
@@ -99,6 +100,7 @@ void expectComplete(const Csv& c) {
 }
 
 TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({});
   ASSERT_FALSE(dev.empty());
   const int rc = run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "8", "--log", path("robot.csv"), "--json"});
@@ -123,6 +125,7 @@ TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
 }
 
 TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "6", "--log", path("robot.csv"), "--json"}), 0)
@@ -168,6 +171,7 @@ TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter
 }
 
 TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep", "--inject", "noise=0.3", "--seed", "7"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
@@ -188,6 +192,7 @@ TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
 }
 
 TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep", "--drop-bytes", "0.01", "--seed", "3"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
@@ -207,6 +212,7 @@ TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
 }
 
 TEST_F(Commands, LateAnswersAreSkippedOrAcceptedAsAnEarlierCyclesIntactAnswer) {
+  AMOS_SKIP_WITHOUT_PTY();
   // 50 ms > the 37 ms period: a late answer lands in the next cycle, next to that cycle's own
   // answer (too long: skipped), or alone if that one is late too (accepted: an intact answer
   // to an earlier request, the documented limit of a protocol without sequence numbers). It is
@@ -242,6 +248,7 @@ TEST_F(Commands, LateAnswersAreSkippedOrAcceptedAsAnEarlierCyclesIntactAnswer) {
 }
 
 TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--disconnect-after", "1.5"});
   ASSERT_FALSE(dev.empty());
   const int rc = run("robot", {"robot", "--port", dev, "--duration", "20", "--log", path("robot.csv"), "--json"});
@@ -264,6 +271,7 @@ TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
 // SIGINT (Ctrl-C) and SIGHUP (the terminal or ssh session lost, issue 33) stop alike; the
 // emulator stopped by the same signal exits 0 too.
 TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
+  AMOS_SKIP_WITHOUT_PTY();
   for (const int sig : {SIGINT, SIGHUP}) {
     SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGHUP");
     const std::string name = sig == SIGINT ? "robot" : "robot_hup";
@@ -288,6 +296,7 @@ TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
 }
 
 TEST_F(Commands, LogSendsRequestsOnly) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("log", {"log", "--port", dev, "--duration", "1", "--log", path("current.csv"), "--json"}), 0)

@@ -13,6 +13,7 @@
 #include "bridge/CurrentLogger.h"
 #include "bridge/Responder.h"
 #include "bridge/SerialRobot.h"
+#include "tests/bridge/PtySkip.h"
 
 using namespace amos;
 using namespace amos::bridge;
@@ -136,6 +137,7 @@ bool receivedInOrder(const std::vector<MotorFrame>& got, const std::vector<Motor
 }  // namespace
 
 TEST(EndToEnd, CleanLinkCommandsAndSensorsArriveIntact) {
+  AMOS_SKIP_WITHOUT_PTY();
   Rig rig;
   auto robot = rig.robot(0.02);
   EXPECT_TRUE(std::isnan(robot->sense().current_a));  // nothing measured yet
@@ -174,6 +176,7 @@ TEST(EndToEnd, CleanLinkCommandsAndSensorsArriveIntact) {
 }
 
 TEST(EndToEnd, SurvivesNoiseBytes) {
+  AMOS_SKIP_WITHOUT_PTY();
   FaultInjection f;
   f.seed = 42;
   f.noise_prob = 0.3;
@@ -192,6 +195,7 @@ TEST(EndToEnd, SurvivesNoiseBytes) {
 }
 
 TEST(EndToEnd, SurvivesDroppedBytes) {
+  AMOS_SKIP_WITHOUT_PTY();
   FaultInjection f;
   f.seed = 7;
   f.drop_prob = 0.02;  // per byte: about half the answers lose one
@@ -208,6 +212,7 @@ TEST(EndToEnd, SurvivesDroppedBytes) {
 }
 
 TEST(EndToEnd, SurvivesLateAnswersAndLostHostBytes) {
+  AMOS_SKIP_WITHOUT_PTY();
   FaultInjection f;
   f.seed = 3;
   f.delay_prob = 0.15;
@@ -232,6 +237,7 @@ TEST(EndToEnd, SurvivesLateAnswersAndLostHostBytes) {
 }
 
 TEST(EndToEnd, DisconnectGivesTheClearException) {
+  AMOS_SKIP_WITHOUT_PTY();
   FaultInjection f;
   f.disconnect_after_s = 0.15;
   Rig rig(f);
@@ -253,6 +259,7 @@ TEST(EndToEnd, DisconnectGivesTheClearException) {
 }
 
 TEST(EndToEnd, SilentRobotGivesNoAnswerErrorAndKeepsTheLastFrame) {
+  AMOS_SKIP_WITHOUT_PTY();
   FaultInjection f;
   f.silence_prob = 1.0;
   Rig rig(f);
@@ -268,6 +275,7 @@ TEST(EndToEnd, SilentRobotGivesNoAnswerErrorAndKeepsTheLastFrame) {
 }
 
 TEST(EndToEnd, SafePostureReachesTheRobot) {
+  AMOS_SKIP_WITHOUT_PTY();
   Rig rig;
   auto robot = rig.robot(0.01);
   robot->command(commandsFor(5));
@@ -285,6 +293,7 @@ TEST(EndToEnd, SafePostureReachesTheRobot) {
 }
 
 TEST(Responder, AnswersRequestsByteForByteAndDropsStalePartials) {
+  AMOS_SKIP_WITHOUT_PTY();
   Rig rig;
   SerialPort host = SerialPort::open(rig.pty.slavePath());
   const Codec& c = rig.responder->codec();

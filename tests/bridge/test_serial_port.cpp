@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "bridge/SerialPort.h"
+#include "tests/bridge/PtySkip.h"
 
 using namespace amos::bridge;
 
@@ -22,11 +23,13 @@ TEST(SerialPort, OpenErrorsAreClear) {
     EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-amos"), std::string::npos);
   }
   EXPECT_THROW(SerialPort::open("/dev/null"), SerialError);  // not a terminal
+  AMOS_SKIP_WITHOUT_PTY();  // the rest needs one
   Pty pty;
   EXPECT_THROW(SerialPort::open(pty.slavePath(), 12345), SerialError);
 }
 
 TEST(SerialPort, RawBytesBothWaysOverAPty) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath(), 57600);
   // Every byte value, including the ones a cooked tty would translate (CR, ^C, ^S, 0xFF).
@@ -58,6 +61,7 @@ TEST(SerialPort, RawBytesBothWaysOverAPty) {
 }
 
 TEST(SerialPort, ReadTimesOut) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath());
   std::uint8_t b[8];
@@ -69,6 +73,7 @@ TEST(SerialPort, ReadTimesOut) {
 }
 
 TEST(SerialPort, ClosingTheOtherSideIsADisconnect) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath());
   UniqueFd master = pty.takeMaster();
@@ -77,4 +82,18 @@ TEST(SerialPort, ClosingTheOtherSideIsADisconnect) {
   EXPECT_THROW(port.readSome(b, sizeof(b), 0.5), DisconnectedError);
   EXPECT_THROW(port.writeAll(b, sizeof(b), 0.5), DisconnectedError);
   EXPECT_THROW(port.discardInput(), DisconnectedError);
+}
+
+// The check the pty tests skip on: empty exactly when a Pty opens, else Pty's own message.
+TEST(PtyUnavailable, SaysWhyExactlyWhenNoPtyOpens) {
+  std::string failure;
+  try {
+    Pty probe;
+  } catch (const SerialError& e) {
+    failure = e.what();
+  }
+  EXPECT_EQ(ptyUnavailable(), failure);
+  if (!failure.empty()) {
+    EXPECT_EQ(failure.rfind("openpty: ", 0), 0u) << failure;
+  }
 }

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "SameResults.h"
+#include "tests/bridge/PtySkip.h"
 
 using namespace amos::runtest;
 using nlohmann::json;
@@ -63,6 +64,7 @@ TEST(Ownership, SecondTrialOnOneOutputDirectoryIsRefused) {
 }
 
 TEST(Ownership, EmulatorRemovesOnlyItsOwnLink) {
+  AMOS_SKIP_WITHOUT_PTY();
   TempDir t;
   const std::string link = t.path() + "/robot";
   const pid_t first = spawnAmos({"emulate", "--pacing", "lockstep", "--link", link}, t.path() + "/first");
@@ -136,8 +138,9 @@ TEST(Ownership, LinksInsideOutputDirectoriesAreRefusedAndNothingOutsideIsWritten
     const Result r = runAmos(args, 120);
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find(out + "/" + c.link), std::string::npos) << r.err;
-    if (std::string(c.link) != "manifest.json")  // read as the manifest first: not one
+    if (std::string(c.link) != "manifest.json") {  // read as the manifest first: not one
       EXPECT_NE(r.err.find("is a symbolic link"), std::string::npos) << r.err;
+    }
     EXPECT_TRUE(fs::is_symlink(out + "/" + c.link));
     if (c.to_dir) EXPECT_TRUE(fs::is_empty(victim)) << "written through the link";
     else EXPECT_EQ(readFile(victim), text) << "written through the link";

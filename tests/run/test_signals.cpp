@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "SameResults.h"
+#include "tests/bridge/PtySkip.h"
 
 using namespace amos::runtest;
 using nlohmann::json;
@@ -114,6 +115,7 @@ TEST(Signals, InterruptedReportLeavesNoTemporaryBundle) {
 // SIGHUP (its terminal or ssh session lost) stops amos emulate as SIGTERM does: exit 0, its
 // link removed (the default action left it dangling).
 TEST(Signals, HangupStopsTheEmulatorAndRemovesItsLink) {
+  AMOS_SKIP_WITHOUT_PTY();
   TempDir t;
   const std::string link = t.path() + "/robot";
   const pid_t pid = spawnAmos({"emulate", "--pacing", "lockstep", "--link", link}, t.path() + "/emu");

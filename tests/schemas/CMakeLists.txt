@@ -27,5 +27,5 @@ foreach(group IN LISTS _groups)
     add_test(NAME Schemas.${group}
              COMMAND sh -c "echo 'Schemas.${group}: python3 not found; run scripts/install-deps.sh' >&2; exit 1")
   endif()
-  set_tests_properties(Schemas.${group} PROPERTIES TIMEOUT 120 LABELS schemas)
+  set_tests_properties(Schemas.${group} PROPERTIES TIMEOUT 120 LABELS schemas SKIP_RETURN_CODE 77)
 endforeach()

@@ -201,8 +201,26 @@ def group_calibrate(c):
     c.check_file("calibrate-energy", os.path.normpath(shipped))
 
 
+SKIP = 77  # ctest's SKIP_RETURN_CODE for these tests (CMakeLists.txt)
+
+
+def pty_unavailable():
+    """Why no pseudo-terminal opens here (a chroot or container without devpts), or ''."""
+    try:
+        m, s = os.openpty()
+    except OSError as e:
+        return "openpty: %s" % e.strerror
+    os.close(m)
+    os.close(s)
+    return ""
+
+
 def group_bridge(c):
     """amos robot and amos log on amos emulate's pty, then amos validate of the robot's log."""
+    why = pty_unavailable()
+    if why:
+        print("SKIP: the bridge group needs a pseudo-terminal (devpts on /dev/pts): " + why)
+        sys.exit(SKIP)
     err = open(os.path.join(c.work, "emulate.err"), "w")
     emu = subprocess.Popen([c.amos, "emulate", "--log", "truth.csv", "--pacing", "lockstep"], cwd=c.work,
                            stdout=subprocess.PIPE, stderr=err, text=True)
