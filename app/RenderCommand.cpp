@@ -50,7 +50,7 @@ int renderCommand(const std::vector<std::string>& args) {
   o.add_options()
       ("out", po::value<std::string>(), "the animation to write: FILE.gif (gnuplot) or FILE.mp4 (gnuplot and ffmpeg)")
       ("fps", po::value<std::string>()->default_value("10"), "frames per second of playback, in [1, 50]")
-      ("speed", po::value<std::string>()->default_value("1"), "playback speed: simulated seconds per second, in (0, 100]")
+      ("speed", po::value<std::string>(), "playback speed: simulated seconds per second, in (0, 100] (default 1, or the smallest whole speed whose frames fit the cap)")
       ("size", po::value<std::string>()->default_value("800x600"), "frame size WxH in pixels")
       ("from", po::value<std::string>(), "first simulated second to show (default: the trial's start)")
       ("to", po::value<std::string>(), "last simulated second to show (default: the trial's end)")
@@ -72,7 +72,7 @@ int renderCommand(const std::vector<std::string>& args) {
       "\nTRIAL_DIR is the --out directory of amos trial (timeseries.csv, summary.json) or a kept\n"
       "trial series of amos run. Frames: round((to - from) x fps / speed), at most " +
       std::to_string(reports::kMaxAnimationFrames) +
-      ".\nEach frame shows the simulated time and the phase (approach, lean, climb, over) above a\n"
+      "; without --speed a\nlonger trial plays at the smallest whole speed that fits (a 180 s trial at 10 fps: x2).\nEach frame shows the simulated time and the phase (approach, lean, climb, over) above a\n"
       "side and a top view of the robot and its obstacle. GIF needs gnuplot (Debian gnuplot-nox),\n"
       "MP4 also ffmpeg (Debian ffmpeg). Details: docs/reports.md.\n";
   po::variables_map vm;
@@ -83,7 +83,8 @@ int renderCommand(const std::vector<std::string>& args) {
 
   reports::AnimationOptions ao;
   ao.fps = number(vm, "fps", 1, 50, false, "[1, 50]");
-  ao.speed = number(vm, "speed", 0, 100, true, "(0, 100]");
+  if (vm.count("speed")) ao.speed = number(vm, "speed", 0, 100, true, "(0, 100]");
+  ao.fit_cap = !vm.count("speed");  // a long trial plays faster rather than being refused
   parseSize(vm["size"].as<std::string>(), &ao.width, &ao.height);
   if (vm.count("from")) ao.from = number(vm, "from", 0, 1e6, false, "[0, 1e6] (simulated seconds)");
   if (vm.count("to")) ao.to = number(vm, "to", 0, 1e6, true, "(0, 1e6] (simulated seconds)");
@@ -138,7 +139,7 @@ int renderCommand(const std::vector<std::string>& args) {
     if (k == 0 || anim.phases[k] != anim.phases[k - 1])
       phases += (phases.empty() ? "" : ", ") + anim.phases[k] + " from " + reports::num(anim.times[k], "%.2f") + " s";
   std::cout << "wrote " << out << ": " << amos::plural(anim.frames, "frame") << " at " << reports::num(ao.fps) << " fps (speed x"
-            << reports::num(ao.speed) << "); phases: " << phases << "\n";
+            << reports::num(anim.speed) << "); phases: " << phases << "\n";
   return 0;
 }
 

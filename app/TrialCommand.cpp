@@ -44,6 +44,21 @@ using sim::trialResultJson;
 int trialCommand(const std::vector<std::string>& args);
 const CommandRegistration kRegistration{"trial", "run one trial of AMOS II on the Simbody model", trialCommand};
 
+namespace {
+
+// "rho1 0.114 (x omega 1) from FILE at h = 0.08 m, c = 0.03": the weight used and where it came from.
+std::string rho1Line(const control::ControllerConfig& c, const std::string& source) {
+  std::ostringstream s;
+  s << std::defaultfloat << std::setprecision(6) << "rho1 " << c.rho1_initial;
+  if (c.ico.omega != 1.0) s << " x omega " << c.ico.omega;
+  if (source.rfind("--", 0) == 0) s << " (given with " << source << ")";
+  else if (source.rfind("0 (", 0) == 0) s << " (" << source.substr(3);  // "0 (no learned-weights table at P)"
+  else s << " from " << source;
+  return s.str();
+}
+
+}  // namespace
+
 int trialCommand(const std::vector<std::string>& args) {
   po::options_description o("trial options");
   o.add_options()
@@ -180,6 +195,9 @@ int trialCommand(const std::vector<std::string>& args) {
   human << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s
         << " s simulated: advanced " << r.distance_m << " m, lateral " << r.lateral_m << " m (" << r.reason << ")"
         << (r.at_obstacle == "none" ? "" : "; at the obstacle: " + r.at_obstacle) << "\n";
+  if (neural && ccfg.bjc_enabled)
+    human << rho1Line(ccfg, vm.count("rho1-file") ? "--rho1-file " + vm["rho1-file"].as<std::string>() : rho1Source)
+          << (vm.count("learning") ? ", at the start (learning on)" : "") << "\n";
   printEnergyLine(human, j);
   if (!outDir.empty()) human << "wrote " << outDir << "/summary.json and timeseries.csv\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";

@@ -315,7 +315,7 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   std::ostringstream strayed;
   strayed << "the trunk left the lane sideways (" << path.max_lateral_m << " m > " << lane << " m) "
           << (path.reached ? "before the goal distance" : "and did not reach the goal distance");
-  t.outcome = !linkOk ? "link-failed" : path.max_lateral_m > lane ? "left-lane" : path.reached ? "success" : "ended";
+  t.outcome = !linkOk ? "link-failed" : path.max_lateral_m > lane ? "left-lane" : path.reached ? "success" : "timeout";
   t.reason = !linkOk ? "amos robot stopped by " + stop + ": " + bj.value("message", "")
              : path.max_lateral_m > lane ? strayed.str()
              : path.reached              ? "the trunk advanced the goal distance on the emulated robot, within the lane"

@@ -18,7 +18,9 @@ namespace amos::records {
 struct TrialRecord {
   // Absent (nullopt) when the record does not hold the field; a number field holding NaN is
   // written as null (and null reads as NaN).
-  std::optional<std::string> outcome;  // success | reflex | timeout | fell | left-lane | diverged | ended | link-failed
+  std::optional<std::string> outcome;  // success | reflex | timeout | fell | left-lane | diverged | completed | link-failed
+                                       // (records before 2026-12-22: "ended" for completed, and for
+                                       // a transfer run's timeout)
   std::optional<std::string> reason;   // why the trial ended, in words
   std::optional<double> time_s, distance_m, lateral_m, speed_m_s, max_pitch_deg, max_roll_deg;
   std::optional<long> control_steps, reflex_periods;

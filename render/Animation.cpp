@@ -75,15 +75,24 @@ FramePlan planFrames(const CsvTable& ts, const AnimationOptions& o) {
   }
   if (!(P.t1 > P.t0))
     throw std::invalid_argument("--to " + num(P.t1) + " is not after the start " + fmt("%.3f", P.t0) + " s (simulated)");
-  const double exact = (P.t1 - P.t0) * o.fps / o.speed;
-  const long frames = std::max(1L, std::lround(exact));
+  P.speed = o.speed;
+  long frames = std::max(1L, std::lround((P.t1 - P.t0) * o.fps / P.speed));
+  if (o.fit_cap && frames > kMaxAnimationFrames) {
+    // The smallest whole multiple k of the speed with (t1 - t0) fps / (k speed) <= the cap.
+    const long k = static_cast<long>(std::ceil((P.t1 - P.t0) * o.fps / (o.speed * kMaxAnimationFrames) - 1e-9));
+    P.speed = o.speed * static_cast<double>(k);
+    P.notices.push_back("speed x" + num(P.speed) + " so that the " + fmt("%.3g", P.t1 - P.t0) + " s fit in " +
+                        std::to_string(kMaxAnimationFrames) + " frames at " + num(o.fps) + " fps (" +
+                        std::to_string(frames) + " at speed x" + num(o.speed) + "); --speed sets it");
+    frames = std::max(1L, std::lround((P.t1 - P.t0) * o.fps / P.speed));
+  }
   if (frames > kMaxAnimationFrames)
     throw std::invalid_argument(std::to_string(frames) + " frames (" + fmt("%.3g", P.t1 - P.t0) + " s simulated x " + num(o.fps) +
-                                " fps / speed " + num(o.speed) + ") exceed the cap of " + std::to_string(kMaxAnimationFrames) +
+                                " fps / speed " + num(P.speed) + ") exceed the cap of " + std::to_string(kMaxAnimationFrames) +
                                 "; raise --speed, lower --fps or narrow --from/--to");
   std::size_t r = 0;
   for (long k = 0; k < frames; ++k) {
-    const double t = P.t0 + static_cast<double>(k) * o.speed / o.fps;
+    const double t = P.t0 + static_cast<double>(k) * P.speed / o.fps;
     while (r + 1 < n && ts.rows[r + 1][0] <= t + 1e-9) ++r;
     P.times.push_back(t);
     P.rows.push_back(r);
@@ -99,6 +108,7 @@ Animation makeAnimation(const std::string& label, const nlohmann::json& summary,
   Animation A;
   A.output = output;
   A.frames = static_cast<int>(plan.rows.size());
+  A.speed = plan.speed;
   A.notices = plan.notices;
   A.times = plan.times;
   if (!profile.known) A.notices.push_back("obstacle kind '" + profile.kind + "' has no drawing here; the robot is drawn alone");
@@ -123,7 +133,7 @@ Animation makeAnimation(const std::string& label, const nlohmann::json& summary,
 
   std::ostringstream s;
   s << "# " << output << ": amos render of " << label << " (obstacle " << obstacle << "), " << amos::plural(A.frames, "frame") << " at "
-    << num(o.fps) << " fps, speed x" << num(o.speed) << ", simulated " << fmt("%.3f", plan.t0) << " - " << fmt("%.3f", plan.t1)
+    << num(o.fps) << " fps, speed x" << num(plan.speed) << ", simulated " << fmt("%.3f", plan.t0) << " - " << fmt("%.3f", plan.t1)
     << " s.\n# Re-run alone: gnuplot THIS_FILE (the frames are the data blocks $R below).\n";
   if (f == AnimationFormat::kGif)
     s << "set terminal gif animate delay " << std::max(1L, std::lround(100 / o.fps)) << " loop 0 size " << o.width << ","

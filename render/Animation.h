@@ -21,6 +21,9 @@ constexpr int kMaxAnimationFrames = 1500;
 struct AnimationOptions {
   double fps = 10;    // frames per second of playback
   double speed = 1;   // simulated seconds per second of playback
+  // The speed is a floor: raised to the smallest whole factor whose frames fit the cap (amos
+  // render without --speed), with a notice; otherwise more frames than the cap are refused.
+  bool fit_cap = false;
   int width = 800, height = 600;
   double from = std::numeric_limits<double>::quiet_NaN();  // simulated s; NaN: the first row
   double to = std::numeric_limits<double>::quiet_NaN();    // simulated s; NaN: the last row
@@ -32,6 +35,7 @@ enum class AnimationFormat { kGif, kMp4 };
 // at or before it), for k < round((t1 - t0) fps / speed), at least one frame.
 struct FramePlan {
   double t0 = 0, t1 = 0;
+  double speed = 1;  // the speed used (AnimationOptions::fit_cap may raise it)
   std::vector<double> times;
   std::vector<std::size_t> rows;
   std::vector<std::string> notices;  // e.g. --to clipped to the trial's end
@@ -44,6 +48,7 @@ struct Animation {
   std::string script;  // gnuplot: writes `output` (GIF) or frame_00000.png... (MP4)
   std::string output;
   int frames = 0;
+  double speed = 1;                  // the speed used (FramePlan::speed)
   std::vector<double> times;         // the simulated time of each frame
   std::vector<std::string> phases;   // the phase of each frame
   std::vector<std::string> notices;

@@ -150,7 +150,7 @@ BenchFigures benchOpenLoop(const model::Description& d, double seconds, double m
   f.wall_s = since(w0);
   f.simulated_s = robot.time();
   f.distance_m = robot.trunkPose().x - x0;
-  f.outcome = "ended";
+  f.outcome = "completed";
   f.profile = robot.profile();
   f.step_s = robot.stepSize();
   return f;

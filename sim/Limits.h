@@ -10,12 +10,12 @@
 
 namespace amos::sim {
 
-// Ends before period max_periods + 1 with outcome "ended"; max_periods <= 0: never.
+// Ends before period max_periods + 1 with outcome "completed"; max_periods <= 0: never.
 class PeriodLimit : public Judge {
  public:
   explicit PeriodLimit(long max_periods) : max_(max_periods) {}
   Verdict before(const RobotIO&) override {
-    if (max_ > 0 && periods_ >= max_) return {"ended", "ran " + std::to_string(max_) + " periods"};
+    if (max_ > 0 && periods_ >= max_) return {"completed", "ran " + std::to_string(max_) + " periods"};
     return {};
   }
   Verdict judge(const RobotIO&, const SensorFrame&, const MotorFrame&) override {
@@ -35,7 +35,7 @@ class TimeLimit : public Judge {
   explicit TimeLimit(double limit_s) : limit_(limit_s) {}
   Verdict before(const RobotIO& robot) override {
     if (robot.time() < limit_ - 1e-9) return {};
-    return {"ended", "time limit reached"};
+    return {"completed", "time limit reached"};
   }
   Verdict judge(const RobotIO&, const SensorFrame&, const MotorFrame&) override { return {}; }
 

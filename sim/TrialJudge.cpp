@@ -44,7 +44,7 @@ Verdict TrialJudge::judge(const RobotIO& robot, const SensorFrame&, const MotorF
   if (rules_.distance_m > 0 && r_.distance_m >= rules_.distance_m) return {"success", "advanced the goal distance"};
   if (r_.time_s >= rules_.time_limit_s - 1e-9) {
     if (rules_.distance_m > 0) return {"timeout", "time limit reached before the goal"};
-    return {"ended", "time limit reached"};
+    return {"completed", "time limit reached, no distance goal"};
   }
   return {};
 }

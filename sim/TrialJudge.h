@@ -33,7 +33,7 @@ struct TrialSite {
 //   not-reached  the front never came that close
 //   none         no obstacle
 struct TrialResult {
-  std::string outcome;  // success | reflex | timeout | left-lane | fell | diverged | ended
+  std::string outcome;  // success | reflex | timeout | left-lane | fell | diverged | completed
   std::string reason;
   std::string at_obstacle = "none";
   double time_s = 0, distance_m = 0, lateral_m = 0;
@@ -50,7 +50,8 @@ class TrialJudge : public Judge {
   void start(const RobotIO& robot) override;
   // A sensor that is NaN or infinite: diverged, naming it.
   Verdict sensed(const RobotIO& robot, const SensorFrame& s) override;
-  // In this order: fell, reflex, left-lane, success, timeout/ended.
+  // In this order: fell, reflex, left-lane, success, timeout/completed (completed: the time
+  // limit reached without a distance goal, which is all such a trial was asked to do).
   Verdict judge(const RobotIO& robot, const SensorFrame& s, const MotorFrame& m) override;
   // model::Diverged: diverged with its message; anything else is rethrown.
   Verdict failed(const RobotIO& robot, const std::exception& e) override;

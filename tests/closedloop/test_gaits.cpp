@@ -62,7 +62,7 @@ TEST(Gaits, AllSixWalkForwardAndSpeedRisesWithC) {
   for (const char* g : gaits) {
     GaitRecorder counter;
     const sim::TrialResult r = test::runNeural(test::neuralConfig(control::gaitByName(g)), "none", 60, 0, &counter);
-    EXPECT_EQ(r.outcome, "ended") << g << ": " << r.reason;
+    EXPECT_EQ(r.outcome, "completed") << g << ": " << r.reason;
     EXPECT_GT(r.distance_m, 0.5) << g;                              // >= 0.8 cm/s
     EXPECT_LT(std::abs(r.lateral_m), 0.35 * r.distance_m) << g;
     EXPECT_LT(r.max_roll_deg, 15) << g;

@@ -253,7 +253,7 @@ def group_report(c):
 
 
 def group_negative(c):
-    """The schemas reject what the naming rules forbid: a real summary, broken three ways."""
+    """The schemas reject what the naming rules forbid: a real summary, broken in each of the ways below."""
     out = c.run("trial", ["trial", "--time-limit", "1", "--json"])
     good = json.loads(out)
     broken = {
@@ -261,6 +261,7 @@ def group_negative(c):
         "an old spelling (energy_Ws)": dict(good, energy_Ws=good["energy_ws"]),
         "a fact repeated in energetics": dict(good, energetics=dict(good["energetics"], energy_ws=good["energy_ws"])),
         "a missing key": {k: v for k, v in good.items() if k != "energy_ws"},
+        "the old outcome ended": dict(good, outcome="ended"),
     }
     if c.errors("trial-summary", good):
         c.failures.append("the unbroken summary does not match: %s" % c.errors("trial-summary", good)[0].message)

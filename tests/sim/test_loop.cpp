@@ -124,7 +124,7 @@ TEST(Loop, PeriodLimitRunsThatManyPeriods) {
   const sim::LoopEnd end = sim::runLoop(robot, &controller, {}, three);
   EXPECT_EQ(end.periods, 3);
   EXPECT_EQ(robot.advances(), 3);
-  EXPECT_EQ(end.verdict.outcome, "ended");
+  EXPECT_EQ(end.verdict.outcome, "completed");
 }
 
 TEST(Loop, TimeLimitLooksBeforeEveryPeriod) {

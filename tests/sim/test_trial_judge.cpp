@@ -42,8 +42,8 @@ sim::TrialRules rules(double limit_s, double distance_m = 0) {
 
 TEST(TrialJudge, TimeLimitEndsWithOrWithoutAGoal) {
   const TrialRun ended = trial(rules(1.0), {});
-  EXPECT_EQ(ended.result.outcome, "ended");
-  EXPECT_EQ(ended.result.reason, "time limit reached");
+  EXPECT_EQ(ended.result.outcome, "completed");
+  EXPECT_EQ(ended.result.reason, "time limit reached, no distance goal");
   EXPECT_EQ(ended.result.steps, 10);
   EXPECT_NEAR(ended.result.time_s, 1.0, 1e-12);
   EXPECT_NEAR(ended.result.distance_m, 1.0, 1e-12);
