@@ -21,6 +21,7 @@
 #include "energetics/EnergyAccumulator.h"
 #include "model/Description.h"
 #include "records/Hash.h"
+#include "common/Number.h"
 
 namespace amos::app {
 namespace {
@@ -42,7 +43,7 @@ FitAtRate fitAt(const energetics::ElectricalParams& ep, double rate, double targ
   f.prior = runEnergyTrial(su);
   const energetics::TrialSummary& s = f.prior.energy;
   if (f.prior.trial.outcome != "success")
-    throw std::runtime_error("calibrate-energy: the reference trial at " + std::to_string(rate) +
+    throw std::runtime_error("calibrate-energy: the reference trial at " + amos::shortNumber(rate) +
                              " Hz did not reach 1 m (" + f.prior.trial.outcome + ")");
   const double u = s.supply_voltage_v, T = s.duration_s;
   f.motors_ws = s.energy_ws - u * kMotors * ep.quiescent_current_a * T;
@@ -50,10 +51,10 @@ FitAtRate fitAt(const energetics::ElectricalParams& ep, double rate, double targ
   f.iq_a = (targetWs - f.motors_ws) / (u * kMotors * T);  // = fitQuiescentCurrent without its throw
   f.feasible = f.iq_a >= 0 && f.iq_a <= maxPlausible;
   if (f.iq_a < 0)
-    f.verdict = "infeasible: the motors alone use " + std::to_string(f.motors_ws) + " W s, more than the target " +
-                std::to_string(targetWs) + " W s; no non-negative quiescent current can fit";
+    f.verdict = "infeasible: the motors alone use " + amos::shortNumber(f.motors_ws) + " W s, more than the target " +
+                amos::shortNumber(targetWs) + " W s; no non-negative quiescent current can fit";
   else if (f.iq_a > maxPlausible)
-    f.verdict = "implausible: above " + std::to_string(maxPlausible) + " A per servo";
+    f.verdict = "implausible: above " + amos::shortNumber(maxPlausible) + " A per servo";
   else
     f.verdict = "plausible";
   return f;
@@ -138,7 +139,7 @@ int calibrateEnergyCommand(const std::vector<std::string>& args) {
                         {"target_source", "experiments.md sec. 6 / paper Table 1: real AMOS II, 1 m, wave gait, no obstacle"},
                         {"fitted_parameter", "board.quiescent_current_a"},
                         {"method", "P_t is affine in I_q (mechanics do not depend on the electrics, regen policy dissipate): I_q = (target*m*g*d - P_t,motors)/(U*19*T); verified by a second trial"},
-                        {"command", "amos trial --gait wave --distance 1 --time-limit 600 --control-rate " + std::to_string(rate)},
+                        {"command", "amos trial --gait wave --distance 1 --time-limit 600 --control-rate " + amos::shortNumber(rate)},
                         {"date_utc", utcNow()},
                         {"version", versionString()},
                         {"parameters", {{"file", amos::recordedDataPath(paramPath)}, {"fnv1a64", records::fileHash(paramPath)}, {"prior_quiescent_current_a", ep.quiescent_current_a}}},

@@ -5,6 +5,7 @@
 #include "sim/NeuralController.h"
 #include "control/Cpg.h"
 #include "control/StateIO.h"
+#include "common/Number.h"
 
 namespace amos::app {
 
@@ -37,7 +38,7 @@ control::ControllerConfig controllerConfigFromOptions(const po::variables_map& v
     const std::string file = vm["rho1-file"].as<std::string>();
     const auto rho = control::loadRho1(file);
     for (double v : {rho.right, rho.left})  // the same range as --rho1
-      if (!(v >= 0 && v <= 100)) throw std::runtime_error(file + ": rho1 must be in [0, 100], got " + std::to_string(v));
+      if (!(v >= 0 && v <= 100)) throw std::runtime_error(file + ": rho1 must be in [0, 100], got " + amos::shortNumber(v));
     cfg.rho1_initial = 0.5 * (rho.right + rho.left);
   }
   if (vm.count("omega")) {

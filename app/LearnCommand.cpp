@@ -17,6 +17,7 @@
 #include "model/Obstacles.h"
 #include "world/Gaits.h"
 #include "world/Obstacles.h"
+#include "common/Plural.h"
 
 namespace amos::app {
 
@@ -92,8 +93,9 @@ int learnCommand(const std::vector<std::string>& args) {
     if (!beat.due()) return;
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "learn: " << so.time_s << " s simulated of " << spec.max_time_s
-         << " (" << 100.0 * so.time_s / spec.max_time_s << " %), " << so.trials
-         << (spec.autonomous ? " episodes, " : " approaches, ") << so.reflexes << " reflexes, rho1 "
+         << " (" << 100.0 * so.time_s / spec.max_time_s << " %), "
+         << amos::plural(so.trials, spec.autonomous ? "episode" : "approach", spec.autonomous ? "" : "approaches") << ", "
+         << amos::plural(so.reflexes, "reflex", "reflexes") << ", rho1 "
          << std::setprecision(4) << so.rho1 << std::setprecision(1) << " unchanged for " << so.time_s - lastChange
          << " of " << convergence << " s simulated, " << beat.timing(so.time_s, spec.max_time_s) << " to the budget";
     beat.show(line.str());
@@ -132,9 +134,11 @@ int learnCommand(const std::vector<std::string>& args) {
   human << std::fixed << std::setprecision(4) << (r.converged ? "converged" : "not converged") << ": rho1 = " << r.rho1
         << " after ";
   if (spec.autonomous)
-    human << r.reflexes << " reflexes, " << r.turns << " avoidance turns and " << r.climbs << " climbs in ";
+    human << amos::plural(r.reflexes, "reflex", "reflexes") << ", " << amos::plural(r.turns, "avoidance turn") << " and "
+          << amos::plural(r.climbs, "climb") << " in ";
   else
-    human << r.trials << " approaches (" << r.reflexes << " reflexes, " << r.successes << " successes) in ";
+    human << amos::plural(r.trials, "approach", "approaches") << " (" << amos::plural(r.reflexes, "reflex", "reflexes")
+          << ", " << amos::plural(r.successes, "success", "successes") << ") in ";
   human << std::setprecision(1) << r.time_s << " s simulated, " << beat.wallSeconds() << " s wall (" << r.reason
         << ")\n";
   if (vm.count("json")) std::cout << j.dump() << "\n";

@@ -129,6 +129,13 @@ int trialCommand(const std::vector<std::string>& args) {
     throw UsageError(std::string("trial: --obstacle: ") + e.what());
   }
   if (tableRho1) {  // after the obstacle's check: the lookup needs its height
+    if (vm.count("weights")) {  // a table that does not load is the option's fault: name it
+      try {
+        loadWeights(vm["weights"].as<std::string>());
+      } catch (const std::runtime_error& e) {
+        throw UsageError(std::string("trial: --weights: ") + e.what());
+      }
+    }
     std::string uncovered;
     rho1Source = applyDefaultRho1(ccfg, vm.count("weights") ? vm["weights"].as<std::string>() : "", so.obstacle, &uncovered);
     if (!uncovered.empty())

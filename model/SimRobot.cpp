@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "model/Obstacles.h"
+#include "common/Number.h"
 
 using namespace SimTK;
 
@@ -208,7 +209,7 @@ void SimRobot::refactorMassMatrix() {
   matter_.calcM(state_, M);
   for (int i = 0; i < M.nrow(); ++i)
     for (int j = 0; j < M.ncol(); ++j)
-      if (!std::isfinite(M(i, j))) throw Diverged("mass matrix is not finite at t=" + std::to_string(time()));
+      if (!std::isfinite(M(i, j))) throw Diverged("mass matrix is not finite at t=" + amos::shortNumber(time()));
   for (int m = 0; m < kMotors; ++m) {
     const int u = joint_[m].getFirstUIndex(state_);
     M(u, u) += armature_[m];
@@ -269,7 +270,7 @@ void SimRobot::addImplicitContact() {
     implicit_.addRow(u, v, n, w, kh * r.vn);
   }
   du_.resize(force_.size());
-  if (!implicit_.solve(&du_[0])) throw Diverged("step matrix is not positive definite at t=" + std::to_string(time()));
+  if (!implicit_.solve(&du_[0])) throw Diverged("step matrix is not positive definite at t=" + amos::shortNumber(time()));
 }
 
 void SimRobot::calcGeneralizedForce(const ServoOutput& o, Vector& f) const {

@@ -8,6 +8,7 @@
 #include "records/AtomicFile.h"
 #include "sim/Loop.h"
 #include "sim/NeuralController.h"
+#include "common/Number.h"
 
 namespace amos::sim {
 namespace {
@@ -72,10 +73,10 @@ class LearningJudge : public Judge {
     if (t - lastChange_ >= convergence_ && (!spec_.autonomous || climbsSinceChange_ > 0)) {
       r_.converged = true;
       r_.convergence_time_s = lastChange_;
-      return {"converged", "rho1 unchanged for " + std::to_string(convergence_) + " s"};
+      return {"converged", "rho1 unchanged for " + amos::shortNumber(convergence_) + " s"};
     }
     if (t >= spec_.max_time_s)
-      return {"budget", "time budget of " + std::to_string(spec_.max_time_s) + " s used up before convergence"};
+      return {"budget", "time budget of " + amos::shortNumber(spec_.max_time_s) + " s used up before convergence"};
     // Reset mode: every event puts the robot back. Autonomous: only a fall does.
     if (*event && (!spec_.autonomous || std::string(event) == "fell")) {
       offset_ += robot.time();

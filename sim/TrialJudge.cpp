@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/Diverged.h"
+#include "common/Number.h"
 
 namespace amos::sim {
 namespace {
@@ -23,7 +24,7 @@ Verdict TrialJudge::sensed(const RobotIO& robot, const SensorFrame& s) {
   const std::string bad = firstNonFiniteSensor(s);
   if (bad.empty()) return {};
   r_.time_s = robot.time();
-  return {"diverged", "sensor " + bad + " is not finite at t=" + std::to_string(s.time_s)};
+  return {"diverged", "sensor " + bad + " is not finite at t=" + amos::shortNumber(s.time_s)};
 }
 
 Verdict TrialJudge::judge(const RobotIO& robot, const SensorFrame&, const MotorFrame&) {
@@ -38,7 +39,7 @@ Verdict TrialJudge::judge(const RobotIO& robot, const SensorFrame&, const MotorF
   reached_ = reached_ || p.x + half >= face - kReachedMargin;
   climbed_ = climbed_ || p.x - half > face;
   if (std::abs(p.roll) * kRad2Deg > rules_.fall_angle_deg || std::abs(p.pitch) * kRad2Deg > rules_.fall_angle_deg)
-    return {"fell", "trunk tilted beyond " + std::to_string(rules_.fall_angle_deg) + " degrees"};
+    return {"fell", "trunk tilted beyond " + amos::shortNumber(rules_.fall_angle_deg) + " degrees"};
   if (controller_.reflex()) return {"reflex", "the reflex fired: the robot ran into the obstacle"};
   if (std::abs(r_.lateral_m) > rules_.lane_half_width_m) return {"left-lane", "trunk left the lane sideways"};
   if (rules_.distance_m > 0 && r_.distance_m >= rules_.distance_m) return {"success", "advanced the goal distance"};

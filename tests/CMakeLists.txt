@@ -1,4 +1,8 @@
 include(GoogleTest)
+# Every GoogleTest executable's main(): a fresh temporary directory per test process
+# (TestMain.cpp), so that tests leave nothing in /tmp.
+add_library(amos_gtest_main STATIC TestMain.cpp)
+target_link_libraries(amos_gtest_main PUBLIC GTest::gtest)
 # Each module's tests live in their own folder; tests/data holds reference rows
 # copied from the study's vectors (tests never read ../shared).
 set(AMOS_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -50,8 +50,8 @@ std::string lastLine(const std::string& s) {
 }
 
 std::string tempDir() {
-  char tmpl[] = "/tmp/amos_energy_test_XXXXXX";
-  const char* d = mkdtemp(tmpl);
+  std::string tmpl = ::testing::TempDir() + "amos_energy_test_XXXXXX";
+  const char* d = mkdtemp(tmpl.data());
   if (!d) throw std::runtime_error("mkdtemp failed");
   return d;
 }

@@ -6,7 +6,7 @@ add_executable(bridge_tests
   test_serial_port.cpp
   test_end_to_end.cpp
   test_logger.cpp)
-target_link_libraries(bridge_tests PRIVATE amos_bridge GTest::gtest_main Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(bridge_tests PRIVATE amos_bridge amos_gtest_main Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_definitions(bridge_tests PRIVATE
   AMOS_BRIDGE_TEST_CONFIG="${AMOS_DATA_DIR}/amos2_serial.json")
 # Every test has a hard bound so that nothing can hang the suite.
@@ -19,7 +19,7 @@ set_tests_properties(bridge.without_pts PROPERTIES TIMEOUT 120 LABELS bridge SKI
 # executable). Each case takes a few seconds (real-time control loops); none is `long`.
 if(TARGET amos)
   add_executable(bridge_command_tests test_commands.cpp)
-  target_link_libraries(bridge_command_tests PRIVATE amos_bridge GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(bridge_command_tests PRIVATE amos_bridge amos_gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(bridge_command_tests PRIVATE AMOS_EXE="$<TARGET_FILE:amos>" AMOS_DATA_DIR="${AMOS_DATA_DIR}")
   add_dependencies(bridge_command_tests amos)
   gtest_discover_tests(bridge_command_tests PROPERTIES TIMEOUT 60 LABELS bridge)

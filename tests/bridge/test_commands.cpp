@@ -26,8 +26,8 @@ const double kLsb = 5.0 / 256.0 / 0.037;  // one ADC count [A]
 class Commands : public ::testing::Test {
  protected:
   void SetUp() override {
-    char tmpl[] = "/tmp/amos_cmd_XXXXXX";
-    const char* d = ::mkdtemp(tmpl);
+    std::string tmpl = ::testing::TempDir() + "amos_cmd_XXXXXX";
+    const char* d = ::mkdtemp(tmpl.data());
     ASSERT_NE(d, nullptr);
     dir_ = d;
   }

@@ -173,7 +173,7 @@ const std::vector<BadInput>& cases() {
       {"DescriptionDevZero", {"trial", "--description", "/dev/zero"}, 1, "/dev/zero: too large"},
       {"Rho1FileDevZero", {"trial", "--rho1-file", "/dev/zero"}, 1, "/dev/zero: too large"},
       {"ElectricalHuge", {"trial", "--electrical", "{big}/huge.json"}, 1, "too large", true, "trial --electrical"},
-      {"WeightsDevZero", {"trial", "--weights", "/dev/zero"}, 1, "/dev/zero: too large", true, "trial --weights"},
+      {"WeightsDevZero", {"trial", "--weights", "/dev/zero"}, 2, "--weights: /dev/zero: too large", true, "trial --weights"},
       {"Rho1FileMissing", {"trial", "--rho1-file", "{tmp}/nope.json"}, 1, "nope.json"},
       {"Rho1FileIsDirectory", {"trial", "--rho1-file", "{tmp}/adir"}, 1, "adir"},
       {"Rho1FileMalformed", {"trial", "--rho1-file", "{tmp}/malformed.json"}, 1, "malformed.json"},
@@ -184,10 +184,10 @@ const std::vector<BadInput>& cases() {
       {"OutIsRegularFile", {"trial", "--out", "{tmp}/afile"}, 1, "afile"},
       {"OutUnderDevNull", {"trial", "--out", "/dev/null/x"}, 1, "/dev/null/x"},
       // ---- amos trial: learned-weights table
-      {"WeightsMissingFile", {"trial", "--weights", "{tmp}/nope.json"}, 1, "nope.json", true, "trial --weights"},
-      {"WeightsIsDirectory", {"trial", "--weights", "{tmp}/adir"}, 1, "adir", true, "trial --weights"},
-      {"WeightsMalformed", {"trial", "--weights", "{tmp}/malformed.json"}, 1, "malformed.json", true, "trial --weights"},
-      {"WeightsNotATable", {"trial", "--weights", "{tmp}/rho1_ok.json"}, 1, "rho1_ok.json", true, "trial --weights"},
+      {"WeightsMissingFile", {"trial", "--weights", "{tmp}/nope.json"}, 2, "trial: --weights: /", true, "trial --weights"},
+      {"WeightsIsDirectory", {"trial", "--weights", "{tmp}/adir"}, 2, "adir", true, "trial --weights"},
+      {"WeightsMalformed", {"trial", "--weights", "{tmp}/malformed.json"}, 2, "malformed.json", true, "trial --weights"},
+      {"WeightsNotATable", {"trial", "--weights", "{tmp}/rho1_ok.json"}, 2, "rho1_ok.json", true, "trial --weights"},
       {"WeightsWithRho1", {"trial", "--weights", "{tmp}/rho1_ok.json", "--rho1", "1"}, 2, "--weights", true, "trial --weights"},
       {"WeightsOpenLoop", {"trial", "--controller", "open-loop", "--weights", "{tmp}/rho1_ok.json"}, 2, "--weights", true, "trial --weights"},
       // ---- amos trial: energetics
@@ -395,7 +395,7 @@ const std::vector<BadInput>& cases() {
       {"DescriptionDeep", {"trial", "--description", "{tmp}/deep.json"}, 1, "deep.json: nested deeper than 512 levels"},
       {"DescriptionDuplicateKey", {"trial", "--description", "{tmp}/desc_dupkey.json"}, 1, "desc_dupkey.json: duplicate key \"trunk.mass\""},
       {"Rho1FileDuplicateKey", {"trial", "--rho1-file", "{tmp}/rho1_dupkey.json"}, 1, "duplicate key \"rho1_left\""},
-      {"WeightsDeep", {"trial", "--weights", "{tmp}/deep.json"}, 1, "deep.json: nested deeper", true, "trial --weights"},
+      {"WeightsDeep", {"trial", "--weights", "{tmp}/deep.json"}, 2, "deep.json: nested deeper", true, "trial --weights"},
       {"ElectricalDeep", {"trial", "--electrical", "{tmp}/deep.json"}, 1, "deep.json: nested deeper", true, "trial --electrical"},
       {"RobotSerialConfigDeep", {"robot", "--port", "{tmp}/nope-tty", "--serial-config", "{tmp}/deep.json"}, 1, "deep.json: nested deeper"},
       {"RunExperimentFileDeep", {"run", "--experiment-file", "{tmp}/deep.json", "--out", "{case}/r"}, 2, "deep.json: nested deeper"},
@@ -847,7 +847,8 @@ std::string substitute(std::string s, const std::string& tmp, const std::string&
   return s;
 }
 
-TEST_P(BadInputTest, ExitsCleanlyWithOneLineNamingTheProblem) {
+// Each case exits cleanly with one line naming the problem.
+TEST_P(BadInputTest, Refused) {
   const BadInput& c = GetParam();
   if (!available(c.needs)) GTEST_SKIP() << "no " << c.needs << " yet";
   TempDir work;

@@ -89,7 +89,8 @@ void PrintTo(const Diverging& d, std::ostream* os) { *os << d.name; }
 
 class DivergedTrial : public ::testing::TestWithParam<Diverging> {};
 
-TEST_P(DivergedTrial, IsStoppedAndRecordedAsDivergedWithItsReason) {
+// Stopped and recorded as diverged, with its reason.
+TEST_P(DivergedTrial, Stops) {
   const Diverging& d = GetParam();
   TempDir dir;
   nlohmann::json desc = shippedDescription();

@@ -39,7 +39,7 @@ TEST(Progress, LearnPrintsLinesWithSimulatedAndWallTime) {
   ASSERT_GE(lines.size(), 2u) << r.err;
   for (const std::string& l : lines) {
     EXPECT_NE(l.find(" s simulated of 40.0"), std::string::npos) << l;
-    EXPECT_NE(l.find("approaches"), std::string::npos) << l;
+    EXPECT_NE(l.find(" approach"), std::string::npos) << l;
     EXPECT_NE(l.find("rho1 "), std::string::npos) << l;
     EXPECT_NE(l.find(" wall"), std::string::npos) << l;
     EXPECT_EQ(l.find('\r'), std::string::npos) << "no live line when stderr is a pipe";

@@ -8,7 +8,7 @@ add_executable(amos_control_tests
   test_units.cpp
   test_state.cpp
   test_cpg_rhythm.cpp)
-target_link_libraries(amos_control_tests PRIVATE amos_control GTest::gtest_main)
+target_link_libraries(amos_control_tests PRIVATE amos_control amos_gtest_main)
 target_compile_definitions(amos_control_tests PRIVATE
   AMOS_CONTROL_TEST_DATA="${AMOS_TEST_DATA_DIR}/control")
 gtest_discover_tests(amos_control_tests)

@@ -53,9 +53,9 @@ if(AMOS_FUZZ_ALL)
   list(REMOVE_DUPLICATES replay_libs)
   add_executable(fuzz_replay ${replay_sources})
   target_include_directories(fuzz_replay PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-  target_link_libraries(fuzz_replay PRIVATE ${replay_libs} nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_link_libraries(fuzz_replay PRIVATE ${replay_libs} nlohmann_json::nlohmann_json amos_gtest_main)
   target_compile_definitions(fuzz_replay PRIVATE AMOS_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  gtest_discover_tests(fuzz_replay DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS fuzz)
+  gtest_discover_tests(fuzz_replay NO_PRETTY_VALUES DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 LABELS fuzz)  # as cli_tests
 endif()
 
 if(NOT AMOS_FUZZ)

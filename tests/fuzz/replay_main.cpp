@@ -44,7 +44,8 @@ std::vector<fs::path> filesIn(const fs::path& dir) {
 
 class Replay : public ::testing::TestWithParam<Target> {};
 
-TEST_P(Replay, SeedsAndCrashRegressionsRunClean) {
+// Every seed and crash regression of the target runs clean.
+TEST_P(Replay, Clean) {
   const Target& t = GetParam();
   if (t.init) t.init(nullptr, nullptr);
   const fs::path root = AMOS_FUZZ_DIR;

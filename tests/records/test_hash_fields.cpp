@@ -20,7 +20,7 @@ TEST(Hash, Fnv1a64KnownValues) {
 }
 
 TEST(Hash, FileHashIsTheHashOfItsBytes) {
-  const std::string p = "/tmp/amos_records_hash_" + std::to_string(::getpid());
+  const std::string p = ::testing::TempDir() + "amos_records_hash";
   std::ofstream(p, std::ios::binary) << std::string("ab\0c\n", 5);
   EXPECT_EQ(fileHash(p), fnv1aHex(std::string("ab\0c\n", 5)));
   std::remove(p.c_str());

@@ -63,7 +63,7 @@ TEST(TrialJudge, SuccessAtTheGoalDistance) {
 TEST(TrialJudge, FellLeftLaneAndReflex) {
   const TrialRun fell = trial(rules(60), {}, [](test::FakeRobot& r) { r.dpitch = 0.3; });  // 17 degrees per period
   EXPECT_EQ(fell.result.outcome, "fell");
-  EXPECT_EQ(fell.result.reason, "trunk tilted beyond 60.000000 degrees");
+  EXPECT_EQ(fell.result.reason, "trunk tilted beyond 60 degrees");
   EXPECT_EQ(fell.result.steps, 4);
   EXPECT_NEAR(fell.result.max_pitch_deg, 1.2 * 180 / M_PI, 1e-9);
   const TrialRun lane = trial(rules(60), {}, [](test::FakeRobot& r) { r.dy = -0.2; });
@@ -90,7 +90,7 @@ TEST(TrialJudge, WhatHappenedAtTheObstacle) {
 TEST(TrialJudge, ANanSensorEndsItAsDivergedNamingTheSensor) {
   const TrialRun r = trial(rules(60), {}, [](test::FakeRobot& robot) { robot.nan_at_period = 3; });
   EXPECT_EQ(r.result.outcome, "diverged");
-  EXPECT_EQ(r.result.reason, "sensor fc_R2 is not finite at t=0.300000");
+  EXPECT_EQ(r.result.reason, "sensor fc_R2 is not finite at t=0.3");
   EXPECT_EQ(r.result.steps, 3);
   EXPECT_NEAR(r.result.time_s, 0.3, 1e-12);
   // The controller never saw the frame: the last calls are that period's sense.
