@@ -13,6 +13,7 @@ pkgs=(build-essential cmake pkg-config git
 # (tests/schemas/check_outputs.py); Debian 12 has no C++ JSON Schema validator.
 # Not ffmpeg: `amos render` writes GIF with gnuplot alone; MP4 would need ffmpeg, 76 packages and
 # 151 MB on Debian 12 (--no-install-recommends), for a format GIF already covers (docs/reports.md).
+# CI installs it (.ci/run) so that the MP4 test runs there.
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue

@@ -59,6 +59,20 @@ int ffprobeFrames(const std::string& file) {
   return ok ? std::atoi(buf) : -1;
 }
 
+// ffprobe's key=value lines for the first video stream (codec, pixel format, size, frames read).
+std::string ffprobeStream(const std::string& file) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
+                          file + "'";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return "";
+  std::string out;
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, f)) out += buf;
+  pclose(f);
+  return out;
+}
+
 // The simulated span of a time series: first and last time_s.
 std::pair<double, double> span(const std::string& csv) {
   std::istringstream in(readFile(csv));
@@ -137,14 +151,25 @@ TEST_F(Render, Mp4NeedsFfmpeg) {
             std::string::npos)
       << missing.err;
   EXPECT_FALSE(exists(path("m.mp4")));
-  if (!haveTool("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed: MP4 output not exercised";
-  const RunResult r = runAmos({"render", trial(), "--out", path("m.mp4"), "--fps", "10", "--to", "2"}, 240.0);
+}
+
+// The MP4 path end to end, read back by ffprobe: H.264 in yuv420p, the size rounded down to
+// even numbers, one frame per planned frame. CI installs ffmpeg (.ci/run); a user's default
+// install does not (scripts/install-deps.sh), so the test skips there.
+TEST_F(Render, Mp4IsH264ThatFfprobeReads) {
+  for (const char* tool : {"ffmpeg", "ffprobe"})
+    if (!haveTool(tool)) GTEST_SKIP() << tool << " is not installed (Debian ffmpeg; CI installs it): MP4 not exercised";
+  const RunResult r =
+      runAmos({"render", trial(), "--out", path("x.mp4"), "--fps", "10", "--to", "2", "--size", "321x241"}, 240.0);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  if (haveTool("ffprobe")) {
-    const auto [t0, t1] = span(trial() + "/timeseries.csv");
-    (void)t1;
-    EXPECT_EQ(ffprobeFrames(path("m.mp4")), std::lround((2 - t0) * 10));
-  }
+  const auto [t0, t1] = span(trial() + "/timeseries.csv");
+  (void)t1;
+  const long frames = std::lround((2 - t0) * 10);
+  EXPECT_NE(r.out.find(std::to_string(frames) + " frames"), std::string::npos) << r.out;
+  const std::string probe = ffprobeStream(path("x.mp4"));
+  for (const std::string& want : {std::string("codec_name=h264"), std::string("pix_fmt=yuv420p"), std::string("width=320"),
+                                  std::string("height=240"), "nb_read_frames=" + std::to_string(frames)})
+    EXPECT_NE(probe.find(want + "\n"), std::string::npos) << want << " in:\n" << probe;
 }
 
 TEST_F(Render, MissingOrBadTimeSeriesNamesTheFile) {
