@@ -10,8 +10,8 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${AMOS_BUILD_DIR:-$root/build}"
 
 long=$(ctest --test-dir "$build" -N -L long | sed -n 's/^ *Test *#[0-9]*: //p' | paste -sd, - | sed 's/,/, /g')
-[ -n "$long" ] && printf 'test: not run, labelled long (full learning runs): %s\n      run them with: %s\n' \
-  "$long" "ctest --test-dir $build -L long" >&2
+[ -n "$long" ] && printf 'test: not run, labelled long (full learning runs):\n      %s\n      run them with: %s\n' \
+  "$long" "ctest --test-dir ${build#"$PWD"/} -L long" >&2
 # The serial-link tests need pseudo-terminals; where there are none they skip (each says why).
 if ! python3 -c 'import os; os.openpty()' 2>/dev/null; then
   echo "test: no pseudo-terminals here (devpts on /dev/pts): the serial-link and emulator tests are skipped" >&2
