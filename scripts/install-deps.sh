@@ -6,11 +6,14 @@
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
       libsimbody-dev libeigen3-dev libsundials-dev libboost-program-options-dev
-      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man python3-jsonschema)
+      nlohmann-json3-dev libgtest-dev libgmock-dev gnuplot-nox help2man python3-jsonschema file)
+# file: `cpack -G DEB` runs it on every installed file (dpkg-shlibdeps' input); a minimal
+# Debian 12 does not have it.
 # python3-jsonschema: the tests validate every JSON file amos writes against docs/schemas/
 # (tests/schemas/check_outputs.py); Debian 12 has no C++ JSON Schema validator.
 # Not ffmpeg: `amos render` writes GIF with gnuplot alone; MP4 would need ffmpeg, 76 packages and
 # 151 MB on Debian 12 (--no-install-recommends), for a format GIF already covers (docs/reports.md).
+# CI installs it (.ci/run) so that the MP4 test runs there.
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" && continue

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Subprocess.h"
+#include "tests/bridge/PtySkip.h"
 
 using amos::bridge::test::Csv;
 using amos::bridge::test::lastLine;
@@ -29,8 +30,8 @@ const double kLsb = 5.0 / 256.0 / 0.037;  // one ADC count [A]
 class Commands : public ::testing::Test {
  protected:
   void SetUp() override {
-    char tmpl[] = "/tmp/amos_cmd_XXXXXX";
-    const char* d = ::mkdtemp(tmpl);
+    std::string tmpl = ::testing::TempDir() + "amos_cmd_XXXXXX";
+    const char* d = ::mkdtemp(tmpl.data());
     ASSERT_NE(d, nullptr);
     dir_ = d;
   }
@@ -103,6 +104,7 @@ void expectComplete(const Csv& c) {
 }
 
 TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({});
   ASSERT_FALSE(dev.empty());
   const int rc = run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "8", "--log", path("robot.csv"), "--json"});
@@ -127,6 +129,7 @@ TEST_F(Commands, RobotDrivesRealtimeEmulatorWaveGait) {
 }
 
 TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--gait", "wave", "--duration", "6", "--log", path("robot.csv"), "--json"}), 0)
@@ -172,6 +175,7 @@ TEST_F(Commands, LockstepEmulatorLogValidatesToZeroErrorAndSeesAChangedParameter
 }
 
 TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep", "--inject", "noise=0.3", "--seed", "7"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
@@ -192,6 +196,7 @@ TEST_F(Commands, GarbageBytesAreSurvivedAndNeverMisdecoded) {
 }
 
 TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep", "--drop-bytes", "0.01", "--seed", "3"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("robot", {"robot", "--port", dev, "--duration", "3", "--log", path("robot.csv"), "--json"}), 0)
@@ -211,6 +216,7 @@ TEST_F(Commands, DroppedBytesAreSurvivedAndNeverMisdecoded) {
 }
 
 TEST_F(Commands, LateAnswersAreSkippedOrAcceptedAsAnEarlierCyclesIntactAnswer) {
+  AMOS_SKIP_WITHOUT_PTY();
   // 50 ms > the 37 ms period: a late answer lands in the next cycle, next to that cycle's own
   // answer (too long: skipped), or alone if that one is late too (accepted: an intact answer
   // to an earlier request, the documented limit of a protocol without sequence numbers). It is
@@ -246,6 +252,7 @@ TEST_F(Commands, LateAnswersAreSkippedOrAcceptedAsAnEarlierCyclesIntactAnswer) {
 }
 
 TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--disconnect-after", "1.5"});
   ASSERT_FALSE(dev.empty());
   const int rc = run("robot", {"robot", "--port", dev, "--duration", "20", "--log", path("robot.csv"), "--json"});
@@ -268,6 +275,7 @@ TEST_F(Commands, DisconnectEndsTheRunWithAClearMessageAndACompleteLog) {
 // SIGINT (Ctrl-C) and SIGHUP (the terminal or ssh session lost, issue 33) stop alike; the
 // emulator stopped by the same signal exits 0 too.
 TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
+  AMOS_SKIP_WITHOUT_PTY();
   for (const int sig : {SIGINT, SIGHUP}) {
     SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGHUP");
     const std::string name = sig == SIGINT ? "robot" : "robot_hup";
@@ -296,6 +304,7 @@ TEST_F(Commands, CtrlCStopsWithSafePostureAndFinishedLog) {
 // records only (the cut one removed), their number in the message, the --json and the summary.
 // A device as the log (/dev/full) gets no summary file beside it.
 TEST_F(Commands, FailedLogWriteStopsSafelyAndReportsWhatIsOnDisk) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({});
   ASSERT_FALSE(dev.empty());
   // ulimit -f counts 512-byte blocks: 40 of them hold about 55 records (2 s at 27 Hz).
@@ -345,6 +354,7 @@ TEST_F(Commands, FailedLogWriteStopsSafelyAndReportsWhatIsOnDisk) {
 // Issue 33, class 5: a second amos robot (or amos log) on a port one already drives is refused
 // at once (exit 1, nothing sent); the first runs on undisturbed.
 TEST_F(Commands, TwoHostsCannotShareOnePort) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({});
   ASSERT_FALSE(dev.empty());
   Subprocess first({kAmos, "robot", "--port", dev, "--duration", "3", "--log", path("first.csv"), "--json"}, path("first.out"),
@@ -366,6 +376,7 @@ TEST_F(Commands, TwoHostsCannotShareOnePort) {
 // command fails at once (it blocked for ever after opening the port), with one the reader gets
 // every record and no summary file is made beside the FIFO.
 TEST_F(Commands, ALogFifoWithoutAReaderFailsAtOnceAndWithOneIsAStream) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string fifo = path("log.fifo");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const std::string dev = startEmulator({});
@@ -394,6 +405,7 @@ TEST_F(Commands, ALogFifoWithoutAReaderFailsAtOnceAndWithOneIsAStream) {
 }
 
 TEST_F(Commands, LogSendsRequestsOnly) {
+  AMOS_SKIP_WITHOUT_PTY();
   const std::string dev = startEmulator({"--pacing", "lockstep"});
   ASSERT_FALSE(dev.empty());
   ASSERT_EQ(run("log", {"log", "--port", dev, "--duration", "1", "--log", path("current.csv"), "--json"}), 0)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "bridge/SerialPort.h"
+#include "tests/bridge/PtySkip.h"
 
 using namespace amos::bridge;
 
@@ -22,6 +23,7 @@ TEST(SerialPort, OpenErrorsAreClear) {
     EXPECT_NE(std::string(e.what()).find("/dev/does-not-exist-amos"), std::string::npos);
   }
   EXPECT_THROW(SerialPort::open("/dev/null"), SerialError);  // not a terminal
+  AMOS_SKIP_WITHOUT_PTY();  // the rest needs one
   Pty pty;
   EXPECT_THROW(SerialPort::open(pty.slavePath(), 12345), SerialError);
 }
@@ -29,6 +31,7 @@ TEST(SerialPort, OpenErrorsAreClear) {
 // Issue 33, class 5: one host per port. The second open (as root too, which TIOCEXCL does not
 // stop; by another path to the same device too) is refused while the first holds it.
 TEST(SerialPort, ASecondOpenOfTheSamePortIsRefusedWhileTheFirstHoldsIt) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   const std::string link = ::testing::TempDir() + "amos_port_link";
   ::unlink(link.c_str());
@@ -49,6 +52,7 @@ TEST(SerialPort, ASecondOpenOfTheSamePortIsRefusedWhileTheFirstHoldsIt) {
 }
 
 TEST(SerialPort, RawBytesBothWaysOverAPty) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath(), 57600);
   // Every byte value, including the ones a cooked tty would translate (CR, ^C, ^S, 0xFF).
@@ -80,6 +84,7 @@ TEST(SerialPort, RawBytesBothWaysOverAPty) {
 }
 
 TEST(SerialPort, ReadTimesOut) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath());
   std::uint8_t b[8];
@@ -91,6 +96,7 @@ TEST(SerialPort, ReadTimesOut) {
 }
 
 TEST(SerialPort, ClosingTheOtherSideIsADisconnect) {
+  AMOS_SKIP_WITHOUT_PTY();
   Pty pty;
   SerialPort port = SerialPort::open(pty.slavePath());
   UniqueFd master = pty.takeMaster();
@@ -99,4 +105,18 @@ TEST(SerialPort, ClosingTheOtherSideIsADisconnect) {
   EXPECT_THROW(port.readSome(b, sizeof(b), 0.5), DisconnectedError);
   EXPECT_THROW(port.writeAll(b, sizeof(b), 0.5), DisconnectedError);
   EXPECT_THROW(port.discardInput(), DisconnectedError);
+}
+
+// The check the pty tests skip on: empty exactly when a Pty opens, else Pty's own message.
+TEST(PtyUnavailable, SaysWhyExactlyWhenNoPtyOpens) {
+  std::string failure;
+  try {
+    Pty probe;
+  } catch (const SerialError& e) {
+    failure = e.what();
+  }
+  EXPECT_EQ(ptyUnavailable(), failure);
+  if (!failure.empty()) {
+    EXPECT_EQ(failure.rfind("openpty: ", 0), 0u) << failure;
+  }
 }

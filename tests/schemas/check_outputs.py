@@ -201,8 +201,26 @@ def group_calibrate(c):
     c.check_file("calibrate-energy", os.path.normpath(shipped))
 
 
+SKIP = 77  # ctest's SKIP_RETURN_CODE for these tests (CMakeLists.txt)
+
+
+def pty_unavailable():
+    """Why no pseudo-terminal opens here (a chroot or container without devpts), or ''."""
+    try:
+        m, s = os.openpty()
+    except OSError as e:
+        return "openpty: %s" % e.strerror
+    os.close(m)
+    os.close(s)
+    return ""
+
+
 def group_bridge(c):
     """amos robot and amos log on amos emulate's pty, then amos validate of the robot's log."""
+    why = pty_unavailable()
+    if why:
+        print("SKIP: the bridge group needs a pseudo-terminal (devpts on /dev/pts): " + why)
+        sys.exit(SKIP)
     err = open(os.path.join(c.work, "emulate.err"), "w")
     emu = subprocess.Popen([c.amos, "emulate", "--log", "truth.csv", "--pacing", "lockstep"], cwd=c.work,
                            stdout=subprocess.PIPE, stderr=err, text=True)
@@ -235,7 +253,7 @@ def group_report(c):
 
 
 def group_negative(c):
-    """The schemas reject what the naming rules forbid: a real summary, broken three ways."""
+    """The schemas reject what the naming rules forbid: a real summary, broken in each of the ways below."""
     out = c.run("trial", ["trial", "--time-limit", "1", "--json"])
     good = json.loads(out)
     broken = {
@@ -243,6 +261,7 @@ def group_negative(c):
         "an old spelling (energy_Ws)": dict(good, energy_Ws=good["energy_ws"]),
         "a fact repeated in energetics": dict(good, energetics=dict(good["energetics"], energy_ws=good["energy_ws"])),
         "a missing key": {k: v for k, v in good.items() if k != "energy_ws"},
+        "the old outcome ended": dict(good, outcome="ended"),
     }
     if c.errors("trial-summary", good):
         c.failures.append("the unbroken summary does not match: %s" % c.errors("trial-summary", good)[0].message)
