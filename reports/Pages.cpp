@@ -102,9 +102,14 @@ std::string sectionMd(const Section& s, const Bundle& b) {
   return md.str();
 }
 
-void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::vector<Section>& secs,
-                const std::vector<std::string>& notices) {
+void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::vector<Section>& sorted,
+                const std::vector<std::string>& notices, const std::vector<Finding>& findings) {
   const Provenance prov = provenance(in);
+  // What was made first; what was skipped after it, where it does not hide the findings.
+  std::vector<Section> secs;
+  for (int skipped = 0; skipped < 2; ++skipped)
+    for (const Section& s : sorted)
+      if (s.notice.empty() != static_cast<bool>(skipped)) secs.push_back(s);
   std::ostringstream md, h;
   md << "# AMOS II study report\n\n"
      << "Made by " << o.generator << " with `amos report` from:\n\n";
@@ -119,22 +124,20 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
     << "table{border-collapse:collapse;margin:.8em 0;font-size:.9em}td,th{border:1px solid #ccc;padding:.25em .55em;text-align:right}\n"
     << "td:first-child,th:first-child{text-align:left}th{background:#f3f3f3}.notice{background:#fff4d6;border-left:4px solid #e69f00;padding:.4em .8em}\n"
     << "pre{background:#f7f7f7;padding:.6em;overflow-x:auto;font-size:.85em}nav a{margin-right:.8em}.files{font-size:.9em}\n"
+    << "td.agrees{color:#006d2c}td.departs{color:#b2182b}table.findings td{text-align:left;vertical-align:top}\n"
     << "</style>\n</head>\n<body>\n<h1>AMOS II study report</h1>\n<p>Made by " << html(o.generator)
     << " with <code>amos report</code> from:</p>\n<ul>\n";
   for (const auto& r : in.recognised) h << "<li>" << html(r) << "</li>\n";
   h << "</ul>\n<p>Every figure is in <code>figures/</code> as SVG, PNG and PDF next to the gnuplot script and the CSV data it "
        "plots; to restyle one, edit its script (or <code>figures/style.gp</code> for all) and run e.g. "
        "<code>cd figures &amp;&amp; gnuplot fig12.gp</code>. Tables are in <code>tables/</code>.</p>\n<nav>";
+  if (!findings.empty()) h << "<a href=\"#findings\">Findings</a>";
   for (const Section& s : secs) h << "<a href=\"#" << s.id << "\">" << html(s.title.substr(0, s.title.find(':'))) << "</a>";
+  if (!notices.empty()) h << "<a href=\"#notices\">Notices</a>";
   h << "<a href=\"#provenance\">Provenance</a></nav>\n";
-  if (!notices.empty()) {
-    md << "\n## Notices\n\n";
-    h << "<h2 id=\"notices\">Notices</h2>\n<ul>\n";
-    for (const auto& n : notices) {
-      md << "- " << n << "\n";
-      h << "<li class=\"notice\">" << html(n) << "</li>\n";
-    }
-    h << "</ul>\n";
+  if (!findings.empty()) {
+    md << "\n" << findingsMd(findings, "index.html");
+    h << findingsHtml(findings);
   }
   for (const Section& s : secs) {
     md << sectionMd(s, b);
@@ -161,6 +164,15 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
       h << "<p class=\"files\">Files: " << c << "</p>\n";
     }
   }
+  if (!notices.empty()) {
+    md << "\n## Notices\n\n";
+    h << "<h2 id=\"notices\">Notices</h2>\n<ul>\n";
+    for (const auto& n : notices) {
+      md << "- " << n << "\n";
+      h << "<li class=\"notice\">" << html(n) << "</li>\n";
+    }
+    h << "</ul>\n";
+  }
   md << "\n## Provenance\n\nThe manifests of the results this bundle was made from (version, commit, configuration, seeds, "
         "dates):\n\n"
      << prov.md;
@@ -181,6 +193,10 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
     sj.push_back(e);
   }
   m["sections"] = sj;
+  json fj = json::array();
+  for (const Finding& f : findings)
+    fj.push_back({{"id", f.id}, {"section", f.section}, {"verdict", f.verdict}, {"model", f.model}, {"n", f.n}});
+  m["findings"] = fj;
   m["notices"] = notices;
   b.write("manifest.json", m.dump(2) + "\n");
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "reports/Bundle.h"
+#include "reports/Findings.h"
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "reports/Section.h"
@@ -19,7 +20,9 @@ std::string figureLinks(const Figure& f, const std::string& data, bool md);
 // files), as README.md shows it.
 std::string sectionMd(const Section& s, const Bundle& b);
 
+// The findings open both pages; the sections follow in page order, those skipped (and the
+// notices) at the end, before the provenance.
 void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::vector<Section>& secs,
-                const std::vector<std::string>& notices);
+                const std::vector<std::string>& notices, const std::vector<Finding>& findings);
 
 }  // namespace amos::reports

@@ -12,6 +12,7 @@
 
 #include "common/DataDir.h"
 #include "reports/Bundle.h"
+#include "reports/Findings.h"
 #include "reports/Inputs.h"
 #include "reports/Pages.h"
 #include "reports/PathNames.h"
@@ -63,7 +64,8 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
   ReportResult res;
   try {
     Bundle b(tmp, o.gnuplot, o.stop, PathNames(o.inputs));
-    const std::vector<Section> sorted = buildSections({in, o, b});
+    const std::vector<Finding> findings = judgeClaims(loadStudyClaims(), in);
+    const std::vector<Section> sorted = buildSections({in, o, b, findings});
     res.notices = in.notes;  // inputs read once, runs counted once
     for (const ResultsDir& r : in.results)
       for (const auto& n : r.partial_notices) res.notices.push_back(n);
@@ -72,7 +74,7 @@ ReportResult makeReport(const ReportOptions& o, std::ostream& log) {
       else res.made.push_back(s.id);
     }
     for (const auto& n : res.notices) log << "amos report: notice: " << n << "\n";
-    writePages(b, o, in, sorted, res.notices);
+    writePages(b, o, in, sorted, res.notices, findings);
     for (auto it = fs::recursive_directory_iterator(tmp); it != fs::recursive_directory_iterator(); ++it)
       if (it->is_regular_file()) res.files.push_back(fs::relative(it->path(), tmp).generic_string());
     std::sort(res.files.begin(), res.files.end());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reports/Bundle.h"
+#include "reports/Findings.h"
 #include "reports/Inputs.h"
 #include "reports/KeyFallback.h"
 #include "reports/Report.h"
@@ -21,6 +22,7 @@ struct SectionInput {
   const Inputs& in;
   const ReportOptions& o;
   Bundle& b;
+  const std::vector<Finding>& findings;  // the study's claims judged (reports/Findings.h), for the summary
 };
 
 std::optional<Section> table1Section(const SectionInput& si);        // SectionEnergy.cpp

@@ -91,13 +91,16 @@ bool rho1Cells(const Inputs& in, Section& s) {
       }
       const WeightPair& p = it->second;
       ns.push_back(p.nMean);
-      row.push_back(withN(pm({p.nMean, p.mean, p.sd}, "%.4f"), p.nMean) + (p.frac >= 0.5 ? "" : " †"));
+      // ‡: no run converged, so the mean is over every run's ρ1 at the budget (LearnAggregate's basis "all").
+      row.push_back(withN(pm({p.nMean, p.mean, p.sd}, "%.4f"), p.nMean) + (p.conv == 0 && p.n > 0 ? " ‡" : p.frac >= 0.5 ? "" : " †"));
     }
     t.rows.push_back(row);
   }
   s.tables.push_back(t);
-  s.table_notes.push_back(what + ": mean ± SD over the converged runs (n of each cell), from " + w.source + "; † fewer than "
-                          "half of the cell's runs converged; " + nText(ns, "run", "cell") + "; " + protocol(in, "weights") + ".");
+  s.table_notes.push_back(what + ": mean ± SD over the converged runs of each cell (n: how many converged), from " + w.source +
+                          "; † fewer than half of the cell's runs converged; ‡ none converged, so the mean is over all of its "
+                          "runs' ρ1 when the learning budget ended (n: every run); " + nText(ns, "run", "cell") + "; " +
+                          protocol(in, "weights") + ".");
   return true;
 }
 
@@ -154,7 +157,8 @@ std::optional<Section> summarySection(const SectionInput& si) {
   items += convergenceTimes(si.in, s);
   items += table1(si.in, s);
   if (!items) s.notice = "none of its records (experiments heatmap, weights, convergence, energy) among the inputs";
-  si.b.write("summary.md", "# AMOS II study: headline numbers\n" + sectionMd(s, si.b));
+  si.b.write("summary.md", "# AMOS II study: what it found and the headline numbers\n\n" + findingsMd(si.findings, "index.html") +
+                               sectionMd(s, si.b));
   s.files.push_back({"Markdown", "summary.md"});
   return s;
 }

@@ -8,8 +8,8 @@ if(TARGET amos)
   gtest_discover_tests(test_reports DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 LABELS reports)
 endif()
 
-# The statistics of the tables, in-process (no gnuplot).
-add_executable(test_report_stats test_welch.cpp test_plural.cpp)
+# The statistics of the tables and the findings' verdicts, in-process (no gnuplot).
+add_executable(test_report_stats test_welch.cpp test_plural.cpp test_findings.cpp)
 target_link_libraries(test_report_stats PRIVATE amos_reports GTest::gtest_main)
 gtest_discover_tests(test_report_stats DISCOVERY_TIMEOUT 30)
 

@@ -959,5 +959,6 @@ TEST(Report, TransferSectionCountsSuccessesPerHeightBesideTheModelsWaveColumn) {
   makeToyResults(t.path / "heat", {"heatmap"});
   makeReport(options({t.path / "heat"}, t.path / "bundle3"), log);
   EXPECT_FALSE(fs::exists(t.path / "bundle3" / "figures" / "transfer.csv"));
-  EXPECT_EQ(readText(t.path / "bundle3" / "README.md").find("Experiment 5"), std::string::npos);
+  // (the findings still name experiment 5's claim, as not run)
+  EXPECT_EQ(readText(t.path / "bundle3" / "README.md").find("## Experiment 5"), std::string::npos);
 }
