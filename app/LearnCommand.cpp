@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "records/RelativePaths.h"
 #include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
@@ -124,7 +125,9 @@ int learnCommand(const std::vector<std::string>& args) {
                       {"control_period_s", spec.cfg.control_period_s},
                       {"version", versionString()}};
   if (!outDir.empty()) {
-    records::writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
+    nlohmann::json file = j;  // the file names no directory of this machine
+    records::relativizePaths(file, outDir);
+    records::writeFileAtomic(outDir + "/summary.json", file.dump(2) + "\n");
     control::saveRho1(outDir + "/rho1.json", {r.rho1_right, r.rho1_left});
   }
   // Under --json, stdout is the one JSON document and the human line goes to stderr.

@@ -13,6 +13,7 @@
 #include "reports/Inputs.h"
 #include "reports/Report.h"
 #include "common/Plural.h"
+#include "common/Provenance.h"
 
 namespace amos::app {
 
@@ -108,9 +109,10 @@ int renderCommand(const std::vector<std::string>& args) {
   if (!fs::is_regular_file(tsPath)) throw std::runtime_error(tsPath + ": no time series (amos trial --out DIR writes it)");
   std::string desc = vm.count("description") ? vm["description"].as<std::string>() : "";
   if (!desc.empty()) model::loadDescription(desc);  // a bad description is named as such
-  if (desc.empty() && trial.summary.is_object() && trial.summary.contains("description") && trial.summary["description"].is_string() &&
-      fs::exists(trial.summary["description"].get<std::string>()))
-    desc = trial.summary["description"].get<std::string>();
+  if (desc.empty() && trial.summary.is_object() && trial.summary.contains("description") && trial.summary["description"].is_string())
+    // absolute in older summaries, relative to the trial's directory (or data/REL) since issue #34
+    if (const std::string d = amos::resolveRecordedPath(trial.summary["description"].get<std::string>(), dir); fs::exists(d))
+      desc = d;
   if (desc.empty()) desc = reports::defaultDescriptionPath();
   const reports::RobotGeometry g = reports::readGeometry(desc);
   const std::string obstacle = trial.summary.is_object() && trial.summary.contains("obstacle") && trial.summary["obstacle"].is_string()

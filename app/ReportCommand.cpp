@@ -5,6 +5,7 @@
 
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "app/RunSupport.h"
 #include "model/Description.h"
 #include "reports/InputList.h"
 #include "reports/Inputs.h"
@@ -22,7 +23,8 @@ int reportCommand(const std::vector<std::string>& args) {
   o.add_options()
       ("out", po::value<std::string>(), "the bundle directory to write (replaced atomically if it is an earlier bundle)")
       ("description", po::value<std::string>(), "robot description for the climbing picture (default: the trial's, else data/amos2.json)")
-      ("gnuplot", po::value<std::string>()->default_value("gnuplot"), "the gnuplot executable");
+      ("gnuplot", po::value<std::string>()->default_value("gnuplot"), "the gnuplot executable")
+      ("allow-dirty", "write under the repository's results/ from a build with uncommitted changes (the manifest says so)");
   // RESULTS... are positional: every argument that is neither an option nor an option's value.
   std::vector<std::string> opts, inputs;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -59,6 +61,7 @@ int reportCommand(const std::vector<std::string>& args) {
   }
   ro.gnuplot = vm["gnuplot"].as<std::string>();
   ro.generator = versionString();
+  ro.dirty_build = dirtyBuildAllowed("report", ro.out, vm.count("allow-dirty") > 0);
   // SIGINT/SIGTERM/SIGHUP: makeReport stops at its next file and removes its temporary bundle.
   StopSignals signals;
   ro.stop = &StopSignals::flag();

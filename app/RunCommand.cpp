@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "records/RelativePaths.h"
 #include "records/AtomicFile.h"
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
@@ -114,6 +115,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
       ("weights", po::value<std::string>(), "learned-weights table (default: data/learned_weights.json)")
       ("series", po::value<std::string>(), "time series to keep: none, first (rep 0 of each cell), all")
       ("duration", po::value<double>(), "transfer: seconds of amos robot per run")
+      ("allow-dirty", "write under the repository's results/ from a build with uncommitted changes (the manifest says so)")
       ("energy-resolution", po::value<std::string>(), "trials: step (servo bus at every physics step) or period (control-period means, ~6x cheaper)");
   po::variables_map vm;
   if (!parseOptions("run", "NAME [options] --out DIR", o, args, vm,
@@ -250,6 +252,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   const std::string started = utcNow();
   json manifest;
   const std::string manifestPath = out + "/manifest.json";
+  const bool dirty = dirtyBuildAllowed("run", out, vm.count("allow-dirty") > 0);
   records::makeDirectories(out);
   const OwnerLock lock(out + "/.lock", "results directory " + out);
   StopSignals signals;  // from here a signal ends the run through stopRun
@@ -261,7 +264,9 @@ int runCommand(const std::vector<std::string>& argsIn) {
   }
   json session = {{"started", started}, {"finished", nullptr}, {"jobs", jobs}, {"machine", machineInfo()},
                   {"amos_version", versionString()}, {"git_commit", gitCommit()}};
+  if (dirty) session["dirty_build"] = true, manifest["dirty_build"] = true;
   manifest["sessions"].push_back(session);
+  records::relativizePaths(manifest, out);  // this machine's directories stay out (also of older manifests)
   manifest["finished"] = nullptr;
   manifest["complete"] = false;
   records::writeFileAtomic(manifestPath, manifest.dump(2) + "\n");

@@ -2,6 +2,7 @@
 
 #include "app/Cli.h"
 #include "common/DataDir.h"
+#include "common/Provenance.h"
 #include "experiments/ResultsStore.h"
 #include "experiments/Weights.h"
 #include "model/Description.h"
@@ -11,6 +12,7 @@
 
 #include <sys/stat.h>
 
+#include <iostream>
 #include <set>
 
 namespace amos::app {
@@ -28,6 +30,15 @@ json physicsJson(const ExperimentConfig& cfg, const std::string& description_pat
           {"contact_normal", d.simulation.implicit_contact_normal ? "implicit" : "explicit"},
           {"max_step_s", d.simulation.max_step_s},
           {"step_s", model::physicsStep(1.0 / cfg.control_rate_hz, d.simulation.max_step_s)}};
+}
+
+bool dirtyBuildAllowed(const std::string& command, const std::string& out, bool allow) {
+  const std::string why = amos::dirtyRefusal(command, gitCommit(), out, amos::repositoryResultsDir());
+  if (why.empty()) return false;
+  if (!allow) throw UsageError(why);
+  std::cerr << "amos " << command << ": warning: writing into " << out << " from a build with uncommitted changes ("
+            << gitCommit() << "), as --allow-dirty asks; the manifest says so\n";
+  return true;
 }
 
 json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,

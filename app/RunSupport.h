@@ -21,6 +21,11 @@ std::string configHash(const ExperimentConfig& cfg, const std::string& descripti
 // different steps stay told apart.
 nlohmann::json physicsJson(const ExperimentConfig& cfg, const std::string& description_path);
 
+// Issue #34: throws UsageError when this build (-dirty: uncommitted changes) would write `out`
+// under the repository's results/ and `allow` (--allow-dirty) is not given; true when it
+// does so because of `allow` (the manifest records "dirty_build": true).
+bool dirtyBuildAllowed(const std::string& command, const std::string& out, bool allow);
+
 nlohmann::json newManifest(const ExperimentConfig& cfg, const std::string& hash, const std::string& description_path,
                            const std::string& electrical_path, size_t runs_total, const std::vector<RunSpec>& slice,
                            const std::string& shard, const std::vector<std::string>& args, const std::string& started);

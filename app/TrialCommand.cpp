@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "records/RelativePaths.h"
 #include "records/AtomicFile.h"
 #include "model/Bounds.h"
 #include "app/Cli.h"
@@ -174,7 +175,11 @@ int trialCommand(const std::vector<std::string>& args) {
             {"description", descPath},
             {"version", versionString()}});
   energy.summarize(robot, r, j);
-  if (!outDir.empty()) records::writeFileAtomic(outDir + "/summary.json", j.dump(2) + "\n");
+  if (!outDir.empty()) {  // the file names no directory of this machine (stdout's --json keeps them as given)
+    nlohmann::json file = j;
+    records::relativizePaths(file, outDir);
+    records::writeFileAtomic(outDir + "/summary.json", file.dump(2) + "\n");
+  }
   // Under --json, stdout is the one JSON document and the human lines go to stderr.
   std::ostream& human = vm.count("json") ? std::cerr : std::cout;
   human << std::fixed << std::setprecision(3) << "outcome " << r.outcome << " after " << r.time_s

@@ -20,6 +20,8 @@
 #include <thread>
 
 #include "common/ParseJson.h"
+#include "common/ReadFile.h"
+#include "records/RelativePaths.h"
 #include "records/AtomicFile.h"
 #include "experiments/EnergyRuns.h"
 #include "records/FileSystem.h"
@@ -106,6 +108,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   if (run.keep_series) {
     json s = rec;
     s.erase("wall_s");
+    records::relativizePaths(s, ctx.out_dir);
     records::writeFileAtomic(ctx.out_dir + "/" + rec["series"].get<std::string>() + "/summary.json", s.dump(2) + "\n");
   }
   return rec;
@@ -162,7 +165,11 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     if (e.contains("energy_by_leg_ws")) t.energy_by_leg_ws = records::breakdownFromJson(e["energy_by_leg_ws"]);
   }
   t.writeTo(rec);
-  if (run.keep_series) records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", s.dump(2) + "\n");
+  if (run.keep_series) {
+    json file = s;
+    records::relativizePaths(file, ctx.out_dir);  // relative to the results directory, as the manifest
+    records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", file.dump(2) + "\n");
+  }
   return rec;
 }
 
@@ -306,7 +313,19 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     throw std::runtime_error("amos robot gave no JSON summary (exit status " + std::to_string(botStatus) + ", see " +
                              dir + "/robot.stderr)");
   }
-  records::writeFileAtomic(dir + "/robot.json", bj.dump(2) + "\n");
+  {  // the kept files name no directory of this machine (the children wrote absolute paths)
+    json kept = bj;
+    records::relativizePaths(kept, ctx.out_dir);
+    records::writeFileAtomic(dir + "/robot.json", kept.dump(2) + "\n");
+    const std::string logSummary = dir + "/current.csv.summary.json";
+    try {
+      json ls = parseJson(amos::readFileLimited(logSummary, amos::kJsonFileLimit), logSummary);
+      records::relativizePaths(ls, ctx.out_dir);
+      records::writeFileAtomic(logSummary, ls.dump(2) + "\n");
+    } catch (const std::exception&) {
+      // absent or unreadable: amos robot's failure is reported below from its own output
+    }
+  }
   const TrunkTravel path = trunkTravel(dir + "/emulator.csv", c.distance_m);
   const double lane = sim::TrialRules{}.lane_half_width_m;  // the heatmap's lane
   const std::string stop = bj.value("stop", "");

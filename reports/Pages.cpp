@@ -193,6 +193,7 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
     sj.push_back(e);
   }
   m["sections"] = sj;
+  if (o.dirty_build) m["dirty_build"] = true;
   json fj = json::array();
   for (const Finding& f : findings)
     fj.push_back({{"id", f.id}, {"section", f.section}, {"verdict", f.verdict}, {"model", f.model}, {"n", f.n}});

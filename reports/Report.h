@@ -18,6 +18,7 @@ struct ReportOptions {
   std::string description;          // robot description for the climbing picture ("" = the trial's, else default)
   std::string generator = "amos report";  // version string recorded in the bundle's manifest
   std::string gnuplot = "gnuplot";
+  bool dirty_build = false;  // made into the repository's results/ by a -dirty build (--allow-dirty): the manifest says so
   // Set (e.g. by a SIGINT/SIGTERM/SIGHUP handler): makeReport stops at its next file and throws
   // Interrupted, having removed the temporary bundle.
   const std::atomic<bool>* stop = nullptr;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/Plural.h"
+#include "common/Provenance.h"
 #include "plot/Gnuplot.h"
 #include "render/Animation.h"
 #include "render/Climb.h"
@@ -66,9 +67,10 @@ std::optional<Section> climbSection(const SectionInput& si) {
     return s;
   }
   std::string desc = o.description;
-  if (desc.empty() && pick->summary.is_object() && pick->summary.contains("description") && pick->summary["description"].is_string() &&
-      fs::exists(pick->summary["description"].get<std::string>()))
-    desc = pick->summary["description"].get<std::string>();
+  if (desc.empty() && pick->summary.is_object() && pick->summary.contains("description") && pick->summary["description"].is_string())
+    // absolute in older summaries, relative to the trial's directory (or data/REL) since issue #34
+    if (const std::string d = amos::resolveRecordedPath(pick->summary["description"].get<std::string>(), pick->dir); fs::exists(d))
+      desc = d;
   if (desc.empty()) desc = defaultDescriptionPath();
   const RobotGeometry g = readGeometry(desc);
   ObstacleProfile prof;

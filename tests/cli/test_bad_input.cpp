@@ -272,6 +272,7 @@ const std::vector<BadInput>& cases() {
       {"RunExperimentFileNoQuickBlock", {"run", "--experiment-file", "{tmp}/exp_noquick.json", "--quick", "--out", "{case}/r"}, 2, "quick"},
       {"RunQuickWithValue", {"run", "weights", "--quick=1", "--out", "{case}/r"}, 2, "--quick"},
       {"RunListWithValue", {"run", "weights", "--list=1"}, 2, "--list"},
+      {"RunAllowDirtyWithValue", {"run", "weights", "--allow-dirty=1", "--out", "{case}/r"}, 2, "--allow-dirty", true, "run --allow-dirty"},
       {"RunMissingOut", {"run", "weights", "--quick"}, 2, "--out"},
       {"RunJobsZero", {"run", "weights", "--quick", "--jobs", "0", "--out", "{case}/r"}, 2, "--jobs"},
       {"RunJobsText", {"run", "weights", "--quick", "--jobs", "many", "--out", "{case}/r"}, 2, "--jobs"},
@@ -374,6 +375,8 @@ const std::vector<BadInput>& cases() {
       // ---- amos report
       {"ReportNoResults", {"report", "--out", "{case}/b"}, 2, "RESULTS"},
       {"ReportNoOut", {"report", "{tmp}/res_w"}, 2, "--out"},
+      {"ReportAllowDirtyWithValue", {"report", "{tmp}/res_w", "--allow-dirty=1", "--out", "{case}/b"}, 2, "--allow-dirty", true,
+       "report --allow-dirty"},
       {"ReportMissingDirectory", {"report", "{tmp}/nope", "--out", "{case}/b"}, 1, "nope"},
       {"ReportNotAResultsDirectory", {"report", "{tmp}/adir", "--out", "{case}/b"}, 1, "adir"},
       {"ReportConflictingRecords", {"report", "{tmp}/res_w", "{tmp}/res_conflict", "--out", "{case}/b"}, 1, "recorded differently"},

@@ -38,11 +38,13 @@ struct InstalledCopy {
   // Runs a one-step trial with the environment prefix env ("" or "AMOS_DATA_DIR=..."),
   // returns its exit code; stderr in PREFIX/err.
   int trial(const std::string& exe_path, const std::string& env) const {
-    return sh("env -u AMOS_DATA_DIR " + env + " '" + exe_path + "' trial --time-limit 0.1 --out '" + prefix +
-              "/out' >/dev/null 2>'" + prefix + "/err'");
+    return sh("env -u AMOS_DATA_DIR " + env + " '" + exe_path + "' trial --time-limit 0.1 --json --out '" + prefix +
+              "/out' >'" + prefix + "/stdout.json' 2>'" + prefix + "/err'");
   }
+  // From --json on stdout, which names files as found: summary.json writes a data file as
+  // "data/amos2.json" wherever it came from (issue #34).
   std::string descriptionUsed() const {
-    return nlohmann::json::parse(readFile(prefix + "/out/summary.json")).at("description").get<std::string>();
+    return nlohmann::json::parse(readFile(prefix + "/stdout.json")).at("description").get<std::string>();
   }
 };
 

@@ -1,8 +1,9 @@
 # records/ (the floor of app/ and reports/): Stats at n = 0, 1, 2, the aggregation of rho1*
 # over converged, not-converged and diverged runs, the trial record, the hasher and the field readers
-# in-process (records_tests); the run's table and the bundle's Fig. 9 from the same records
+# in-process, and the dirty-build refusal and relative paths of issue #34 (records_tests); the run's table and the bundle's Fig. 9 from the same records
 # (records_agreement_tests: app/ and reports/, gnuplot at run time).
-add_executable(records_tests test_stats.cpp test_learn_aggregate.cpp test_hash_fields.cpp test_trial_record.cpp test_same_run.cpp)
+add_executable(records_tests test_stats.cpp test_learn_aggregate.cpp test_hash_fields.cpp test_trial_record.cpp test_same_run.cpp
+                             test_provenance.cpp)
 target_link_libraries(records_tests PRIVATE amos_records GTest::gtest_main)
 gtest_discover_tests(records_tests TEST_PREFIX "records." DISCOVERY_TIMEOUT 30)
 
