@@ -15,6 +15,8 @@ namespace amos::reports {
 struct EnergyTable {
   std::string notice;  // non-empty: no table (no records, or none with energy_ws)
   int noEnergy = 0;    // records without energy_ws, left out
+  std::string failed;  // trials that did not succeed, left out of the means: "1 of 3 at ω = 0.1 (left-lane); ..."
+  std::string failedRemark() const;
   Table md;                                          // Table 1 (Markdown/HTML cells)
   std::vector<std::vector<std::string>> csv, fcsv;   // table1.csv rows; fig14.csv rows
   std::string tex;

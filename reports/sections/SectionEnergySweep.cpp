@@ -25,6 +25,7 @@ std::optional<Section> energySweepSection(const SectionInput& si) {
   // (omega, run) -> P_t, epsilon, time of each trial
   std::map<std::pair<double, double>, std::array<std::vector<double>, 3>> by;
   std::set<double> runs;
+  int failed = 0;
   for (const Record* R : recordsOf(in, "energy", "trial")) {
     const std::string spec = R->paramText("obstacle");
     if (spec.rfind("carpet:", 0) != 0) continue;
@@ -34,11 +35,15 @@ std::optional<Section> energySweepSection(const SectionInput& si) {
     const double w = std::isnan(R->param("omega")) ? 1.0 : R->param("omega");
     auto& v = by[{w, run}];
     const records::TrialRecord t = records::TrialRecord::fromJson(R->j);
+    runs.insert(run);
+    if (!t.succeeded()) {  // as Table 1: only the trials that walked the 1 m
+      ++failed;
+      continue;
+    }
     const double vals[3] = {records::valueOrNaN(t.energy_ws), records::valueOrNaN(t.specific_resistance),
                             records::valueOrNaN(t.time_s)};
     for (int k = 0; k < 3; ++k)
       if (std::isfinite(vals[k])) v[k].push_back(vals[k]);
-    runs.insert(run);
   }
   if (runs.size() < 2) return std::nullopt;  // not a sweep: no section (the plain experiment has Table 1 and Fig. 14)
   std::vector<std::vector<std::string>> csv;
@@ -85,6 +90,9 @@ std::optional<Section> energySweepSection(const SectionInput& si) {
                "run L of the carpet's drape in front of the 11 cm box (L = 0: a carpet-covered step), mean ± SD over the "
                "repetitions; the paper gives no L (docs/model.md, docs/energetics.md).";
   s.remarks.push_back(runsRemark(in, "energy", nSweep));
+  if (failed)
+    s.remarks.push_back(amos::plural(failed, "trial") + " that did not succeed (lane exits, reflexes, timeouts) " +
+                        (failed == 1 ? "is" : "are") + " left out of the points, as of Table 1.");
   return s;
 }
 

@@ -9,7 +9,7 @@ if(TARGET amos)
 endif()
 
 # The statistics of the tables and the findings' verdicts, in-process (no gnuplot).
-add_executable(test_report_stats test_welch.cpp test_plural.cpp test_findings.cpp)
+add_executable(test_report_stats test_welch.cpp test_plural.cpp test_findings.cpp test_energy_table.cpp)
 target_link_libraries(test_report_stats PRIVATE amos_reports GTest::gtest_main)
 gtest_discover_tests(test_report_stats DISCOVERY_TIMEOUT 30)
 
