@@ -48,7 +48,7 @@ Figure Bundle::figure(const std::string& id, const std::string& title, const std
       throw std::runtime_error("gnuplot did not write figures/" + id + ext);
   stripPdfDates((root_ / "figures" / (id + ".pdf")).string());
   data_[id] = names;
-  return {id, title, caption};
+  return {id, title, caption, w};
 }
 
 std::string Bundle::dataOf(const std::string& id) const {

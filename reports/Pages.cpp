@@ -149,8 +149,9 @@ void writePages(Bundle& b, const ReportOptions& o, const Inputs& in, const std::
     h << "<p>" << html(s.sentence) << "</p>\n";
     for (const auto& r : s.remarks) h << "<p>" << html(r) << "</p>\n";
     for (const Figure& f : s.figures)
-      h << "<figure><a href=\"figures/" << f.id << ".svg\"><img src=\"figures/" << f.id << ".png\" alt=\"" << html(f.title)
-        << "\"></a>\n<figcaption class=\"files\">" << figureLinks(f, b.dataOf(f.id), false) << "</figcaption></figure>\n";
+      h << "<figure><a href=\"figures/" << f.id << ".svg\"><img src=\"figures/" << f.id << ".png\" alt=\"" << html(f.title) << "\""
+        << (f.width_px > 0 ? " width=\"" + std::to_string(f.width_px) + "\"" : std::string())  // its layout size, not the PNG's 2x pixels
+        << "></a>\n<figcaption class=\"files\">" << figureLinks(f, b.dataOf(f.id), false) << "</figcaption></figure>\n";
     for (const auto& [title, path] : s.animations)
       h << "<figure><img src=\"" << html(path) << "\" alt=\"" << html(title) << "\"></figure>\n";
     for (std::size_t i = 0; i < s.tables.size(); ++i) {

@@ -31,6 +31,7 @@ struct Table {
 
 struct Figure {
   std::string id, title, caption;
+  int width_px = 0;  // layout width (kSingleColumnPx, kDoubleColumnPx): the HTML shows the PNG at it
 };
 
 struct Section {

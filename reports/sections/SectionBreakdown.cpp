@@ -34,8 +34,12 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
       records::TrialRecord t = records::TrialRecord::fromJson(R->j);
       if (t.energy_by_group_ws && t.energy_by_leg_ws) by[conditionOf(*R)].push_back(std::move(t));
     }
-    for (const auto& [c, js] : by) conds.push_back({c.label(), js});
-    source = "the energy experiment's trials, mean over repetitions";
+    // A sweep (several obstacles): ω = 1, the learned weight, on each, and no obstacle; all of
+    // its conditions made the bars too thin to see.
+    for (const auto& [c, js] : by)
+      if (!Condition::named || std::isnan(c.omega) || c.omega == 1.0) conds.push_back({c.label(), js});
+    source = Condition::named ? "the energy experiment's trials at ω = 1 on each obstacle and with none, mean over repetitions"
+                              : "the energy experiment's trials, mean over repetitions";
   }
   if (conds.empty()) {
     for (const TrialOutput& o : in.trials) {
@@ -57,6 +61,9 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
   const double w = std::min(0.8 / nc, 0.25);
   for (std::size_t c = 0; c < conds.size(); ++c) {
     std::vector<std::string> trow = {conds[c].label};
+    // A sweep's label ("carpet06, ω = 1") has a comma, which would shift the CSV's columns.
+    std::string csvLabel = conds[c].label;
+    std::replace(csvLabel.begin(), csvLabel.end(), ',', ';');
     for (int panel = 0; panel < 2; ++panel) {
       const auto& parts = panel == 0 ? groups : legs;
       for (std::size_t p = 0; p < parts.size(); ++p) {
@@ -68,7 +75,7 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
         }
         const Stat st = stat(v);
         const double x = static_cast<double>(p) + (static_cast<double>(c) - (nc - 1) / 2) * w;
-        rows.push_back({panel == 0 ? "group" : "leg", parts[p], std::to_string(p), conds[c].label, std::to_string(c), num(x),
+        rows.push_back({panel == 0 ? "group" : "leg", parts[p], std::to_string(p), csvLabel, std::to_string(c), num(x),
                         std::to_string(st.n), num(st.mean), num(st.sd)});
         trow.push_back(pm(st, "%.1f"));
       }
@@ -80,7 +87,11 @@ std::optional<Section> breakdownSection(const SectionInput& si) {
   const std::string nBreak = nText(nConds, "trial", "bar");
   std::ostringstream g;
   g << "set multiplot layout 1,2 title \"Where the energy goes (mean ± SD; " << nBreak << ")\" font \",16\"\n"
-    << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset boxwidth " << num(w * 0.92) << "\nset key top right\n"
+    // The key above both panels, in one row (inside the left one it covered a bar).
+    // (a sweep's eight conditions take four rows: the panels start lower)
+    << "set tmargin at screen " << (conds.size() > 4 ? "0.62" : "0.72") << "\nset key at screen 0.5, screen "
+    << (conds.size() > 4 ? "0.795" : "0.855") << " center center horizontal maxcols 4 width -2\n"
+    << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset boxwidth " << num(w * 0.92) << "\n"
     << "set title \"per joint group\"\nset xlabel \"joint group\"\n" << gaitTics(groups, "xtics") << "set xrange [-0.6:"
     << groups.size() - 0.4 << "]\nplot ";
   for (std::size_t c = 0; c < conds.size(); ++c)

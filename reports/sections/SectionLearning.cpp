@@ -35,9 +35,11 @@ static void convergenceTimesFigure(const Inputs& in, Bundle& b, Section& s) {
   const Stat& st = c.convergence_time_s;
   const std::string n = "n = " + std::to_string(st.n) + " converged of " + amos::plural(c.n, "run");
   std::ostringstream g;
-  g << "set title \"Convergence times of experiment 1 (mean ± SD; " << gpString(n) << ")\"\n"
+  // One column wide: the title in two lines (in one it was clipped at both sides), the key
+  // below the plot and its x label, where it has the width (placed: gnuplot ran it into the label).
+  g << "set title \"Convergence times, experiment 1\\n{/*0.85 mean ± SD; " << gpString(n) << "}\"\n"
     << "set xlabel \"run\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\nset xrange [-0.6:" << rows.size() - 0.4
-    << "]\nset xtics 1\nset key outside top center horizontal\nMEAN = " << num(st.mean) << "\n";
+    << "]\nset xtics 1\nset bmargin at screen 0.32\nset key at screen 0.5, screen 0.1 center center vertical Left reverse\nMEAN = " << num(st.mean) << "\n";
   if (st.hasSd()) g << "SD = " << num(st.sd) << "\n";
   g << "plot \"fig8_times.csv\" using 1:3 with points pt 7 ps 1.6 lt 1 title \"one run\", \\\n"
     << "     MEAN with lines lt 2 lw 2 title sprintf(\"mean %.0f s\", MEAN)";

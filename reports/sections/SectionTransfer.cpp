@@ -103,7 +103,9 @@ std::optional<Section> transferSection(const SectionInput& si) {
   std::ostringstream g;
   g << "set title \"Transfer to the emulated robot at " << gpString(hz) << " (" << gpString(n5) << ")\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"success rate\"\nset yrange [0:1.12]\nset ytics 0.2\n"
-    << "set key bottom left\nset xtics 1\nset xrange [" << num(100 * by.begin()->first - 0.5) << ":"
+    // The key below the x label (inside, bottom left, it covered the 0/1 label of a failed run).
+    << "set bmargin at screen 0.24\nset key at screen 0.5, screen 0.06 center center horizontal\nset xtics 1\n"
+    << "set xrange [" << num(100 * by.begin()->first - 0.5) << ":"
     << num(100 * by.rbegin()->first + 0.5) << "]\n"
     << "plot \"transfer.csv\" using 1:4 with linespoints lt 1 pt 7 title \"amos robot ↔ amos emulate\", \\\n"
     << "     \"\" using 1:4:(sprintf(\"%d/%d\", $3, $2)) with labels offset 0,0.8 font \",12\" notitle";

@@ -155,7 +155,8 @@ std::optional<Section> fig10Section(const SectionInput& si) {
   for (const auto& [k, p] : pairs)
     for (double hc : {2.0, 5.0, 8.0, 11.0, 14.0})
       if (std::abs(k.second * 100 - hc) < 0.05) sel.insert(k.second);
-  if (sel.empty()) {
+  const bool every = sel.empty();
+  if (every) {
     for (const auto& [k, p] : pairs) sel.insert(k.second);
     f10.remarks.push_back("None of h = 2, 5, 8, 11, 14 cm is in these results; every height is shown.");
   }
@@ -182,14 +183,17 @@ std::optional<Section> fig10Section(const SectionInput& si) {
     if (r[6] != "NaN") nBars.push_back(std::stoi(r[5]));
   const std::string n10 = nText(nBars, "converged run", "bar");
   std::ostringstream h;
-  h << "set title \"Time until ρ_1 stopped changing (mean ± SD; " << gpString(n10) << ")\"\n"
+  h << "set title \"Time until ρ_1 stopped changing (mean ± SD)\\n{/*0.85 " << gpString(n10)
+    << "; each bar's n above it, 0: none converged}\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\n"
     << "set key outside top center horizontal maxrows 2\n"  // below, it ran into the x label
     << "set boxwidth " << num(w * 0.92) << "\nset xtics (";
   for (std::size_t i = 0; i < hs.size(); ++i) h << (i ? ", " : "") << "\"" << heightCm(hs[i]) << "\" " << i;
   h << ")\nset xrange [-0.6:" << hs.size() - 0.4 << "]\nplot ";
   h << gaitClauses("fig10.csv", 4, 5, 7, 8, "boxerrorbars", gaits);
-  h << "\n";
+  // n above each bar: its converged runs (0 at the foot where none converged, so no bar).
+  h << ", \\\n     \"fig10.csv\" using 5:(strcol(7) eq \"NaN\" ? 0 : $7 + " << gpZeroIfNaN(8)
+    << "):(sprintf(\"%d\", $6)) with labels offset 0,0.6 font \",10\" notitle\n";
   f10.figures.push_back(b.figure("fig10", "Fig. 10: convergence time", "",
                                  {{"fig10.csv", csvText({"h_cm", "h_index", "gait", "gait_index", "x", "n_converged",
                                                          "time_mean_s", "time_sd_s"},
@@ -197,7 +201,9 @@ std::optional<Section> fig10Section(const SectionInput& si) {
                                  kDoubleColumnPx, 650, h.str()));
   f10.remarks.insert(f10.remarks.begin(), runsRemark(in, "weights", n10));
   f10.sentence = "Simulated time until ρ1 last changed (the run then waits for the convergence window), mean ± SD over "
-                 "the converged runs, for the selected heights per gait.";
+                 "the converged runs (their number above each bar; 0: none converged, no bar), per gait at " +
+                 (every ? std::string("every height of these results") :
+                          "h = 2, 5, 8, 11 and 14 cm, the five heights the study's Fig. 10 shows (all heights: Fig. 9's table)") + ".";
   return f10;
 }
 
