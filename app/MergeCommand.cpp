@@ -11,6 +11,7 @@
 #include <set>
 
 #include "records/AtomicFile.h"
+#include "records/RelativePaths.h"
 #include "records/SameRun.h"
 #include "app/Cli.h"
 #include "experiments/Experiment.h"
@@ -349,6 +350,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   m["complete"] = missing.empty();
   m["missing"] = missing.size();
   m.erase("sessions");
+  records::relativizePaths(m, to);  // the shards' directories, as every manifest: relative (issue #34)
   records::writeFileAtomic(to + "/manifest.json", m.dump(2) + "\n");
   stage.commit();
   std::cout << "merged " << all.size() << " of " << amos::plural(runs.size(), "run") << " of " << cfg.experiment << " from "
