@@ -11,6 +11,7 @@
 namespace amos::reports::findings {
 
 namespace {
+// The ranks of v, 1-based; tied values share their mean rank.
 std::vector<double> ranks(const std::vector<double>& v) {
   std::vector<std::size_t> idx(v.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
