@@ -555,7 +555,7 @@ TEST(Weights, LearnedTableIsUsedByLaterTrials) {
   }
   const json m = json::parse(readFile(h + "/manifest.json"));
   EXPECT_EQ(m["data"]["weights"]["fnv1a"], amos::records::fileHash(w + "/weights.json"));
-  EXPECT_EQ(m["data"]["weights"]["path"], w + "/weights.json");  // outside the data directory: as given
+  EXPECT_EQ(m["data"]["weights"]["path"], "../weights/weights.json");  // outside the data directory: relative to it
   EXPECT_EQ(m["data"]["description"]["path"], "data/amos2.json");
   EXPECT_EQ(m["data"]["electrical"]["path"], "data/servo_electrical.json");
   EXPECT_EQ(r.err.find("does not cover"), std::string::npos) << r.err;
