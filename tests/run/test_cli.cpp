@@ -429,15 +429,15 @@ TEST(Merge, SmallerLearningBudgetJoinsWithoutItsRunsThatUsedItUp) {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  // h = 2 cm: no reflex, converged after 30 s; 10 cm: rho1 still changing at 60 s, converged later
+  // h = 2 cm: no reflex, converged after 30 s; 7 cm: rho1 still changing at 60 s, converged at 88 s
   const std::string small = t.path() + "/b60", ref = t.path() + "/b120", merged = t.path() + "/merged";
-  const std::string low = "h=0.020/c=0.18/rep=0", high = "h=0.100/c=0.18/rep=0";
-  ASSERT_EQ(runAmos(weights(small, "0.02,0.10", "60")).exit_code, 0);
-  ASSERT_EQ(runAmos(weights(ref, "0.02,0.10", "120")).exit_code, 0);
+  const std::string low = "h=0.020/c=0.18/rep=0", high = "h=0.070/c=0.18/rep=0";
+  ASSERT_EQ(runAmos(weights(small, "0.02,0.07", "60")).exit_code, 0);
+  ASSERT_EQ(runAmos(weights(ref, "0.02,0.07", "120")).exit_code, 0);
   std::map<std::string, json> at60 = byKey(records(small)), at120 = byKey(records(ref));
   ASSERT_EQ(at60[low]["outcome"], "converged");
   ASSERT_EQ(at60[high]["outcome"], "not-converged");
-  ASSERT_EQ(at120[high]["outcome"], "converged") << "the 10 cm run must profit from the larger budget";
+  ASSERT_EQ(at120[high]["outcome"], "converged") << "the 7 cm run must profit from the larger budget";
   ASSERT_LT(at60[low]["time_s"].get<double>(), 60.0);
 
   Result r = runAmos({"merge", merged, small, "--time-limit", "120"});
@@ -456,7 +456,7 @@ TEST(Merge, SmallerLearningBudgetJoinsWithoutItsRunsThatUsedItUp) {
   EXPECT_EQ(m["merged_from"][0]["left_out"], 1);
   EXPECT_EQ(m["merged_from"][0]["subgrid"], false);
   EXPECT_FALSE(std::filesystem::exists(merged + "/series/" + high)) << "the left-out run's curve is written again";
-  r = runAmos(weights(merged, "0.02,0.10", "120"));
+  r = runAmos(weights(merged, "0.02,0.07", "120"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("1 already done, 1 to run"), std::string::npos) << r.err;
   EXPECT_EQ(byKey(records(merged)), at120);
@@ -466,7 +466,7 @@ TEST(Merge, SmallerLearningBudgetJoinsWithoutItsRunsThatUsedItUp) {
   EXPECT_EQ(json::parse(readFile(merged + "/manifest.json"))["complete"], true);
 
   // Without --time-limit, of two equal grids the larger budget's is the grid: the 120 s
-  // directory holding only the 10 cm run, and the 60 s one giving the 2 cm run.
+  // directory holding only the 7 cm run, and the 60 s one giving the 2 cm run.
   const std::string part = t.path() + "/b120part";
   std::filesystem::copy(ref, part, std::filesystem::copy_options::recursive);
   std::filesystem::remove(part + "/records.jsonl");
