@@ -84,7 +84,7 @@ struct PositionLoopParams {
 struct ElectricalParams {
   double supply_voltage_v = 5.0;
   ServoDatasheet servo;
-  double quiescent_current_a = 0.0681;  // per servo board; FITTED to epsilon = 23.6 (amos calibrate-energy)
+  double quiescent_current_a = 0.0764;  // per servo board; FITTED to epsilon = 23.6 (amos calibrate-energy, integrator revision 2)
   double bj_extra_gear_ratio = 3.0;
   double bj_extra_gear_efficiency = 1.0;
   RegenPolicy regen = RegenPolicy::Dissipate;
