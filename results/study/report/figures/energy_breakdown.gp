@@ -7,10 +7,11 @@ do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "energy_breakdown.".fmt
 set multiplot layout 1,2 title "Where the energy goes (mean ± SD; n = 10 trials per bar)" font ",16"
+set tmargin at screen 0.72
+set key at screen 0.5, screen 0.855 center center horizontal maxcols 4 width -2
 set ylabel "energy [W·s]"
 set yrange [0:*]
 set boxwidth 0.184
-set key top right
 set title "per joint group"
 set xlabel "joint group"
 set xtics ("TC" 0, "CTr" 1, "FTi" 2, "BJ" 3)

@@ -6,7 +6,7 @@ W = 1050; H = 650  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig10.".fmt
-set title "Time until ρ_1 stopped changing (mean ± SD; n = 1–5 converged runs per bar)"
+set title "Time until ρ_1 stopped changing (mean ± SD)\n{/*0.85 n = 1–5 converged runs per bar; each bar's n above it, 0: none converged}"
 set xlabel "obstacle height h [cm]"
 set ylabel "convergence time [s]"
 set yrange [0:*]
@@ -19,6 +19,7 @@ plot "fig10.csv" using ($4==0 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with b
      "fig10.csv" using ($4==2 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 3 title "caterpillar", \
      "fig10.csv" using ($4==3 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 4 title "intermixed", \
      "fig10.csv" using ($4==4 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 5 title "slow-tripod", \
-     "fig10.csv" using ($4==5 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 6 title "fast-tripod"
+     "fig10.csv" using ($4==5 ? $5 : NaN):7:(strcol(8) eq "NaN" ? 0 : $8) with boxerrorbars lt 6 title "fast-tripod", \
+     "fig10.csv" using 5:(strcol(7) eq "NaN" ? 0 : $7 + (strcol(8) eq "NaN" ? 0 : $8)):(sprintf("%d", $6)) with labels offset 0,0.6 font ",10" notitle
 unset output
 }

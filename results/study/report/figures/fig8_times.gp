@@ -6,13 +6,14 @@ W = 525; H = 620  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.gp
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig8_times.".fmt
-set title "Convergence times of experiment 1 (mean ± SD; n = 5 converged of 5 runs)"
+set title "Convergence times, experiment 1\n{/*0.85 mean ± SD; n = 5 converged of 5 runs}"
 set xlabel "run"
 set ylabel "convergence time [s]"
 set yrange [0:*]
 set xrange [-0.6:4.6]
 set xtics 1
-set key outside top center horizontal
+set bmargin at screen 0.32
+set key at screen 0.5, screen 0.1 center center vertical Left reverse
 MEAN = 2403.36
 SD = 507.53
 plot "fig8_times.csv" using 1:3 with points pt 7 ps 1.6 lt 1 title "one run", \

@@ -11,7 +11,8 @@ set xlabel "obstacle height h [cm]"
 set ylabel "success rate"
 set yrange [0:1.12]
 set ytics 0.2
-set key bottom left
+set bmargin at screen 0.24
+set key at screen 0.5, screen 0.06 center center horizontal
 set xtics 1
 set xrange [5.5:14.5]
 plot "transfer.csv" using 1:4 with linespoints lt 1 pt 7 title "amos robot ↔ amos emulate", \

@@ -7,36 +7,23 @@ do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "energy_breakdown.".fmt
 set multiplot layout 1,2 title "Where the energy goes (mean ± SD; n = 10 trials per bar)" font ",16"
+set tmargin at screen 0.62
+set key at screen 0.5, screen 0.795 center center horizontal maxcols 4 width -2
 set ylabel "energy [W·s]"
 set yrange [0:*]
-set boxwidth 0.0334545
-set key top right
+set boxwidth 0.092
 set title "per joint group"
 set xlabel "joint group"
 set xtics ("TC" 0, "CTr" 1, "FTi" 2, "BJ" 3)
 set xrange [-0.6:3.6]
-plot "energy_breakdown.csv" using (strcol(1) eq "group" && $5==0 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 title "carpet00, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==1 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 title "carpet00, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==2 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 title "carpet00, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==3 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 title "carpet02, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==4 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 title "carpet02, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==5 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 title "carpet02, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==6 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 7 title "carpet04, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==7 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 title "carpet04, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==8 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 title "carpet04, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==9 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 title "carpet06, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==10 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 title "carpet06, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==11 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 title "carpet06, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==12 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 title "carpet10, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==13 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 title "carpet10, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==14 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 7 title "carpet10, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==15 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 title "carpet20, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==16 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 title "carpet20, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==17 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 title "carpet20, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==18 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 title "carpet30, ω = 0.1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==19 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 title "carpet30, ω = 1" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==20 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 title "carpet30, ω = 10" noenhanced, \
-     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==21 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 title "no obstacle" noenhanced
+plot "energy_breakdown.csv" using (strcol(1) eq "group" && $5==0 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 title "carpet00, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==1 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 title "carpet02, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==2 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 title "carpet04, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==3 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 title "carpet06, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==4 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 title "carpet10, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==5 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 title "carpet20, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==6 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 7 title "carpet30, ω = 1" noenhanced, \
+     "energy_breakdown.csv" using (strcol(1) eq "group" && $5==7 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 title "no obstacle" noenhanced
 set title "per leg (BJ: the backbone joint)"
 set xlabel "leg"
 set xtics ("R0" 0, "R1" 1, "R2" 2, "L0" 3, "L1" 4, "L2" 5, "BJ" 6)
@@ -49,21 +36,7 @@ plot "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==0 ? $6 : NaN):8:(st
      "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==4 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 notitle, \
      "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==5 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 notitle, \
      "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==6 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 7 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==7 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==8 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==9 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==10 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==11 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==12 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==13 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==14 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 7 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==15 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==16 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 1 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==17 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 2 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==18 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 3 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==19 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 4 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==20 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 5 notitle, \
-     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==21 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 6 notitle
+     "energy_breakdown.csv" using (strcol(1) eq "leg" && $5==7 ? $6 : NaN):8:(strcol(9) eq "NaN" ? 0 : $9) with boxerrorbars lt 8 notitle
 unset multiplot
 unset output
 }

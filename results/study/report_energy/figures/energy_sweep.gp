@@ -6,7 +6,7 @@ W = 1050; H = 520  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "energy_sweep.".fmt
-set multiplot layout 1,3 title "Experiment 6 against the carpet's run L (11 cm obstacle; n = 10 trials per point)"
+set multiplot layout 1,3 title "Experiment 6 against the carpet's run L (11 cm obstacle; n = 2–10 trials per point)"
 set xlabel "carpet run L [cm]"
 set xtics 10
 set logscale y
