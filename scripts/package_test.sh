@@ -25,8 +25,12 @@ fail() { echo "package_test: FAILED: $*" >&2; exit 1; }
 env -u AMOS_DATA_DIR amos --version | grep -q '^amos ' || fail "amos --version"
 ls /usr/share/man/man1/amos-trial.1* >/dev/null 2>&1 || fail "no man page amos-trial.1"
 env -u AMOS_DATA_DIR amos trial --time-limit 0.5 --out t --json >trial.json 2>trial.err || fail "trial: $(cat trial.err)"
-grep -q '"description": *"/usr/share/amos/amos2.json"' t/summary.json ||
-  fail "the trial did not read /usr/share/amos/amos2.json: $(grep description t/summary.json)"
+# summary.json names data files relative to the data directory ("data/amos2.json"); --json
+# gives the path that was read.
+grep -q '"description": *"/usr/share/amos/amos2.json"' trial.json ||
+  fail "the trial did not read /usr/share/amos/amos2.json: $(grep -o '"description": *"[^"]*"' trial.json)"
+grep -q '"description": *"data/amos2.json"' t/summary.json ||
+  fail "summary.json does not name the description by its data path: $(grep description t/summary.json)"
 env -u AMOS_DATA_DIR amos run weights --quick --list --out r >list.txt 2>&1 || fail "run --list: $(cat list.txt)"
 [ -s list.txt ] || fail "run --list printed nothing"
 echo "package_test: installed amos runs from /usr/bin with its data in /usr/share/amos"
