@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <mutex>
 #include <set>
@@ -190,12 +191,14 @@ int runCommand(const std::vector<std::string>& argsIn) {
 
   // --- data: description, electrical parameters, weights table
   RunContext ctx;
-  ctx.description_path =
-      vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath();
+  // Absolute, so that the manifest can name them relative to the results directory.
+  ctx.description_path = std::filesystem::absolute(
+      vm.count("description") ? vm["description"].as<std::string>() : model::defaultDescriptionPath());
   ctx.desc = model::loadDescription(ctx.description_path);
-  const std::string elPath =
-      vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile();
+  const std::string elPath = std::filesystem::absolute(
+      vm.count("electrical") ? vm["electrical"].as<std::string>() : energetics::defaultParameterFile());
   ctx.electrical = energetics::loadElectricalParams(elPath);
+  ctx.electrical_path = elPath;
   if (cfg.needsWeights()) {  // --list too: it checks what a run checks
     ResolvedWeights w = resolveWeights(
         vm.count("weights") ? std::optional<std::string>(vm["weights"].as<std::string>()) : std::nullopt, cfg.weights_file,

@@ -108,8 +108,9 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   if (run.keep_series) {
     json s = rec;
     s.erase("wall_s");
-    records::relativizePaths(s, ctx.out_dir);
-    records::writeFileAtomic(ctx.out_dir + "/" + rec["series"].get<std::string>() + "/summary.json", s.dump(2) + "\n");
+    const std::string seriesDir = ctx.out_dir + "/" + rec["series"].get<std::string>();
+    records::relativizePaths(s, seriesDir);  // relative to its own directory, as amos trial --out's
+    records::writeFileAtomic(seriesDir + "/summary.json", s.dump(2) + "\n");
   }
   return rec;
 }
@@ -167,7 +168,9 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   t.writeTo(rec);
   if (run.keep_series) {
     json file = s;
-    records::relativizePaths(file, ctx.out_dir);  // relative to the results directory, as the manifest
+    // Relative to its own directory, as amos trial --out's: render and the report's climbing
+    // section resolve it from there.
+    records::relativizePaths(file, ctx.out_dir + "/" + rel);
     records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", file.dump(2) + "\n");
   }
   return rec;
@@ -284,7 +287,8 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   Child emu = spawn(ctx.amos_exe,
                     {"emulate", "--pacing", "lockstep", "--control-rate", rate, "--obstacle",
                      run.params.obstacle, "--seed", std::to_string(run.seed), "--noise",
-                     formatNumber(c.noise), "--log", dir + "/emulator.csv", "--description", ctx.description_path},
+                     formatNumber(c.noise), "--log", dir + "/emulator.csv", "--description", ctx.description_path,
+                     "--electrical", ctx.electrical_path.empty() ? energetics::defaultParameterFile() : ctx.electrical_path},
                     dir + "/emulate.stderr");
   std::string port = readOut(emu.out, wallNow() + 60, true);
   port = port.substr(0, port.find('\n'));

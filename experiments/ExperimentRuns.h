@@ -19,6 +19,7 @@ struct RunContext {
   std::string description_path;
   model::Description desc;
   energetics::ElectricalParams electrical;
+  std::string electrical_path;          // the file `electrical` came from (transfer's emulator reads it too)
   std::optional<WeightsTable> weights;  // when cfg.needsWeights()
   std::string out_dir;                  // for series/<key>/
   std::string amos_exe;                 // transfer: this executable (spawns emulate and robot)

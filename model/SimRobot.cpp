@@ -261,7 +261,7 @@ Vector SimRobot::stationJacobianRowFromSimbody(MobilizedBodyIndex body, const Ve
 
 void SimRobot::addImplicitContact() {
   // The pushing contacts' normal spring-damper taken implicitly, linearised about this
-  // step: (M + A + hB + sum (h c + h^2 k) J'J) du = f - sum h k vn J', J = n' dp/du.
+  // step: (M + A + hB/2 + sum (h c + h^2 k) J'J) du = f - sum h k vn J', J = n' dp/du.
   // Explicit, the lightest directions (a foot moved along its leg: ~0.15 kg through the
   // rotors) pass their stability limit near 3 ms and distort climbs from ~2 ms on.
   const ContactParams& cp = contact_->params();

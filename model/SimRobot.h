@@ -167,7 +167,7 @@ class SimRobot : public RobotIO {
   SimTK::State state_, initial_;
   std::mt19937_64 rng_;
   ServoSample sample_{};
-  std::array<double, kMotors> armature_{};  // N^2 J + h tau_stall/omega_0 per joint
+  std::array<double, kMotors> armature_{};  // N^2 J + (h/2) tau_stall/omega_0 per joint (trapezoidal back-EMF)
   SimTK::FactorLU lu_;  // of M + A + h B, once per control period
   // Implicit contact normals (simulation.contact_normal): M + A + h B of this control
   // period, to which each step adds its pushing contacts' terms before a Cholesky solve.
