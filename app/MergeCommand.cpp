@@ -23,6 +23,7 @@
 #include "experiments/ResultsStore.h"
 #include "app/RunSupport.h"
 #include "common/Plural.h"
+#include "common/Provenance.h"
 
 namespace amos::app {
 
@@ -252,6 +253,14 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
   const std::string firstManifest = grid.dir + "/manifest.json";
   ExperimentConfig cfg = storedConfig(first, firstManifest);  // checked above
   json m = first;
+  // The first shard's data paths are relative to that shard: made absolute here, and
+  // relative to OUT below.
+  if (m.contains("data") && m["data"].is_object())
+    for (auto& [k, v] : m["data"].items())
+      if (v.is_object() && v.contains("path") && v["path"].is_string()) {
+        const std::string p = v["path"];
+        if (!p.empty() && p[0] != '/') v["path"] = std::filesystem::absolute(amos::resolveRecordedPath(p, grid.dir)).string();
+      }
   if (budget != gridBudget) {  // the grid's configuration at the merge's budget, and its hash as amos run makes it
     const std::string desc = dataFingerprint(first, "description"), el = dataFingerprint(first, "electrical");
     cfg.time_limit_s = budget;
@@ -328,7 +337,7 @@ int mergeCommand(const std::vector<std::string>& argsIn) {
     started = std::min(started, s.manifest.value("started", started));
     auto field = [&](const char* k) { return s.manifest.contains(k) ? s.manifest[k] : json(nullptr); };
     if (field("finished").is_string()) finished = std::max(finished, field("finished").get<std::string>());
-    from.push_back({{"dir", s.dir}, {"shard", field("shard")}, {"records", s.records.size()},
+    from.push_back({{"dir", std::filesystem::absolute(s.dir).string()}, {"shard", field("shard")}, {"records", s.records.size()},
                     {"started", field("started")}, {"finished", field("finished")},
                     {"complete", s.manifest.value("complete", false)}, {"config_hash", field("config_hash")},
                     {"subgrid", selection.count(s.dir) > 0}, {"machine", field("machine")},
