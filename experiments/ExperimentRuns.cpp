@@ -62,6 +62,14 @@ double figureOf(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
 }
 
+// A kept series' summary.json, its paths relative to its own directory (as amos trial
+// --out's): render and the report's climbing section resolve them from there.
+void writeSeriesSummary(const RunContext& ctx, const std::string& rel, json summary) {
+  const std::string dir = ctx.out_dir + "/" + rel;
+  records::relativizePaths(summary, dir);
+  records::writeFileAtomic(dir + "/summary.json", summary.dump(2) + "\n");
+}
+
 json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   const ExperimentConfig& c = ctx.cfg;
   LearnSpec ls;
@@ -108,9 +116,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   if (run.keep_series) {
     json s = rec;
     s.erase("wall_s");
-    const std::string seriesDir = ctx.out_dir + "/" + rec["series"].get<std::string>();
-    records::relativizePaths(s, seriesDir);  // relative to its own directory, as amos trial --out's
-    records::writeFileAtomic(seriesDir + "/summary.json", s.dump(2) + "\n");
+    writeSeriesSummary(ctx, rec["series"].get<std::string>(), std::move(s));
   }
   return rec;
 }
@@ -166,13 +172,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     if (e.contains("energy_by_leg_ws")) t.energy_by_leg_ws = records::breakdownFromJson(e["energy_by_leg_ws"]);
   }
   t.writeTo(rec);
-  if (run.keep_series) {
-    json file = s;
-    // Relative to its own directory, as amos trial --out's: render and the report's climbing
-    // section resolve it from there.
-    records::relativizePaths(file, ctx.out_dir + "/" + rel);
-    records::writeFileAtomic(ctx.out_dir + "/" + rel + "/summary.json", file.dump(2) + "\n");
-  }
+  if (run.keep_series) writeSeriesSummary(ctx, rel, s);
   return rec;
 }
 
