@@ -359,7 +359,10 @@ TEST_F(Commands, TwoHostsCannotShareOnePort) {
   ASSERT_FALSE(dev.empty());
   Subprocess first({kAmos, "robot", "--port", dev, "--duration", "3", "--log", path("first.csv"), "--json"}, path("first.out"),
                    path("first.err"));
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  // Wait until the first host is on the link (its log has a record), not a fixed time: a loaded
+  // machine may take longer than any fixed pause to start it.
+  const auto lines = [&] { const std::string t = readFile(path("first.csv")); return std::count(t.begin(), t.end(), '\n'); };
+  for (int i = 0; i < 400 && lines() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   EXPECT_EQ(run("second", {"robot", "--port", dev, "--duration", "1", "--log", path("second.csv")}), 1);
   EXPECT_NE(readFile(path("second.err")).find(dev + ": in use by another process"), std::string::npos)
       << readFile(path("second.err"));

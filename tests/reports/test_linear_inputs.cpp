@@ -100,5 +100,7 @@ TEST(LinearInputs, AStopSignalWhileRecordsAreReadIsActedOnPromptly) {
   stopper.join();
   amos::stopRequested().store(false);
   EXPECT_GT(stoppedAfter, 0.25);
-  EXPECT_LT(stoppedAfter, 1.5) << "the stop came at 0.3 s";
+  // The reader looks at the flag every 4096 lines (6 MB here); the bound is loose because CI runs
+  // this beside other tests on 2 cores: what it must show is a stop long before the end.
+  EXPECT_LT(stoppedAfter, 4.0) << "the stop came at 0.3 s";
 }

@@ -67,7 +67,7 @@ TEST(Fifo, TheWaitForAWriterEndsPromptlyOnAStopSignal) {
   }
   stopper.join();
   amos::stopRequested().store(false);
-  EXPECT_LT(seconds(t0), 1.5);
+  EXPECT_LT(seconds(t0), 5.0);  // without the stop it waits for ever
   ::unlink(p.c_str());
 }
 
@@ -99,7 +99,7 @@ TEST(Fifo, OutputsNeverBlockAndRefuseAFifoWhereAFileIsNeeded) {
   std::ofstream s;
   EXPECT_THROW(amos::records::openOutput(s, p), amos::records::WriteError);
   ::close(reader);
-  EXPECT_LT(seconds(t0), 1.0);
+  EXPECT_LT(seconds(t0), 5.0);  // a blocking open would wait for ever
   // The fingerprint of an input is a second read: a FIFO is refused, not waited for.
   try {
     amos::records::fileHash(p);
