@@ -45,6 +45,13 @@ control::ControllerConfig controllerConfigFromOptions(const po::variables_map& v
     cfg.ico.omega = vm["omega"].as<double>();
     if (!(cfg.ico.omega >= 0 && cfg.ico.omega <= 1000)) throw UsageError(cmd + ": --omega must be in [0, 1000]");
   }
+  if (vm.count("harness")) {
+    try {
+      cfg.harness = control::harnessByName(vm["harness"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(cmd + ": --" + e.what());
+    }
+  }
   cfg.ico.learning = vm.count("learning") > 0;
   if (vm.count("mu")) {
     cfg.ico.mu = vm["mu"].as<double>();

@@ -39,6 +39,7 @@ int learnCommand(const std::vector<std::string>& args) {
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (paper: 0.01 experiments 1-2, 0.1 experiment 3)")
       ("rho1", po::value<double>(), "initial rho1 (default 0)")
       ("autonomous", "no resets: the reflex drives an avoidance turn instead")
+      ("harness", po::value<std::string>()->default_value("original"), "original: as the original simulation's learning runs (one controller on, start-up gates open; a reset clears the learning signals, the reflex = both US sides latched); fresh: amos before issue 29 (a reset puts back only the mechanics)")
       ("max-time", po::value<double>()->default_value(7200.0), "simulated time budget [s]")
       ("episode-limit", po::value<double>()->default_value(300.0), "an approach without reflex or success ends after this long [s]")
       ("distance", po::value<double>()->default_value(1.0), "advance that counts as having got over [m]")
@@ -108,6 +109,7 @@ int learnCommand(const std::vector<std::string>& args) {
                       {"rho1_right", r.rho1_right},
                       {"rho1_left", r.rho1_left},
                       {"convergence_time_s", r.converged ? nlohmann::json(r.convergence_time_s) : nlohmann::json(nullptr)},
+                      {"rho1_last_change_s", r.converged ? nlohmann::json(r.rho1_last_change_s) : nlohmann::json(nullptr)},
                       {"time_s", r.time_s},
                       {"trials", r.trials},
                       {"reflexes", r.reflexes},
@@ -122,6 +124,7 @@ int learnCommand(const std::vector<std::string>& args) {
                       {"obstacle", spec.sim.obstacle},
                       {"c", spec.cfg.c},
                       {"mu", spec.cfg.ico.mu},
+                      {"harness", control::harnessName(spec.cfg.harness)},
                       {"autonomous", spec.autonomous},
                       {"seed", spec.sim.seed},
                       {"control_period_s", spec.cfg.control_period_s},

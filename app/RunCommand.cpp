@@ -117,6 +117,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
       ("series", po::value<std::string>(), "time series to keep: none, first (rep 0 of each cell), all")
       ("duration", po::value<double>(), "transfer: seconds of amos robot per run")
       ("allow-dirty", "write under the repository's results/ from a build with uncommitted changes (the manifest says so)")
+      ("harness", po::value<std::string>(), "original or fresh: how trials and learning episodes start (docs/experiments.md)")
       ("energy-resolution", po::value<std::string>(), "trials: step (servo bus at every physics step) or period (control-period means, ~6x cheaper)")
       ("description", po::value<std::string>(), "robot description JSON (default: data/amos2.json); part of the config hash")
       ("electrical", po::value<std::string>(), "servo electrical parameters JSON (default: data/servo_electrical.json); part of the config hash");
@@ -183,6 +184,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
   if (vm.count("series")) cfg.series = vm["series"].as<std::string>();
   if (vm.count("duration")) cfg.duration_s = vm["duration"].as<double>();
   if (vm.count("energy-resolution")) cfg.energy_resolution = vm["energy-resolution"].as<std::string>();
+  if (vm.count("harness")) cfg.harness = vm["harness"].as<std::string>();
   try {
     validate(cfg);
   } catch (const std::invalid_argument& e) {

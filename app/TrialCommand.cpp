@@ -72,6 +72,7 @@ int trialCommand(const std::vector<std::string>& args) {
       ("rho1-file", po::value<std::string>(), "rho1 from a JSON file written by amos learn")
       ("weights", po::value<std::string>(), "learned-weights table (amos run weights) for the default rho1: looked up at the obstacle's h and the gait's c (default: data/learned_weights.json when it exists)")
       ("omega", po::value<double>()->default_value(1.0), "factor on rho1 (Fig. 12B: 5; energy study: 0.1, 1, 10)")
+      ("harness", po::value<std::string>()->default_value("fresh"), "fresh: a new controller's start, as the real robot's (and the calibration's flat walk); original: as a trial of the original simulation's harness, the heatmap's (start-up gates open, the CPG anywhere in its cycle, the reflex = both US sides latched)")
       ("learning", "keep ICO learning on during the trial (off by default: trials use a fixed rho1)")
       ("mu", po::value<double>()->default_value(0.01), "ICO learning rate (with --learning)")
       ("control-rate", po::value<double>(), "control rate [Hz] (neural default 10, as the original simulation; open-loop default 27)")
@@ -177,8 +178,12 @@ int trialCommand(const std::vector<std::string>& args) {
   OpenLoopGaitParams gp;
   gp.neutral = desc.simulation.neutral_command;
   std::unique_ptr<TrialController> controller;
-  if (neural) controller = std::make_unique<NeuralController>(ccfg);
-  else controller = std::make_unique<OpenLoopController>(gp);
+  if (neural) {
+    control::drawStartPhase(ccfg, so.seed);
+    controller = std::make_unique<NeuralController>(ccfg);
+  } else {
+    controller = std::make_unique<OpenLoopController>(gp);
+  }
   const TrialResult r = runTrial(robot, *controller, spec);
   progress.close();
 
@@ -186,6 +191,8 @@ int trialCommand(const std::vector<std::string>& args) {
   j.update({{"controller", controllerName},
             {"c", neural ? nlohmann::json(ccfg.c) : nlohmann::json(nullptr)},
             {"bjc", neural ? nlohmann::json(ccfg.bjc_enabled ? "ico" : "off") : nlohmann::json(nullptr)},
+            {"harness", neural ? nlohmann::json(control::harnessName(ccfg.harness)) : nlohmann::json(nullptr)},
+            {"start_phase_steps", neural ? nlohmann::json(ccfg.start_phase_steps) : nlohmann::json(nullptr)},
             {"rho1", neural ? nlohmann::json(ccfg.rho1_initial) : nlohmann::json(nullptr)},
             {"rho1_source", neural ? nlohmann::json(rho1Source) : nlohmann::json(nullptr)},
             {"omega", neural ? nlohmann::json(ccfg.ico.omega) : nlohmann::json(nullptr)},

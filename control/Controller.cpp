@@ -1,8 +1,10 @@
 #include "control/Controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "control/CpgRhythm.h"
 #include "control/ElevatorReflex.h"
 #include "control/MotorMapping.h"
 
@@ -16,6 +18,14 @@ ControllerConfig ControllerConfig::original(double c) {
   cfg.rho1_initial = 0.0;
   return cfg;
 }
+
+Harness harnessByName(const std::string& name) {
+  if (name == "fresh") return Harness::Fresh;
+  if (name == "original") return Harness::Original;
+  throw std::invalid_argument("harness must be fresh or original, got '" + name + "'");
+}
+
+const char* harnessName(Harness h) { return h == Harness::Original ? "original" : "fresh"; }
 
 namespace {
 
@@ -38,6 +48,22 @@ void checkMatches(const ControllerConfig& cfg, const ControllerState& s) {
 
 double clamp1(double v) { return v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v); }
 
+// The original harness's trials after its first begin with the controller as the last trial
+// left it: past its start-up gates, the CPG anywhere in its cycle. Stood in for by running
+// it with the feet on flat ground and nothing ahead for the gates' steps + the start phase,
+// then clearing its learning signals as the original does between trials.
+void preRoll(const ControllerConfig& cfg, ControllerState& s) {
+  OriginalSensors ground;
+  ground.fs.fill(1.0);
+  ControllerConfig quiet = cfg;
+  quiet.harness = Harness::Fresh;  // the pre-roll itself starts gated, as the original did
+  const int steps = std::max(cfg.bjc_start_steps, cfg.reflex_start_steps) + 1 + std::max(0, cfg.start_phase_steps);
+  for (int k = 0; k < steps; ++k) stepOriginal(quiet, s, ground);
+  for (IcoLearner& l : s.ico) l.clearSignals();
+  s.steps_since_rho1_change = 0;
+  s.out = ControllerOutputs{};
+}
+
 }  // namespace
 
 ControllerState makeState(const ControllerConfig& cfg) {
@@ -50,7 +76,21 @@ ControllerState makeState(const ControllerConfig& cfg) {
   }
   for (int leg = 0; leg < kLegs; ++leg) s.search[leg] = SearchingReflex(kForwardModelWeights[leg]);
   s.bjc = Bjc(cfg.bjc_variant);
+  if (cfg.harness == Harness::Original) preRoll(cfg, s);
   return s;
+}
+
+void drawStartPhase(ControllerConfig& cfg, std::uint64_t seed) {
+  if (cfg.harness == Harness::Original) cfg.start_phase_steps = startPhaseSteps(cfg.c, seed);
+}
+
+int startPhaseSteps(double c, std::uint64_t seed) {
+  const double period = measureCpgRhythm(c, 300, 2).period_steps;
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull;  // splitmix64
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<int>(z % static_cast<std::uint64_t>(std::max(1.0, std::ceil(period))));
 }
 
 MotorFrame stepOriginal(const ControllerConfig& cfg, ControllerState& s,
@@ -152,7 +192,8 @@ MotorFrame stepOriginal(const ControllerConfig& cfg, ControllerState& s,
     o.bjc_in[k] = s.ico[k].bjc_in;
   }
   o.bj = cmd[18];
-  o.reflex = o.x0[0] > 0.9 || o.x0[1] > 0.9;
+  o.reflex = cfg.harness == Harness::Original ? s.ico[0].reflex_latch && s.ico[1].reflex_latch
+                                              : o.x0[0] > 0.9 || o.x0[1] > 0.9;
   o.converged = static_cast<double>(s.steps_since_rho1_change) * cfg.control_period_s >=
                 cfg.convergence_time_s;
   ++s.step;
@@ -169,6 +210,16 @@ void Controller::setConfig(const ControllerConfig& cfg) {
   checkConfig(cfg);
   checkMatches(cfg, s_);
   cfg_ = cfg;
+}
+
+void Controller::resetSignals() {
+  for (IcoLearner& l : s_.ico) l.clearSignals();
+  s_.out.reflex = false;
+}
+
+void Controller::clearReflexLatches() {
+  for (IcoLearner& l : s_.ico) l.reflex_latch = false;
+  s_.out.reflex = false;
 }
 
 void Controller::setRho1(double right, double left) {

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <string>
 
 #include "control/Bjc.h"
 #include "control/Cpg.h"
@@ -24,6 +26,21 @@
 #include "robot/RobotIO.h"
 
 namespace amos::control {
+
+// How a trial or a learning episode starts and what ends it (issue 29).
+// Fresh: every trial is a new controller, whose start-up gates are closed (BJC for
+// bjc_start_steps, the searching reflex for reflex_start_steps); the reflex is x0 > 0.9 on
+// either side; a learning reset puts back only the mechanics (amos up to issue 29).
+// Original: as the original harness (gorobots_edu archive/dennis/amosii/
+// adaptive_climbing_control_ii/sim/main.cpp), which runs all trials and episodes of a sweep
+// on one controller: every trial but the very first starts where the last one left the
+// controller, its gates open and its CPG anywhere in its cycle (makeState runs the controller
+// on the ground for the gates' steps + start_phase_steps, then clears its learning signals);
+// the reflex ends a trial once both sides have latched x0 > 0.9 (ir_reflex_reset > 0.98 on
+// both US sides); and putting the robot back clears the learning signals (resetSignals()).
+enum class Harness { Fresh, Original };
+Harness harnessByName(const std::string& name);  // "fresh" | "original"; std::invalid_argument
+const char* harnessName(Harness h);
 
 struct ControllerConfig {
   double c = 0.03;                         // CPG parameter, (0, 0.19]; see gaitByName()
@@ -44,6 +61,9 @@ struct ControllerConfig {
   double rho1_initial = 0.0;               // both sides, applied by makeState()/reset()
   int us_delay_steps = 100;                // learner output -> BJC delay
   double convergence_time_s = 900.0;       // rho1 unchanged this long -> converged
+  Harness harness = Harness::Fresh;        // start-up and reflex semantics (above)
+  int start_phase_steps = 0;               // Original: where in the CPG cycle a trial starts
+                                           // (startPhaseSteps draws it from the trial's seed)
   AvoidanceParams avoidance;
 
   // The original code's settings (reproduces the reference vectors): code BJC network,
@@ -55,7 +75,7 @@ struct ControllerConfig {
 struct ControllerOutputs {
   std::array<double, 2> x0{}, x1{}, rho1{}, learner{}, bjc_in{};
   double bj = 0.0;             // BJ command
-  bool reflex = false;         // x0 > 0.9 on either side: the robot ran into the obstacle
+  bool reflex = false;         // the robot ran into the obstacle (Harness says how that is seen)
   bool converged = false;      // rho1 unchanged for convergence_time_s
   bool avoidance_turn = false; // an avoidance turn was triggered in this step
 };
@@ -91,8 +111,15 @@ struct ControllerState {
   ControllerOutputs out;
 };
 
-// Fresh state for a configuration (buffer sizes and rho1_initial come from it).
+// Fresh state for a configuration (buffer sizes and rho1_initial come from it); with the
+// original harness, the state after its pre-roll (Harness above).
 ControllerState makeState(const ControllerConfig& cfg);
+
+// A start phase for the original harness, in [0, the CPG's period at c) control steps,
+// drawn from a trial's seed (deterministic; decorrelated from the seed's other uses).
+int startPhaseSteps(double c, std::uint64_t seed);
+// Sets cfg.start_phase_steps from the seed under the original harness (else leaves it).
+void drawStartPhase(ControllerConfig& cfg, std::uint64_t seed);
 
 // One control step from sensors in the original's conventions.
 MotorFrame stepOriginal(const ControllerConfig& cfg, ControllerState& s,
@@ -113,6 +140,10 @@ class Controller {
   void setConfig(const ControllerConfig& cfg);
   const ControllerOutputs& outputs() const { return s_.out; }
   void setRho1(double right, double left);
+  // The original harness's resetSignals() for both US sides (IcoLearner::clearSignals()).
+  void resetSignals();
+  // Clears only the reflex latches (autonomous learning, which turns away instead of a reset).
+  void clearReflexLatches();
 
  private:
   ControllerConfig cfg_;

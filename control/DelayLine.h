@@ -1,6 +1,7 @@
 // A delay line (ring buffer) counted in control steps.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct DelayLine {
     return buffer[r < 0 ? r + n : r];
   }
   void advance() { pos = (pos + 1) % static_cast<int>(buffer.size()); }
+  // Zeroes what it holds; the write position stays (the original's Delayline::Reset()).
+  void clear() { std::fill(buffer.begin(), buffer.end(), 0.0); }
 };
 
 }  // namespace amos::control

@@ -37,4 +37,10 @@ void IcoLearner::step(double us, const IcoParams& p, int delaySteps) {
   delay.advance();
 }
 
+void IcoLearner::clearSignals() {
+  reflex_latch = false;
+  x0 = x1 = prolong = bjc_in = 0.0;
+  delay.clear();
+}
+
 }  // namespace amos::control

@@ -34,6 +34,10 @@ struct IcoLearner {
   explicit IcoLearner(int delaySteps = 100) : delay(2 * delaySteps + 1) {}
   // us: raw US signal (range-d)/range. delaySteps: the output delay (100 in the original).
   void step(double us, const IcoParams& p, int delaySteps);
+  // What the original harness clears when it puts the robot back (its resetSignals()): the
+  // latch, x0, x1, the prolonged output, the BJC input and the delay line. The activities a0
+  // and a1, rho1 and the learner output are kept, as there.
+  void clearSignals();
 };
 
 }  // namespace amos::control

@@ -72,7 +72,9 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
     progress.emplace(su.progress_label, su.time_limit_s);
     spec.observers.push_back(&*progress);
   }
-  CountingController controller(su.controller, su.reflex_ends_trial);
+  control::ControllerConfig ccfg = su.controller;
+  control::drawStartPhase(ccfg, so.seed);
+  CountingController controller(ccfg, su.reflex_ends_trial);
 
   EnergyRunResult out;
   out.trial = runTrial(robot, controller, spec);
@@ -87,6 +89,7 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
   j.update({{"controller", "neural"},
             {"c", su.controller.c},
             {"bjc", su.controller.bjc_enabled ? "ico" : "off"},
+            {"harness", control::harnessName(su.controller.harness)},
             {"rho1", su.controller.rho1_initial},
             {"omega", su.controller.ico.omega},
             {"obstacle", so.obstacle},
@@ -112,6 +115,9 @@ EnergyRunSetup flatReferenceSetup(const energetics::ElectricalParams& ep, double
   s.sim.seed = 1;
   s.controller.c = control::gaitByName("wave");
   s.controller.control_period_s = 1.0 / control_rate_hz;
+  // The real robot's walk (the calibration's ε = 23.6 was measured on it): a new controller
+  // at each start, as amos robot runs it.
+  s.controller.harness = control::Harness::Fresh;
   s.controller.ico.learning = false;  // as `amos trial` (fixed rho1 = 0)
   s.distance_m = 1.0;
   s.time_limit_s = 600;

@@ -28,7 +28,7 @@ const std::set<std::string> kKeys = {
     "experiment", "seed", "heights_m", "gaits", "configs", "obstacles", "omegas", "trials", "mu",
     "time_limit_s", "episode_limit_s", "convergence_time_s", "distance_m", "obstacle", "obstacle_face_m",
     "autonomous", "noise", "control_rate_hz", "rho1", "reflex_ends_trial", "series", "duration_s",
-    "weights_file", "weights_fingerprint", "energy_resolution"};
+    "weights_file", "weights_fingerprint", "energy_resolution", "harness"};
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
   for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
@@ -97,6 +97,7 @@ void readFields(const json& j, ExperimentConfig& c, const std::string& where, bo
       else if (k == "duration_s") c.duration_s = v.get<double>();
       else if (k == "weights_file") c.weights_file = v.get<std::string>();
       else if (k == "energy_resolution") c.energy_resolution = v.get<std::string>();
+      else if (k == "harness") c.harness = v.get<std::string>();
       else if (k == "weights_fingerprint") c.weights_fingerprint = v.get<std::string>();
     } catch (const json::exception& e) {
       throw std::runtime_error(f + ": wrong type (" + std::string(e.what()) + ")");
@@ -122,7 +123,7 @@ const std::vector<std::string>& experimentNames() {
 
 std::string experimentFilePath(const std::string& name) { return model::dataDir() + "/experiments/" + name + ".json"; }
 
-json ExperimentConfig::toJson() const {
+json ExperimentConfig::toJsonBefore29() const {
   json obs = json::array();
   for (const NamedObstacle& o : obstacles) {
     json e = {{"name", o.name}, {"spec", o.spec}};
@@ -154,6 +155,14 @@ json ExperimentConfig::toJson() const {
           {"energy_resolution", energy_resolution},
           {"weights_file", weights_file},
           {"weights_fingerprint", weights_fingerprint}};
+}
+
+json ExperimentConfig::toJson() const {
+  json j = toJsonBefore29();
+  // Written only when not "fresh", the semantics of every manifest before it had the field:
+  // their config and hash stay as they were.
+  if (harness != "fresh") j["harness"] = harness;
+  return j;
 }
 
 ExperimentConfig ExperimentConfig::fromJson(const json& j, const std::string& where) {
@@ -285,6 +294,7 @@ void validate(const ExperimentConfig& c) {
   if (c.series != "none" && c.series != "first" && c.series != "all") fail("series", "must be none, first or all");
   if (c.energy_resolution != "step" && c.energy_resolution != "period")
     fail("energy-resolution", "must be step or period");
+  if (c.harness != "fresh" && c.harness != "original") fail("harness", "must be fresh or original");
   if (!(c.duration_s > 0 && c.duration_s <= 1e5)) fail("duration", "must be in (0, 1e5] s");
   // The grid's size before makeRuns builds it (each run is a few hundred bytes of JSON).
   std::vector<std::pair<std::string, double>> dims;

@@ -49,15 +49,22 @@ struct ExperimentConfig {
   std::string series = "none";            // none | first (rep 0 of every cell) | all
   double duration_s = 60;                 // transfer: seconds of `amos robot`
   std::string energy_resolution = "step";  // trials: step (every physics step) | period (6x cheaper)
+  // How trials and learning episodes start and end (control::Harness): "original" (the
+  // original harness's, the experiment files' since issue 29) | "fresh" (amos before it; the
+  // meaning of a manifest without the field).
+  std::string harness = "fresh";
   // Not part of the configuration hash (where the table was found), but its content is:
   std::string weights_file;               // empty: --weights, else data/learned_weights.json
   std::string weights_fingerprint;        // FNV-1a of the table used (set when resolved)
 
-  nlohmann::json toJson() const;          // every field (the manifest's "config")
+  nlohmann::json toJson() const;          // every field (the manifest's "config"); harness only if not fresh
   static ExperimentConfig fromJson(const nlohmann::json& j, const std::string& where);  // strict
   std::string hash() const;               // of toJson() without weights_file
   std::string kind() const { return experimentKind(experiment); }
   bool needsWeights() const;              // heatmap, energy, transfer without a fixed rho1
+
+ private:
+  nlohmann::json toJsonBefore29() const;  // the fields every manifest has
 };
 
 const std::vector<std::string>& experimentNames();

@@ -78,6 +78,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   ls.cfg.ico.mu = c.mu;
   ls.cfg.ico.learning = true;
   ls.cfg.convergence_time_s = c.convergence_time_s;
+  ls.cfg.harness = control::harnessByName(c.harness);
   ls.sim.obstacle = run.params.obstacle;
   ls.sim.seed = run.seed;
   ls.sim.noise = c.noise;
@@ -103,6 +104,7 @@ json learnRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   l.rho1_left = r.rho1_left;
   l.converged = r.converged;
   l.convergence_time_s = r.converged ? r.convergence_time_s : std::nan("");
+  l.rho1_last_change_s = r.converged ? r.rho1_last_change_s : std::nan("");
   l.time_s = r.time_s;
   l.trials = r.trials;
   l.reflexes = r.reflexes;
@@ -136,6 +138,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
   su.controller.bjc_enabled = config != "off";
   su.controller.rho1_initial = su.controller.bjc_enabled ? rec["params"]["rho1"].get<double>() : 0.0;
   su.controller.ico.omega = run.params.omega.value_or(1.0);
+  su.controller.harness = control::harnessByName(c.harness);
   su.distance_m = c.distance_m;
   su.time_limit_s = c.time_limit_s;
   su.electrical = ctx.electrical;

@@ -117,7 +117,7 @@ nlohmann::json WeightsTable::toJson() const {
                   {"convergence_time_mean_s", opt(c.convergence_time_mean_s)},
                   {"convergence_time_sd_s", opt(c.convergence_time_sd_s)}});
   }
-  return {{"format", kFormat}, {"mu", mu}, {"cells", cs}};
+  return {{"format", kFormat}, {"mu", mu}, {"convergence_time", convergence_time}, {"cells", cs}};
 }
 
 WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& source) {
@@ -127,6 +127,10 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
   if (!j.contains("format") || j["format"] != kFormat)
     throw std::runtime_error(source + ": format must be \"" + kFormat + "\"");
   t.mu = number(j, "mu", source);
+  t.convergence_time = j.contains("convergence_time") ? text(j, "convergence_time", source) : kLastChangeTimes;
+  if (t.convergence_time != kDeclaredTimes && t.convergence_time != kLastChangeTimes)
+    throw std::runtime_error(source + ": convergence_time: must be \"" + kDeclaredTimes + "\" or \"" + kLastChangeTimes +
+                             "\", got \"" + t.convergence_time + "\"");
   if (!(t.mu >= 0 && t.mu <= 10)) throw std::runtime_error(source + ": mu: must be in [0, 10] (as --mu)");
   if (!j.contains("cells") || !j["cells"].is_array() || j["cells"].empty())
     throw std::runtime_error(source + ": cells must be a non-empty array");

@@ -26,8 +26,15 @@ struct WeightsCell {
   std::optional<double> convergence_time_mean_s, convergence_time_sd_s;  // converged runs only
 };
 
+// What a table's convergence times are: "declared" (when convergence was declared, rho1's
+// last change + the criterion; written since issue 29) or "last-change" (tables before it,
+// which have no "convergence_time" field).
+inline constexpr const char* kDeclaredTimes = "declared";
+inline constexpr const char* kLastChangeTimes = "last-change";
+
 struct WeightsTable {
   double mu = 0.01;
+  std::string convergence_time = kDeclaredTimes;  // kDeclaredTimes | kLastChangeTimes
   std::vector<WeightsCell> cells;
   std::string source;  // where it was read from (not stored)
 

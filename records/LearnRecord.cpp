@@ -16,6 +16,7 @@ void LearnRecord::writeTo(json& rec) const {
   rec["rho1_left"] = rho1_left;
   rec["converged"] = converged;
   rec["convergence_time_s"] = std::isfinite(convergence_time_s) ? json(convergence_time_s) : json(nullptr);
+  rec["rho1_last_change_s"] = std::isfinite(rho1_last_change_s) ? json(rho1_last_change_s) : json(nullptr);
   rec["time_s"] = time_s;
   rec["trials"] = trials;
   rec["reflexes"] = reflexes;
@@ -37,6 +38,11 @@ LearnRecord LearnRecord::fromJson(const json& r) {
   l.converged = isTrue(r, "converged");
   l.convergence_time_s = numberOr(r, "convergence_time_s");
   l.time_s = numberOr(r, "time_s");
+  l.rho1_last_change_s = numberOr(r, "rho1_last_change_s");
+  if (!r.contains("rho1_last_change_s") && std::isfinite(l.convergence_time_s)) {  // the old spelling
+    l.rho1_last_change_s = l.convergence_time_s;
+    l.convergence_time_s = l.time_s;
+  }
   l.trials = countOr0(r, "trials");
   l.reflexes = countOr0(r, "reflexes");
   l.successes = countOr0(r, "successes");

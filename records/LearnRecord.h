@@ -17,7 +17,12 @@ struct LearnRecord {
   double rho1 = std::numeric_limits<double>::quiet_NaN();  // mean of both sides at the end
   double rho1_right = std::numeric_limits<double>::quiet_NaN(), rho1_left = std::numeric_limits<double>::quiet_NaN();
   bool converged = false;
-  double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  // NaN (null) unless converged
+  // When converged (else NaN, null): the time convergence was declared (rho1's last change +
+  // the criterion, the study's convergence time), and the time of the last change. Records
+  // before issue 29 wrote the last change as convergence_time_s and had no
+  // rho1_last_change_s; fromJson reads them so (their declared time is their time_s).
+  double convergence_time_s = std::numeric_limits<double>::quiet_NaN();
+  double rho1_last_change_s = std::numeric_limits<double>::quiet_NaN();
   double time_s = std::numeric_limits<double>::quiet_NaN();              // simulated time used
   long trials = 0, reflexes = 0, successes = 0, climbs = 0, turns = 0, falls = 0, lane_exits = 0, timeouts = 0;
 

@@ -28,7 +28,7 @@ class SimArena : public Arena {
 class LearningJudge : public Judge {
  public:
   LearningJudge(const LearnSpec& spec, double convergence_time_s, double trunk_length_m,
-                const control::Controller& controller, Arena& arena, std::ostream* curve,
+                control::Controller& controller, Arena& arena, std::ostream* curve,
                 const LearnProgressFn& on_period, LearnResult& r)
       : spec_(spec), convergence_(convergence_time_s), rearHalf_(trunk_length_m / 2), c_(controller), arena_(arena),
         curve_(curve), on_period_(on_period), r_(r) {}
@@ -49,8 +49,11 @@ class LearningJudge : public Judge {
     const double progress = p.x - start_.x;
     const char* event = "";
     if (!armed_ && std::max(o.x0[0], o.x0[1]) < 0.1) armed_ = true;
-    if (o.reflex && armed_) event = "reflex", ++r_.reflexes, armed_ = false;
-    else if (std::abs(p.roll) > M_PI / 3 || std::abs(p.pitch) > M_PI / 3) event = "fell", ++r_.falls;
+    if (o.reflex && armed_) {
+      event = "reflex", ++r_.reflexes, armed_ = false;
+      // Autonomous learning turns away instead of a reset: only the latches are cleared.
+      if (spec_.autonomous && c_.config().harness == control::Harness::Original) c_.clearReflexLatches();
+    } else if (std::abs(p.roll) > M_PI / 3 || std::abs(p.pitch) > M_PI / 3) event = "fell", ++r_.falls;
     else if (!spec_.autonomous && std::abs(p.y - start_.y) > spec_.lane_half_width_m) event = "left-lane", ++r_.lane_exits;
     else if (!spec_.autonomous && progress >= spec_.success_distance_m) event = "success", ++r_.successes;
     else if (!spec_.autonomous && t - episodeStart_ >= spec_.episode_limit_s) event = "timeout", ++r_.timeouts;
@@ -72,7 +75,8 @@ class LearningJudge : public Judge {
     }
     if (t - lastChange_ >= convergence_ && (!spec_.autonomous || climbsSinceChange_ > 0)) {
       r_.converged = true;
-      r_.convergence_time_s = lastChange_;
+      r_.convergence_time_s = t;
+      r_.rho1_last_change_s = lastChange_;
       return {"converged", "rho1 unchanged for " + amos::shortNumber(convergence_) + " s"};
     }
     if (t >= spec_.max_time_s)
@@ -81,6 +85,9 @@ class LearningJudge : public Judge {
     if (*event && (!spec_.autonomous || std::string(event) == "fell")) {
       offset_ += robot.time();
       arena_.restart();
+      // The original harness clears the learning signals when it puts the robot back: the
+      // next approach does not replay this one's lean from the delay line.
+      if (c_.config().harness == control::Harness::Original) c_.resetSignals();
       start_ = robot.trunkPose();
       level_ = groundUnderTrunk(start_);
       episodeStart_ = offset_;
@@ -107,7 +114,7 @@ class LearningJudge : public Judge {
 
   const LearnSpec& spec_;
   double convergence_, rearHalf_;
-  const control::Controller& c_;
+  control::Controller& c_;
   Arena& arena_;
   std::ostream* curve_;
   const LearnProgressFn& on_period_;
@@ -128,6 +135,7 @@ LearnResult runLearning(const model::Description& desc, const LearnSpec& spec, c
   control::ControllerConfig cfg = spec.cfg;
   cfg.ico.learning = true;
   cfg.avoidance.enabled = spec.autonomous;
+  control::drawStartPhase(cfg, spec.sim.seed);
   NeuralController controller(cfg);
   model::SimRobot robot(desc, spec.sim);
   SimArena arena(robot);

@@ -41,7 +41,11 @@ struct LearnResult {
   bool converged = false;
   double rho1 = 0;                  // mean of both sides at the end
   double rho1_right = 0, rho1_left = 0;
-  double convergence_time_s = 0;    // time of the last change of rho1 (when converged)
+  // When converged: the time convergence was declared (rho1's last change + the criterion),
+  // the convergence time of the study's Fig. 10 and of the original's log (main.cpp); and the
+  // time of rho1's last change itself.
+  double convergence_time_s = 0;
+  double rho1_last_change_s = 0;
   double time_s = 0;                // simulated time used
   int trials = 0;                   // approaches (episodes) started
   int reflexes = 0, successes = 0, falls = 0, lane_exits = 0, timeouts = 0;

@@ -123,7 +123,7 @@ bool convergenceTimes(const Inputs& in, Section& s) {
                       pm(c.rho1, "%.4f")});
   }
   s.tables.push_back(t);
-  s.table_notes.push_back(what + ": simulated time until ρ1 last changed, mean ± SD over the converged runs (n of them); " +
+  s.table_notes.push_back(what + ": simulated time until convergence was declared (ρ1's last change + the criterion), mean ± SD over the converged runs (n of them); " +
                           protocol(in, "convergence") + ".");
   return true;
 }

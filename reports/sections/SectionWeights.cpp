@@ -42,6 +42,7 @@ WeightPairs weightPairs(const Inputs& in) {
   } else {
     for (const ResultsDir& r : in.results) {
       if (r.weights.is_null()) continue;
+      if (!(r.weights.contains("convergence_time") && r.weights["convergence_time"] == "declared")) w.last_change_times = true;
       int i = 0;
       for (const json& c : r.weights["cells"]) {
         ++i;
@@ -183,7 +184,8 @@ std::optional<Section> fig10Section(const SectionInput& si) {
     if (r[6] != "NaN") nBars.push_back(std::stoi(r[5]));
   const std::string n10 = nText(nBars, "converged run", "bar");
   std::ostringstream h;
-  h << "set title \"Time until ρ_1 stopped changing (mean ± SD)\\n{/*0.85 " << gpString(n10)
+  h << "set title \"" << (wp.last_change_times ? "Time until ρ_1 last changed" : "Time until convergence was declared")
+    << " (mean ± SD)\\n{/*0.85 " << gpString(n10)
     << "; each bar's n above it, 0: none converged}\"\n"
     << "set xlabel \"obstacle height h [cm]\"\nset ylabel \"convergence time [s]\"\nset yrange [0:*]\n"
     << "set key outside top center horizontal maxrows 2\n"  // below, it ran into the x label
@@ -200,7 +202,11 @@ std::optional<Section> fig10Section(const SectionInput& si) {
                                                         rows10)}},
                                  kDoubleColumnPx, 650, h.str()));
   f10.remarks.insert(f10.remarks.begin(), runsRemark(in, "weights", n10));
-  f10.sentence = "Simulated time until ρ1 last changed (the run then waits for the convergence window), mean ± SD over "
+  f10.sentence = std::string(wp.last_change_times ? "Simulated time until ρ1 last changed (a table from before convergence times "
+                                                     "were the declared ones: add the criterion, 900 s in the study)"
+                                                   : "Simulated time until convergence was declared (ρ1's last change + the "
+                                                     "criterion, as the study's Fig. 10)") +
+                 ", mean ± SD over "
                  "the converged runs (their number above each bar; 0: none converged, no bar), per gait at " +
                  (every ? std::string("every height of these results") :
                           "h = 2, 5, 8, 11 and 14 cm, the five heights the study's Fig. 10 shows (all heights: Fig. 9's table)") + ".";

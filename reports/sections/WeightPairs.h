@@ -25,6 +25,9 @@ struct WeightPairs {
   std::map<std::pair<std::string, double>, WeightPair> pairs;  // (gait, h_m rounded to 10 µm)
   std::vector<std::string> gaits;  // in the study's order
   std::string source;              // "the weights experiment's learning runs" or the weights.json path
+  // The times are of rho1's last change, not of the declared convergence: a weights.json
+  // written before issue 29 (no "convergence_time": "declared"), which cannot be converted.
+  bool last_change_times = false;
 };
 
 // Throws InputError for a record or cell without height and gait.

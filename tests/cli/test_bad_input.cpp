@@ -210,6 +210,7 @@ const std::vector<BadInput>& cases() {
       {"ElectricalMalformed", {"trial", "--electrical", "{tmp}/malformed.json"}, 1, "malformed.json", true, "trial --electrical"},
       {"ElectricalNotParameters", {"trial", "--electrical", "{tmp}/rho1_ok.json"}, 1, "rho1_ok.json", true, "trial --electrical"},
       {"EnergyResolutionUnknown", {"trial", "--energy-resolution", "fine"}, 2, "--energy-resolution", true, "trial --energy-resolution"},
+      {"TrialHarnessUnknown", {"trial", "--harness", "warm"}, 2, "--harness must be fresh or original, got 'warm'", true, "trial"},
       {"EnergyIntegratorUnknown", {"trial", "--energy-integrator", "rk4"}, 2, "--energy-integrator", true, "trial --energy-integrator"},
       {"EnergyIntegratorEmpty", {"trial", "--energy-integrator", ""}, 2, "--energy-integrator", true, "trial --energy-integrator"},
       // ---- amos learn
@@ -233,6 +234,7 @@ const std::vector<BadInput>& cases() {
       {"LearnAutonomousWithValue", {"learn", "--autonomous=1"}, 2, "--autonomous", true, "learn"},
       {"LearnJsonWithValue", {"learn", "--json=1"}, 2, "--json", true, "learn"},
       {"LearnUnknownOption", {"learn", "--bjc", "off"}, 2, "--bjc", true, "learn"},
+      {"LearnHarnessUnknown", {"learn", "--harness", "fast"}, 2, "--harness must be fresh or original, got 'fast'", true, "learn"},
       {"LearnPositionalArgument", {"learn", "step"}, 2, "positional", true, "learn"},
       {"LearnMissingValue", {"learn", "--max-time"}, 2, "--max-time", true, "learn"},
       {"LearnOutUnderDevNull", {"learn", "--out", "/dev/null/x"}, 1, "/dev/null/x", true, "learn"},
@@ -337,6 +339,7 @@ const std::vector<BadInput>& cases() {
       {"RunWeightsNotUsed", {"run", "weights", "--quick", "--weights", "{tmp}/rho1_ok.json", "--out", "{case}/r"}, 2, "--weights"},
       {"RunSeriesUnknown", {"run", "weights", "--quick", "--series", "some", "--out", "{case}/r"}, 2, "series"},
       {"RunDurationZero", {"run", "transfer", "--quick", "--duration", "0", "--rho1", "0.5", "--out", "{case}/r"}, 2, "duration"},
+      {"RunHarnessUnknown", {"run", "weights", "--quick", "--harness", "cold", "--out", "{case}/r"}, 2, "harness: must be fresh or original"},
       {"RunEnergyResolutionUnknown", {"run", "energy", "--quick", "--energy-resolution", "fine", "--rho1", "0.5", "--out", "{case}/r"}, 2, "energy-resolution"},
       {"RunPositionalArgument", {"run", "weights", "extra", "--out", "{case}/r"}, 2, "positional"},
       {"RunUnknownOption", {"run", "weights", "--bogus", "--out", "{case}/r"}, 2, "--bogus"},

@@ -1,4 +1,4 @@
-add_executable(test_closedloop test_gaits.cpp test_climbing.cpp test_autonomous.cpp)
+add_executable(test_closedloop test_gaits.cpp test_climbing.cpp test_autonomous.cpp test_episode_start.cpp)
 target_link_libraries(test_closedloop PRIVATE amos_app amos_gtest_main)
 target_compile_definitions(test_closedloop PRIVATE AMOS_DATA_DIR="${AMOS_DATA_DIR}")
 gtest_discover_tests(test_closedloop DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)

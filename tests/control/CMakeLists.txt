@@ -6,6 +6,7 @@ add_executable(amos_control_tests
   test_bjc.cpp
   test_replay.cpp
   test_units.cpp
+  test_harness.cpp
   test_state.cpp
   test_cpg_rhythm.cpp)
 target_link_libraries(amos_control_tests PRIVATE amos_control amos_gtest_main)

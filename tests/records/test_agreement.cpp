@@ -62,7 +62,8 @@ json learnRecord(const std::string& gait, double c, double h, int rep, const cha
             {"experiment", "weights"}, {"kind", "learn"},
             {"params", {{"h_m", h}, {"c", c}, {"gait", gait}, {"rep", rep}, {"obstacle", "step:h=" + std::to_string(h)}}},
             {"outcome", outcome}, {"converged", std::string(outcome) == "converged"}, {"rho1", rho1},
-            {"convergence_time_s", std::isnan(t) ? json(nullptr) : json(t)}};
+            {"convergence_time_s", std::isnan(t) ? json(nullptr) : json(t)},
+            {"rho1_last_change_s", std::isnan(t) ? json(nullptr) : json(t - 900)}};
   return r;
 }
 
@@ -150,6 +151,16 @@ TEST(Agreement, OldAndShippedWeightsTablesLoad) {
                                 {"convergence_time_mean_s", nullptr}, {"convergence_time_sd_s", nullptr}}}}};
   const auto t = amos::app::WeightsTable::fromJson(old, "old.json");
   EXPECT_DOUBLE_EQ(t.cells.at(0).sd, 0.0);
+  // Before issue 29 a table's convergence times were of rho1's last change; a new one says
+  // its times are the declared ones, and writes so.
+  EXPECT_EQ(t.convergence_time, amos::app::kLastChangeTimes);
+  json now = old;
+  now["convergence_time"] = "declared";
+  const auto t2 = amos::app::WeightsTable::fromJson(now, "new.json");
+  EXPECT_EQ(t2.convergence_time, amos::app::kDeclaredTimes);
+  EXPECT_EQ(amos::app::WeightsTable{}.toJson()["convergence_time"], "declared");
+  now["convergence_time"] = "sometime";
+  EXPECT_THROW(amos::app::WeightsTable::fromJson(now, "bad.json"), std::runtime_error);
   for (const char* file : {"/learned_weights.json", "/learned_weights_11cm_wave.json"}) {
     const auto shipped = amos::app::loadWeights(std::string(AMOS_DATA_DIR) + file);
     EXPECT_FALSE(shipped.cells.empty()) << file;

@@ -83,10 +83,11 @@ TEST(LearnAggregate, RunsWithoutRho1AreNotInTheMean) {
 // "converged" flag alone (records of other writers) counts, a diverged run never converged.
 TEST(LearnAggregate, LearnRecordFromRecord) {
   const LearnRecord a = LearnRecord::fromJson(json{{"outcome", "converged"}, {"converged", true}, {"rho1", 0.31},
-                                               {"convergence_time_s", 812.5}});
+                                               {"convergence_time_s", 1712.5}, {"rho1_last_change_s", 812.5}});
   EXPECT_TRUE(a.hasConverged());
   EXPECT_DOUBLE_EQ(a.rho1, 0.31);
-  EXPECT_DOUBLE_EQ(a.convergence_time_s, 812.5);
+  EXPECT_DOUBLE_EQ(a.convergence_time_s, 1712.5);
+  EXPECT_DOUBLE_EQ(a.rho1_last_change_s, 812.5);
   const LearnRecord b = LearnRecord::fromJson(json{{"converged", true}, {"rho1", "x"}, {"convergence_time_s", nullptr}});
   EXPECT_TRUE(b.hasConverged());
   EXPECT_TRUE(std::isnan(b.rho1));
@@ -97,6 +98,22 @@ TEST(LearnAggregate, LearnRecordFromRecord) {
   EXPECT_FALSE(LearnRecord::fromJson(json::array()).hasConverged());
 }
 
+// Records before issue 29 wrote rho1's last change as convergence_time_s and had no
+// rho1_last_change_s: read, the last change is that, and the declared convergence their time_s
+// (the run stopped when it declared convergence); without a time_s it is not known.
+TEST(LearnRecord, TheOldSpellingOfTheConvergenceTimeIsReadAsTheLastChange) {
+  const LearnRecord old = LearnRecord::fromJson(
+      json{{"outcome", "converged"}, {"converged", true}, {"convergence_time_s", 2483.0}, {"time_s", 3383.1}});
+  EXPECT_DOUBLE_EQ(old.rho1_last_change_s, 2483.0);
+  EXPECT_DOUBLE_EQ(old.convergence_time_s, 3383.1);
+  const LearnRecord noTime = LearnRecord::fromJson(json{{"outcome", "converged"}, {"convergence_time_s", 2483.0}});
+  EXPECT_DOUBLE_EQ(noTime.rho1_last_change_s, 2483.0);
+  EXPECT_TRUE(std::isnan(noTime.convergence_time_s));
+  const LearnRecord never = LearnRecord::fromJson(json{{"outcome", "not-converged"}, {"convergence_time_s", nullptr}, {"time_s", 14400.0}});
+  EXPECT_TRUE(std::isnan(never.convergence_time_s));
+  EXPECT_TRUE(std::isnan(never.rho1_last_change_s));
+}
+
 // The learning record's one to/from JSON: what the writer sets reads back the same, a NaN
 // convergence time is null on disk.
 TEST(LearnRecord, WriteThenRead) {
@@ -105,7 +122,8 @@ TEST(LearnRecord, WriteThenRead) {
   l.reason = "rho1 unchanged for 900 s";
   l.rho1 = 0.27, l.rho1_right = 0.26, l.rho1_left = 0.28;
   l.converged = true;
-  l.convergence_time_s = 1234.5;
+  l.convergence_time_s = 2134.5;
+  l.rho1_last_change_s = 1234.5;
   l.time_s = 2134.5;
   l.trials = 40, l.reflexes = 12, l.successes = 28, l.climbs = 0, l.turns = 1, l.falls = 2, l.lane_exits = 3, l.timeouts = 4;
   json rec = {{"key", "k"}, {"params", {{"c", 0.03}}}};
@@ -116,11 +134,14 @@ TEST(LearnRecord, WriteThenRead) {
   EXPECT_EQ(b.outcome, l.outcome);
   EXPECT_EQ(b.reason, l.reason);
   EXPECT_DOUBLE_EQ(b.rho1_left, 0.28);
-  EXPECT_DOUBLE_EQ(b.convergence_time_s, 1234.5);
+  EXPECT_DOUBLE_EQ(b.convergence_time_s, 2134.5);
+  EXPECT_DOUBLE_EQ(b.rho1_last_change_s, 1234.5);
   EXPECT_EQ(b.lane_exits, 3);
   EXPECT_EQ(b.timeouts, 4);
   l.converged = false;
   l.convergence_time_s = NAN;
+  l.rho1_last_change_s = NAN;
   l.writeTo(rec);
   EXPECT_TRUE(rec["convergence_time_s"].is_null());
+  EXPECT_TRUE(rec["rho1_last_change_s"].is_null());
 }

@@ -116,7 +116,7 @@ TEST(Findings, LimitsCoincideOnTheHeatmapsGrid) {
     r.experiment = "weights", r.kind = "learn", r.outcome = outcome;
     r.key = "h=" + std::to_string(h);
     r.j = {{"experiment", "weights"}, {"kind", "learn"}, {"outcome", outcome}, {"rho1", 1.0},
-           {"converged", outcome == "converged"}, {"convergence_time_s", 100.0},
+           {"converged", outcome == "converged"}, {"convergence_time_s", 1000.0}, {"rho1_last_change_s", 100.0},
            {"params", {{"h_m", h}, {"gait", "fast-tripod"}}}};
     return r;
   };

@@ -158,7 +158,8 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
                {"outcome", conv ? "converged" : "not-converged"},
                {"converged", conv},
                {"rho1", rho},
-               {"convergence_time_s", conv ? json(400 + 3000 * h + U(-50, 50)) : json(nullptr)}});
+               {"convergence_time_s", conv ? json(1300 + 3000 * h + U(-50, 50)) : json(nullptr)},
+               {"rho1_last_change_s", conv ? json(400 + 3000 * h) : json(nullptr)}});
         }
   }
   if (experiments.count("complex")) {
@@ -818,7 +819,7 @@ void makeConvergence(const fs::path& dir, const std::vector<double>& times) {
     rec << json({{"key", "h=0.080/c=0.03/rep=" + std::to_string(i)}, {"experiment", "convergence"}, {"kind", "learn"},
                  {"params", {{"h_m", 0.08}, {"c", 0.03}, {"gait", "wave"}, {"rep", static_cast<int>(i)}}},
                  {"outcome", "converged"}, {"converged", true}, {"rho1", 0.12 + 0.01 * static_cast<double>(i)},
-                 {"convergence_time_s", times[i]}})
+                 {"convergence_time_s", times[i]}, {"rho1_last_change_s", times[i] - 900}})
                .dump()
         << "\n";
   writeText(dir / "records.jsonl", rec.str());

@@ -425,11 +425,12 @@ TEST(Merge, SmallerLearningBudgetJoinsWithoutItsRunsThatUsedItUp) {
     std::vector<std::string> a = {"run", "weights", "--heights", heights, "--gaits", "fast-tripod", "--trials", "1",
                                   "--convergence-time", "30", "--episode-limit", "30", "--obstacle",
                                   "step:h={h},d=0.3", "--series", "all", "--jobs", "2", "--time-limit", budget,
-                                  "--out", out};
+                                  "--harness", "fresh", "--out", out};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
   // h = 2 cm: no reflex, converged after 30 s; 7 cm: rho1 still changing at 60 s, converged at 88 s
+  // (with the fresh harness: these times are what the test is built on)
   const std::string small = t.path() + "/b60", ref = t.path() + "/b120", merged = t.path() + "/merged";
   const std::string low = "h=0.020/c=0.18/rep=0", high = "h=0.070/c=0.18/rep=0";
   ASSERT_EQ(runAmos(weights(small, "0.02,0.07", "60")).exit_code, 0);

@@ -351,7 +351,8 @@ TEST(Weights, TableFromLearningRecords) {
                           {"params", {{"h_m", 0.04}, {"c", 0.03}, {"gait", "wave"}}},
                           {"outcome", outcome},
                           {"rho1", rho},
-                          {"convergence_time_s", t}};
+                          {"convergence_time_s", t},
+                          {"rho1_last_change_s", t > 0 ? nlohmann::json(t / 2) : nlohmann::json(nullptr)}};
   };
   recs = {rec(0, "converged", 0.1, 100), rec(1, "converged", 0.3, 300), rec(2, "not-converged", 5, 0), rec(3, "diverged", 9, 0)};
   const WeightsTable t = weightsFromRecords(c, recs);
