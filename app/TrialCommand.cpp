@@ -19,6 +19,7 @@
 #include "experiments/Weights.h"
 #include "model/Obstacles.h"
 #include "sim/EnergyObserver.h"
+#include "sim/PhaseObserver.h"
 #include "sim/NeuralController.h"
 #include "sim/OpenLoopGait.h"
 #include "sim/Trial.h"
@@ -29,6 +30,7 @@
 namespace amos::app {
 
 using sim::EnergyObserver;
+using sim::PhaseObserver;
 using sim::EnergyResolution;
 using sim::NeuralController;
 using sim::OpenLoopController;
@@ -172,6 +174,8 @@ int trialCommand(const std::vector<std::string>& args) {
   EnergyObserver energy(ep, io, resolution);  // after the robot: detaches before it goes
   energy.attach(robot);
   spec.observers.push_back(&energy);
+  PhaseObserver phases(robot, energy);  // after the energy: it splits that period's totals
+  spec.observers.push_back(&phases);
   TrialProgress progress("trial", spec.time_limit_s);  // lines on stderr when it runs long
   spec.observers.push_back(&progress);
   OpenLoopGaitParams gp;
@@ -197,6 +201,7 @@ int trialCommand(const std::vector<std::string>& args) {
             {"description", descPath},
             {"version", versionString()}});
   energy.summarize(robot, r, j);
+  phases.summarize(j);
   if (!outDir.empty()) {  // the file names no directory of this machine (stdout's --json keeps them as given)
     nlohmann::json file = j;
     records::relativizePaths(file, outDir);

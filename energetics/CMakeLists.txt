@@ -12,6 +12,7 @@ add_library(amos_energetics SHARED
   ServoBus.cpp
   ExactWinding.cpp
   EnergyAccumulator.cpp
+  PhaseEnergy.cpp
   Replay.cpp)
 target_include_directories(amos_energetics PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_energetics

@@ -60,6 +60,8 @@ class EnergyAccumulator {
 
   double energy() const { return energy_ws_; }
   double duration() const { return duration_s_; }
+  // The running energy of each motor (what summary() sums into groups and legs).
+  const std::array<double, kMotors>& motorEnergy() const { return motor_ws_; }
   // distance_m: forward distance covered in the trial; mg_n: weight (56.9 N for AMOS II).
   // Throws std::invalid_argument if mg_n <= 0.
   TrialSummary summary(double mg_n, double distance_m) const;

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/PhaseObserver.h"
 #include "sim/TrialProgress.h"
 #include "sim/NeuralController.h"
 #include "control/Cpg.h"
@@ -67,6 +68,8 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
   EnergyObserver energy(su.electrical, {}, su.resolution);
   energy.attach(robot);
   spec.observers.push_back(&energy);
+  sim::PhaseObserver phases(robot, energy);  // after the energy: it splits that period's totals
+  spec.observers.push_back(&phases);
   std::optional<TrialProgress> progress;
   if (!su.progress_label.empty()) {
     progress.emplace(su.progress_label, su.time_limit_s);
@@ -100,6 +103,7 @@ EnergyRunResult runEnergyTrial(const EnergyRunSetup& su) {
             {"control_period_s", robot.controlPeriod()},
             {"description", descPath}});
   energy.summarize(robot, r, j);
+  phases.summarize(j);
   out.cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   j["cpu_s"] = out.cpu_s;
   out.summary = j;

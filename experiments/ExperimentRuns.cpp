@@ -171,6 +171,7 @@ json trialRecord(const RunContext& ctx, const RunSpec& run, json rec) {
     if (e.contains("energy_by_group_ws")) t.energy_by_group_ws = records::breakdownFromJson(e["energy_by_group_ws"]);
     if (e.contains("energy_by_leg_ws")) t.energy_by_leg_ws = records::breakdownFromJson(e["energy_by_leg_ws"]);
   }
+  if (s.contains("phases")) t.phases = records::phasesFromJson(s["phases"]);
   t.writeTo(rec);
   if (run.keep_series) writeSeriesSummary(ctx, rel, s);
   return rec;

@@ -105,6 +105,7 @@ void TrialRecord::writeTo(json& rec) const {
   };
   breakdown("energy_by_group_ws", energy_by_group_ws);
   breakdown("energy_by_leg_ws", energy_by_leg_ws);
+  if (phases) rec["phases"] = phasesToJson(*phases);
   if (link) rec["link"] = *link;
 }
 
@@ -141,6 +142,7 @@ TrialRecord TrialRecord::fromJson(const json& r) {
        takeBreakdown);
   read(r, t.other, {{"energy_by_leg_ws"}, {"energy_by_leg"}, {"energetics", "energy_by_leg_ws"}}, t.energy_by_leg_ws,
        takeBreakdown);
+  read(r, t.other, {{"phases"}}, t.phases, phasesFromJson);
   read(r, t.other, {{"link"}}, t.link, takeObject);
   return t;
 }

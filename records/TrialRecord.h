@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "records/PhaseRecord.h"
 
 namespace amos::records {
 
@@ -27,6 +30,9 @@ struct TrialRecord {
   std::optional<double> max_bj_deg;
   std::optional<double> energy_ws, mean_current_a, mean_power_w, specific_resistance;
   std::optional<std::map<std::string, double>> energy_by_group_ws, energy_by_leg_ws;  // W·s per TC/CTr/FTi/BJ, per leg
+  // The phases of the climb reached, in order (records/PhaseRecord.h); absent in records
+  // written before 2026-12 (issue 30) and where the trial had no energy split.
+  std::optional<std::vector<PhaseRecord>> phases;
   std::optional<nlohmann::json> link;  // transfer: amos robot's link counters (cycles, valid, skipped, ...), an object
   // Every field this struct does not type, as read: the store's fields, unknown ones, and
   // known ones holding another type (a string time_s, a null outcome). writeTo writes them

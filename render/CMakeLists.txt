@@ -1,6 +1,6 @@
 # amos_render: drawing the robot from a trial's time series, for amos render and the report's
 # climbing section. RobotPose (the robot at one row as 3-D segments and feet), Climb (obstacle
-# side profiles, the side-view picture), ClimbPhases (the climb's instants and phases),
+# side profiles, the side-view picture), ClimbPhases (the climb's instants, the phases of world/ClimbPhases.h per row),
 # Animation (frame plan, the side and top view script), AnimationFile (GIF or MP4 written
 # atomically). May include plot/, world/ and common/; never reports/ (reports/ links this) and
 # no Simbody. Namespace amos::reports (as before the move).

@@ -5,32 +5,56 @@
 
 namespace amos::reports {
 
+using world::ClimbPhase;
+
+world::ClimbFrame climbFrameAt(const CsvTable& ts, std::size_t row, const RobotGeometry& g) {
+  const world::ClimbGeometry cg{g.trunk_length, g.front_length, g.foot_distance, g.foot_radius};
+  return world::climbFrame(
+      [&](const std::string& body) {
+        const Pose p = poseAt(ts, row, body);
+        world::BodyFrame b;
+        b.p = p.p, b.qw = p.qw, b.qx = p.qx, b.qy = p.qy, b.qz = p.qz;
+        return b;
+      },
+      cg);
+}
+
+world::ClimbSite climbSite(const ObstacleProfile& profile, const RobotGeometry& g) {
+  world::ClimbSite s;
+  s.obstacle = profile.known && std::isfinite(profile.face_x);
+  s.face_x = profile.face_x, s.height = profile.height, s.foot_radius = g.foot_radius;
+  return s;
+}
+
 ClimbInstants findClimbInstants(const CsvTable& ts, const RobotGeometry& g, const ObstacleProfile& profile) {
   ClimbInstants c;
   const std::size_t n = ts.rows.size();
-  c.obstacle = profile.known && std::isfinite(profile.face_x);
-  if (!c.obstacle) return c;
-  const bool haveBj = ts.has("angle_BJ_rad");
-  const double fx = profile.face_x, h = profile.height;
-  std::size_t iApp = 0;
-  while (iApp < n && frontTip(ts, iApp, g)[0] < fx - 0.12) ++iApp;
-  if (iApp == n) return c;
-  c.approach = iApp;
-  std::size_t iTop = n;
-  for (std::size_t r = iApp; r < n && iTop == n; ++r) {
-    const V3 a = footAt(ts, r, g, 0), b = footAt(ts, r, g, 3);
-    if (a[0] > fx + 0.02 && b[0] > fx + 0.02 && a[2] > 0.6 * h + g.foot_radius && b[2] > 0.6 * h + g.foot_radius) iTop = r;
+  const world::ClimbSite site = climbSite(profile, g);
+  c.obstacle = site.obstacle;
+  world::ClimbPhaseTracker tracker(site);
+  std::size_t iOver = n;
+  int prev = static_cast<int>(tracker.phase());
+  if (n > 0) c.start[prev] = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    const world::ClimbFrame f = climbFrameAt(ts, r, g);
+    const int now = static_cast<int>(tracker.update(f));
+    for (int p = prev + 1; p <= now; ++p) c.start[p] = r;  // a row may begin several phases
+    prev = now;
+    if (c.obstacle && iOver == n && now >= static_cast<int>(ClimbPhase::TrunkOver) && f.rear_end_x >= site.face_x) iOver = r;
   }
+  if (!c.obstacle) return c;
+  c.approach = c.start[static_cast<int>(ClimbPhase::FrontLegsOn)];
+  c.top = c.start[static_cast<int>(ClimbPhase::TrunkOver)];
+  if (c.approach == ClimbInstants::kNever) return c;
+  const bool haveBj = ts.has("angle_BJ_rad");
+  const std::size_t iTop = c.top == ClimbInstants::kNever ? n : c.top;
   if (haveBj) {
-    std::size_t iLean = iApp;
-    for (std::size_t r = iApp; r < std::min(n, iTop == n ? n : iTop + 1); ++r)
+    std::size_t iLean = c.approach;
+    for (std::size_t r = c.approach; r < std::min(n, iTop == n ? n : iTop + 1); ++r)
       if (ts.at(r, "angle_BJ_rad") > ts.at(iLean, "angle_BJ_rad")) iLean = r;
-    if (iLean != iApp) c.lean = iLean;
+    if (iLean != c.approach) c.lean = iLean;
   }
   if (iTop == n) return c;
-  c.top = iTop;
-  std::size_t iOver = iTop;
-  while (iOver < n && rearEnd(ts, iOver, g)[0] < fx) ++iOver;
   if (haveBj) {
     std::size_t iFlex = iTop;
     for (std::size_t r = iTop; r < std::min(n, iOver + 1); ++r)
@@ -42,11 +66,11 @@ ClimbInstants findClimbInstants(const CsvTable& ts, const RobotGeometry& g, cons
 }
 
 std::string climbPhase(const ClimbInstants& c, std::size_t row) {
-  if (!c.obstacle) return "walking";
-  if (c.approach == ClimbInstants::kNever || row < c.approach) return "approach";
-  if (c.top == ClimbInstants::kNever || row < c.top) return "lean";
-  if (c.over == ClimbInstants::kNever || row < c.over) return "climb";
-  return "over";
+  if (!c.obstacle) return world::climbPhaseName(ClimbPhase::Walking);
+  ClimbPhase p = ClimbPhase::Approach;
+  for (ClimbPhase q : world::kClimbOrder)
+    if (c.start[static_cast<int>(q)] != ClimbInstants::kNever && c.start[static_cast<int>(q)] <= row) p = q;
+  return world::climbPhaseName(p);
 }
 
 }  // namespace amos::reports

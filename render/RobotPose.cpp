@@ -90,19 +90,6 @@ void checkPoseRows(const CsvTable& ts) {
   }
 }
 
-V3 frontTip(const CsvTable& ts, std::size_t row, const RobotGeometry& g) {
-  return poseAt(ts, row, "front").apply({g.front_length, 0, 0});
-}
-
-V3 rearEnd(const CsvTable& ts, std::size_t row, const RobotGeometry& g) {
-  return poseAt(ts, row, "rear").apply({-g.trunk_length / 2, 0, 0});
-}
-
-V3 footAt(const CsvTable& ts, std::size_t row, const RobotGeometry& g, int leg) {
-  const double s = leg >= 3 ? 1 : -1;
-  return poseAt(ts, row, std::string(kLegs[leg]) + "_tibia").apply({0, s * g.foot_distance, 0});
-}
-
 RobotShape robotShapeAt(const CsvTable& ts, std::size_t r, const RobotGeometry& g) {
   RobotShape S;
   for (int leg = 0; leg < 6; ++leg) {

@@ -45,11 +45,6 @@ struct RobotShape {
 // their x-y planes (± width/2, for top views).
 RobotShape robotShapeAt(const CsvTable& ts, std::size_t row, const RobotGeometry& g);
 
-// Landmarks the climb detection uses.
-V3 frontTip(const CsvTable& ts, std::size_t row, const RobotGeometry& g);
-V3 rearEnd(const CsvTable& ts, std::size_t row, const RobotGeometry& g);
-V3 footAt(const CsvTable& ts, std::size_t row, const RobotGeometry& g, int leg);  // leg 0..5: R0 R1 R2 L0 L1 L2
-
 // Throws InputError naming the file when a column the drawing needs is absent, or (checkPoseRows)
 // naming file and line when time does not increase or a pose value is not finite.
 void requirePoseColumns(const CsvTable& ts);

@@ -10,7 +10,7 @@
 # table {id, order, build}), SectionKit (shared helpers), sections/ (one file per figure).
 add_library(amos_reports Inputs.cpp InputList.cpp KeyFallback.cpp RunDedup.cpp Report.cpp Bundle.cpp PathNames.cpp Pages.cpp Section.cpp
             SectionKit.cpp Sections.cpp Welch.cpp Findings.cpp FindingKit.cpp FindingRules.cpp FindingTrialRules.cpp
-            sections/SectionEnergy.cpp sections/SectionEnergySweep.cpp sections/SectionBreakdown.cpp
+            sections/SectionEnergy.cpp sections/SectionEnergySweep.cpp sections/SectionBreakdown.cpp sections/SectionPhases.cpp sections/PhaseTable.cpp
             sections/SectionHeatmap.cpp sections/SectionWeights.cpp sections/SectionComplex.cpp sections/SectionTransfer.cpp
             sections/SectionLearning.cpp sections/SectionClimb.cpp sections/SectionValidation.cpp sections/SectionCpg.cpp
             sections/SectionSummary.cpp)

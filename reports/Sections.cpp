@@ -13,6 +13,7 @@ const std::vector<SectionEntry>& sectionTable() {
       {"fig14", 9, fig14Section},
       {"energy-sweep", 10, energySweepSection},
       {"energy-breakdown", 11, breakdownSection},
+      {"energy-phases", 11, phasesSection},  // after the breakdown, which it splits by phase
       {"fig12", 6, heatmapSection},
       {"transfer", 6, transferSection},  // after Fig. 12, whose wave column it compares with
       {"fig9", 3, fig9Section},

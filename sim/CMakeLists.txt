@@ -5,11 +5,11 @@ target_include_directories(amos_sim_loop PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_sim_loop PUBLIC amos_robot)
 
 # amos_sim: what runs on the loop with the simulated robot: trials and their time series,
-# learning runs, the energy observer, progress lines, the controllers of trials, the bench.
+# learning runs, the energy observer and its split by climb phase, progress lines, the controllers of trials, the bench.
 # PartFile comes from records/AtomicFile.h; nothing here includes experiments/ or app/.
 add_library(amos_sim STATIC
   Bench.cpp EnergyObserver.cpp Heartbeat.cpp Learning.cpp NeuralController.cpp OpenLoopGait.cpp
-  TimeSeries.cpp Trial.cpp TrialProgress.cpp)
+  PhaseObserver.cpp TimeSeries.cpp Trial.cpp TrialProgress.cpp)
 target_include_directories(amos_sim PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(amos_sim PUBLIC amos_sim_loop amos_control amos_energetics amos_model amos_records
                       nlohmann_json::nlohmann_json)

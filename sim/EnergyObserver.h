@@ -78,6 +78,8 @@ class EnergyObserver : public TrialObserver {
 
   energetics::TrialSummary summary(double mg_n, double distance_m) const { return acc_.summary(mg_n, distance_m); }
   const EnergyPeriod& lastPeriod() const { return last_; }
+  // The running totals (sim/PhaseObserver.h splits them by phase).
+  const energetics::EnergyAccumulator& accumulator() const { return acc_; }
   const energetics::ElectricalParams& params() const { return params_; }
   EnergyResolution resolution() const { return resolution_; }
   bool attached() const { return robot_ != nullptr; }

@@ -29,6 +29,7 @@ std::optional<Section> table1Section(const SectionInput& si);        // SectionE
 std::optional<Section> fig14Section(const SectionInput& si);         // SectionEnergy.cpp
 std::optional<Section> energySweepSection(const SectionInput& si);   // SectionEnergySweep.cpp
 std::optional<Section> breakdownSection(const SectionInput& si);     // SectionBreakdown.cpp
+std::optional<Section> phasesSection(const SectionInput& si);        // SectionPhases.cpp (none without phases)
 std::optional<Section> heatmapSection(const SectionInput& si);       // SectionHeatmap.cpp
 std::optional<Section> fig9Section(const SectionInput& si);          // SectionWeights.cpp
 std::optional<Section> fig10Section(const SectionInput& si);         // SectionWeights.cpp

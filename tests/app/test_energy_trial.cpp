@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/Cli.h"
 #include "experiments/EnergyRuns.h"
@@ -56,6 +57,24 @@ std::string tempDir() {
   return d;
 }
 
+// A CSV file as rows of fields (the first row its header).
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    rows.push_back(f);
+  }
+  return rows;
+}
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
 }  // namespace
 
 TEST(EnergyTrial, AmosTrialReportsEnergyAndConsistentEpsilon) {
@@ -98,13 +117,11 @@ TEST(EnergyTrial, AmosTrialReportsEnergyAndConsistentEpsilon) {
   std::ifstream sf(dir + "/summary.json");
   const nlohmann::json file = nlohmann::json::parse(sf);
   EXPECT_DOUBLE_EQ(file["energy_ws"].get<double>(), j["energy_ws"].get<double>());
-  std::ifstream ts(dir + "/timeseries.csv");
-  std::string header, row, lastRow;
-  std::getline(ts, header);
-  while (std::getline(ts, row)) lastRow = row;
-  for (const char* c : {",supply_current_a", ",current_adc", ",sensor_current_a", ",power_w", ",energy_ws"})
-    EXPECT_NE(header.find(c), std::string::npos) << c;
-  EXPECT_NEAR(std::stod(lastRow.substr(lastRow.find_last_of(',') + 1)), j["energy_ws"].get<double>(), 1e-6);
+  const std::vector<std::vector<std::string>> ts = readCsv(dir + "/timeseries.csv");
+  ASSERT_GT(ts.size(), 2u);
+  for (const char* c : {"supply_current_a", "current_adc", "sensor_current_a", "power_w", "energy_ws"})
+    EXPECT_GE(column(ts[0], c), 0) << c;
+  EXPECT_NEAR(std::stod(ts.back()[column(ts[0], "energy_ws")]), j["energy_ws"].get<double>(), 1e-6);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
@@ -126,4 +143,66 @@ TEST(EnergyCalibration, ReferenceWalkReproducesRealRobotEpsilon) {
   // The fitted value itself is physically plausible (not negative, below 0.2 A per servo).
   EXPECT_GT(ep.quiescent_current_a, 0.0);
   EXPECT_LT(ep.quiescent_current_a, 0.2);
+}
+
+// Issue 30: over a step close ahead the trial's energy is split by the phases of its climb;
+// the phases are reached in order, tile the trial's time, add up to its energy and control
+// periods, and the time series' phase column says the same row by row.
+TEST(EnergyTrial, PhasesOfAClimbSplitTheTrialsEnergy) {
+  const std::string dir = tempDir();
+  std::string out, err;
+  ASSERT_EQ(runCommand("trial", {"--obstacle", "step:h=0.04,d=0.05", "--rho1", "1", "--time-limit", "12", "--out", dir, "--json"},
+                       out, &err),
+            0)
+      << err;
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_TRUE(j.contains("phases") && j["phases"].is_array()) << j.dump();
+  const nlohmann::json& ps = j["phases"];
+  const std::vector<std::string> order = {"approach", "front_legs_on", "trunk_over", "hind_legs_up", "walking_on"};
+  ASSERT_GE(ps.size(), 3u) << ps.dump();  // 4 cm, 5 cm ahead, 12 s: the front legs get up at least
+  double energy = 0, t = 0;
+  long periods = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const nlohmann::json& p = ps[i];
+    EXPECT_EQ(p["name"], order[i]);
+    EXPECT_NEAR(p["t_start_s"].get<double>(), t, 1e-9) << i;
+    t = p["t_end_s"].get<double>();
+    EXPECT_NEAR(p["duration_s"].get<double>(), t - p["t_start_s"].get<double>(), 1e-12);
+    energy += p["energy_ws"].get<double>();
+    periods += p["control_periods"].get<long>();
+    double parts = p["energy_by_group_ws"]["BJ"].get<double>(), groups = 0;
+    for (const char* k : {"front", "middle", "hind"}) parts += p["energy_by_pair_ws"][k].get<double>();
+    for (const char* k : {"TC", "CTr", "FTi", "BJ"}) groups += p["energy_by_group_ws"][k].get<double>();
+    EXPECT_NEAR(parts, p["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
+    EXPECT_NEAR(groups, p["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
+    if (p["control_periods"].get<long>() > 0)
+      EXPECT_NEAR(p["mean_power_w"].get<double>(), p["energy_ws"].get<double>() / p["duration_s"].get<double>(), 1e-9);
+  }
+  EXPECT_NEAR(energy, j["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
+  EXPECT_EQ(periods, j["control_steps"].get<long>());
+  EXPECT_NEAR(t, j["time_s"].get<double>(), 0.11);  // the last period's end (time_s: its start)
+  // The time series: one phase number per row (world::ClimbPhase), as many rows per phase as
+  // its control periods.
+  const std::vector<std::vector<std::string>> ts = readCsv(dir + "/timeseries.csv");
+  const int c = column(ts[0], "phase");
+  ASSERT_GE(c, 0);
+  std::vector<long> rows(order.size());
+  for (std::size_t r = 1; r < ts.size(); ++r) {
+    const int k = std::stoi(ts[r][c]);
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, 5);
+    ++rows[k];
+  }
+  for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_EQ(rows[i], ps[i]["control_periods"].get<long>()) << i;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(EnergyTrial, NoObstacleIsOnePhaseOfWalking) {
+  std::string out;
+  ASSERT_EQ(runCommand("trial", {"--control-rate", "27", "--time-limit", "1", "--json"}, out), 0);
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["phases"].size(), 1u);
+  EXPECT_EQ(j["phases"][0]["name"], "walking");
+  EXPECT_EQ(j["phases"][0]["control_periods"].get<long>(), j["control_steps"].get<long>());
+  EXPECT_NEAR(j["phases"][0]["energy_ws"].get<double>(), j["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
 }

@@ -120,7 +120,7 @@ TEST_F(Render, FramesAreDurationTimesFpsOverSpeedAndTheGifPlays) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find(std::to_string(c.frames) + " frames"), std::string::npos) << r.out;
     if (c.opts.empty()) {  // 12.5 cm before the face at the start, 12 cm a little later
-      EXPECT_NE(r.out.find("phases: approach from 0.00 s, lean from"), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find("phases: approach from 0.00 s, front_legs_on from"), std::string::npos) << r.out;
     }
     const std::string gif = readFile(path("a.gif"));
     EXPECT_EQ(gifFrames(gif), c.frames);

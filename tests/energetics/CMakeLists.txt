@@ -5,6 +5,7 @@ add_executable(energetics_tests
   test_servo_bus.cpp
   test_exact_winding.cpp
   test_energy.cpp
+  test_phase_energy.cpp
   test_replay.cpp)
 target_link_libraries(energetics_tests PRIVATE amos_energetics amos_gtest_main)
 target_compile_definitions(energetics_tests PRIVATE

@@ -173,3 +173,44 @@ TEST(TrialRecord, BreakdownFromJson) {
   EXPECT_TRUE(std::isnan(breakdownFromJson(json{{"TC", nullptr}}).at("TC")));
   EXPECT_TRUE(breakdownFromJson(json(3)).empty());
 }
+
+// Issue 30: the `phases` array (records/PhaseRecord.h). Records written before it (no
+// `phases`) load as before and are written back without it; records with it load typed.
+TEST(TrialRecord, PhasesLoadAndRecordsWithoutThemStillDo) {
+  const json old = {{"key", "obstacle=carpet/omega=1/rep=0"}, {"outcome", "success"}, {"energy_ws", 2158.0}};
+  const TrialRecord a = TrialRecord::fromJson(old);
+  EXPECT_FALSE(a.phases);
+  EXPECT_TRUE(a.succeeded());
+  EXPECT_EQ(a.toJson(), old);
+
+  json rec = old;
+  rec["phases"] = json::array(
+      {{{"name", "approach"}, {"t_start_s", 0.0}, {"t_end_s", 12.5}, {"duration_s", 12.5}, {"control_periods", 338},
+        {"mean_power_w", 54.0}, {"energy_ws", 675.0},
+        {"energy_by_pair_ws", {{"front", 200.0}, {"middle", 250.0}, {"hind", 215.0}}},
+        {"energy_by_group_ws", {{"TC", 180.0}, {"CTr", 290.0}, {"FTi", 195.0}, {"BJ", 10.0}}}},
+       {{"name", "front_legs_on"}, {"t_start_s", 12.5}, {"t_end_s", 12.5}, {"duration_s", 0.0}, {"control_periods", 0},
+        {"mean_power_w", nullptr}, {"energy_ws", 0.0}, {"energy_by_pair_ws", {{"front", 0.0}, {"middle", 0.0}, {"hind", 0.0}}},
+        {"energy_by_group_ws", {{"TC", 0.0}, {"CTr", 0.0}, {"FTi", 0.0}, {"BJ", 0.0}}}, {"note", "kept"}}});
+  const TrialRecord b = TrialRecord::fromJson(rec);
+  ASSERT_TRUE(b.phases);
+  ASSERT_EQ(b.phases->size(), 2u);
+  const PhaseRecord& p = (*b.phases)[0];
+  EXPECT_EQ(p.name, "approach");
+  EXPECT_DOUBLE_EQ(p.t_end_s, 12.5);
+  EXPECT_EQ(p.control_periods, 338);
+  EXPECT_DOUBLE_EQ(p.energy_by_pair_ws.at("middle"), 250.0);
+  EXPECT_DOUBLE_EQ(p.energy_by_group_ws.at("BJ"), 10.0);
+  EXPECT_TRUE(std::isnan((*b.phases)[1].mean_power_w));  // null reads NaN
+  EXPECT_FALSE(b.other.contains("phases"));
+  EXPECT_EQ(b.toJson(), rec);  // written back as read, the unknown "note" too
+
+  // Not an array of named objects: left untyped, written back unchanged.
+  for (const json& bad : {json("approach"), json::array({json{{"t_start_s", 0}}}), json::array({1, 2})}) {
+    json r = old;
+    r["phases"] = bad;
+    const TrialRecord c = TrialRecord::fromJson(r);
+    EXPECT_FALSE(c.phases) << bad.dump();
+    EXPECT_EQ(c.toJson(), r) << bad.dump();
+  }
+}

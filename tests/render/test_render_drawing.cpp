@@ -25,19 +25,22 @@ TEST(ClimbProfile, ArenaTerracesAheadAndBehindAsTheModelBuildsThem) {
   EXPECT_NEAR(far, 0.965 + 2.0 + 10.0, 1e-9);  // the last level is the 10 m plateau
 }
 
+// The phase of a row is the last phase begun at or before it (world/ClimbPhases.h's names).
 TEST(ClimbPhase, FollowsTheInstantsOfTheClimb) {
   ClimbInstants c;
   EXPECT_EQ(climbPhase(c, 0), "walking");  // no obstacle
   c.obstacle = true;
+  c.start[0] = 0;
   EXPECT_EQ(climbPhase(c, 50), "approach");  // never came near the face
-  c.approach = 10, c.top = 20, c.over = 30;
+  c.start[1] = 10, c.start[2] = 20, c.start[3] = 30, c.start[4] = 40;
   const std::vector<std::pair<std::size_t, std::string>> expect = {
-      {0, "approach"}, {9, "approach"}, {10, "lean"}, {19, "lean"}, {20, "climb"}, {29, "climb"}, {30, "over"}, {99, "over"}};
+      {0, "approach"},    {9, "approach"},      {10, "front_legs_on"}, {19, "front_legs_on"}, {20, "trunk_over"},
+      {29, "trunk_over"}, {30, "hind_legs_up"}, {39, "hind_legs_up"},  {40, "walking_on"},    {99, "walking_on"}};
   for (const auto& [row, phase] : expect) EXPECT_EQ(climbPhase(c, row), phase) << row;
-  c.over = ClimbInstants::kNever;
-  EXPECT_EQ(climbPhase(c, 99), "climb");
-  c.top = ClimbInstants::kNever;
-  EXPECT_EQ(climbPhase(c, 99), "lean");
+  c.start[4] = ClimbInstants::kNever;
+  EXPECT_EQ(climbPhase(c, 99), "hind_legs_up");
+  c.start[2] = c.start[3] = ClimbInstants::kNever;
+  EXPECT_EQ(climbPhase(c, 99), "front_legs_on");
 }
 
 TEST(ClimbProfile, PlanFootprintsCoverTheLane) {

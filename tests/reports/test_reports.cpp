@@ -11,7 +11,11 @@
 // probability max(0, 1 - h (6 + gait index) (2 when off)). Experiment weights: h in {2, 5, 8} cm
 // x {wave, tetrapod} x 3 runs, rho1 = 5 h (1 + 0.3 gait index) + U(-0.02, 0.02), converged with
 // probability 1 - 6 h gait index, convergence time 400 + 3000 h + U(-50, 50) s. Experiment
-// complex: three obstacles x 4 runs, rho1 = 0.3 + U(-0.05, 0.05). Validation: 200 samples of a
+// complex: three obstacles x 4 runs, rho1 = 0.3 + U(-0.05, 0.05). Energy trials' phases (a
+// second generator, seed + 1): approach, front_legs_on, trunk_over, hind_legs_up, walking_on
+// with shares 0.45, 0.2, 0.15, 0.12 + U(-0.02, 0.02) each and the rest, 10 s per share, pairs
+// front 0.3 / middle 0.45 / hind 0.2 and the BJ 0.05 (groups as the trial's); no obstacle: one
+// phase, walking, the whole trial. Validation: 200 samples of a
 // measured current 1 + 0.5 sin(t) + U(-0.1, 0.1) and its prediction 1 + 0.5 sin(t - 0.1).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -64,7 +68,17 @@ struct Expected {
   std::map<std::string, std::vector<double>> energy;  // "0.1", "1", "10", "none"
   std::map<std::string, std::pair<int, int>> heat;    // "config/h_cm/gait" -> (n, successes)
   std::map<std::string, std::vector<double>> rho;     // "gait/h_cm" -> rho1 of converged runs
+  std::map<std::string, std::map<std::string, std::vector<double>>> phase;  // omega -> phase -> energy_ws
 };
+
+// A phase of a toy record (the header comment's shares).
+json toyPhase(const std::string& name, double t0, double share, double total) {
+  const double e = share * total;
+  return {{"name", name}, {"t_start_s", t0}, {"t_end_s", t0 + 10 * share}, {"duration_s", 10 * share}, {"control_periods", 1},
+          {"mean_power_w", e / (10 * share)}, {"energy_ws", e},
+          {"energy_by_pair_ws", {{"front", 0.3 * e}, {"middle", 0.45 * e}, {"hind", 0.2 * e}}},
+          {"energy_by_group_ws", {{"TC", 0.3 * e}, {"CTr", 0.4 * e}, {"FTi", 0.25 * e}, {"BJ", 0.05 * e}}}};
+}
 
 double meanOf(const std::vector<double>& v) {
   double s = 0;
@@ -83,9 +97,9 @@ double sdOf(const std::vector<double>& v) {
 // energy_by_leg without the unit suffix), which readers still accept. `manifestExtra` is
 // merged into every manifest (e.g. the recorded command of a --quick run).
 Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experiments, unsigned seed = 7,
-                        bool oldKeys = false, const json& manifestExtra = json::object()) {
+                        bool oldKeys = false, const json& manifestExtra = json::object(), bool phases = true) {
   Expected e;
-  std::mt19937 rng(seed);
+  std::mt19937 rng(seed), rngPhases(seed + 1);
   auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   std::ostringstream rec;
   auto put = [&](const json& j) { rec << j.dump() << "\n"; };
@@ -99,26 +113,41 @@ Expected makeToyResults(const fs::path& dir, const std::set<std::string>& experi
         const json groups = {{"TC", 0.3 * en}, {"CTr", 0.4 * en}, {"FTi", 0.25 * en}, {"BJ", 0.05 * en}};
         json legs = {{"BJ", 0.05 * en}};
         for (const char* l : {"R0", "R1", "R2", "L0", "L1", "L2"}) legs[l] = 0.95 * en / 6;
-        put({{"key", "obstacle=ramp11/c=0.03/omega=" + k.str() + "/rep=" + std::to_string(rep)},
-             {"experiment", "energy"},
-             {"kind", "trial"},
-             {"params", {{"obstacle", "ramp:h=0.11,length=0.3,d=0.285"}, {"omega", om}, {"config", "omega"}, {"h_m", 0.11}, {"rep", rep}}},
-             {"outcome", "success"},
-             {"energy_ws", en},
-             {"specific_resistance", en / 56.9},
-             {oldKeys ? "energy_by_group" : "energy_by_group_ws", groups},
-             {oldKeys ? "energy_by_leg" : "energy_by_leg_ws", legs}});
+        json r = {{"key", "obstacle=ramp11/c=0.03/omega=" + k.str() + "/rep=" + std::to_string(rep)},
+                  {"experiment", "energy"},
+                  {"kind", "trial"},
+                  {"params", {{"obstacle", "ramp:h=0.11,length=0.3,d=0.285"}, {"omega", om}, {"config", "omega"}, {"h_m", 0.11}, {"rep", rep}}},
+                  {"outcome", "success"},
+                  {"energy_ws", en},
+                  {"specific_resistance", en / 56.9},
+                  {oldKeys ? "energy_by_group" : "energy_by_group_ws", groups},
+                  {oldKeys ? "energy_by_leg" : "energy_by_leg_ws", legs}};
+        json ps = json::array();
+        double t0 = 0, rest = 1;
+        const std::vector<std::pair<const char*, double>> shares = {
+            {"approach", 0.45}, {"front_legs_on", 0.2}, {"trunk_over", 0.15}, {"hind_legs_up", 0.12}, {"walking_on", 0}};
+        for (const auto& [name, base] : shares) {
+          const double share = base > 0 ? base + std::uniform_real_distribution<double>(-0.02, 0.02)(rngPhases) : rest;
+          ps.push_back(toyPhase(name, t0, share, en));
+          e.phase[k.str()][name].push_back(share * en);
+          t0 += 10 * share, rest -= share;
+        }
+        if (phases) r["phases"] = ps;
+        put(r);
       }
     for (int rep = 0; rep < 3; ++rep) {
       const double en = 200 + U(-5, 5);
       e.energy["none"].push_back(en);
-      put({{"key", "obstacle=none/c=0.03/omega=1/rep=" + std::to_string(rep)},
-           {"experiment", "energy"},
-           {"kind", "trial"},
-           {"params", {{"obstacle", "none"}, {"omega", 1.0}, {"config", "omega"}, {"h_m", 0.0}, {"rep", rep}}},
-           {"outcome", "success"},
-           {"energy_ws", en},
-           {"specific_resistance", en / 56.9}});
+      json r = {{"key", "obstacle=none/c=0.03/omega=1/rep=" + std::to_string(rep)},
+                {"experiment", "energy"},
+                {"kind", "trial"},
+                {"params", {{"obstacle", "none"}, {"omega", 1.0}, {"config", "omega"}, {"h_m", 0.0}, {"rep", rep}}},
+                {"outcome", "success"},
+                {"energy_ws", en},
+                {"specific_resistance", en / 56.9}};
+      e.phase["none"]["walking"].push_back(en);
+      if (phases) r["phases"] = json::array({toyPhase("walking", 0, 1, en)});
+      put(r);
     }
   }
   if (experiments.count("heatmap")) {
@@ -263,7 +292,7 @@ const fs::path& realRuns() {
   return dir.path;
 }
 
-const std::vector<std::string> kAllFigures = {"fig6b", "fig8", "fig9", "fig10", "fig11", "fig12", "fig14", "energy_breakdown", "climb",
+const std::vector<std::string> kAllFigures = {"fig6b", "fig8", "fig9", "fig10", "fig11", "fig12", "fig14", "energy_breakdown", "energy_phases", "climb",
                                               "validation"};
 
 }  // namespace
@@ -961,4 +990,60 @@ TEST(Report, TransferSectionCountsSuccessesPerHeightBesideTheModelsWaveColumn) {
   EXPECT_FALSE(fs::exists(t.path / "bundle3" / "figures" / "transfer.csv"));
   // (the findings still name experiment 5's claim, as not run)
   EXPECT_EQ(readText(t.path / "bundle3" / "README.md").find("## Experiment 5"), std::string::npos);
+}
+
+// Issue 30: the energy by phase, a stacked-bar figure per ω and phase and its table, from the
+// records' phases; the table's means and SDs recomputed from the generated values.
+TEST(Report, EnergyByPhaseGivesItsFigureAndTable) {
+  TempDir t;
+  const Expected e = makeToyResults(t.path / "results", {"energy"});
+  std::ostringstream log;
+  const ReportResult r = makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  EXPECT_TRUE(r.notices.empty()) << log.str();
+  for (const char* ext : {".gp", ".svg", ".png", ".pdf"})
+    EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / (std::string("energy_phases") + ext))) << ext;
+  const std::string gp = readText(t.path / "bundle" / "figures" / "energy_phases.gp");
+  EXPECT_NE(gp.find("energy_phases.csv"), std::string::npos);
+  EXPECT_NE(gp.find("stacked by phase"), std::string::npos);
+  EXPECT_NE(gp.find("n = 3 trials per condition"), std::string::npos);
+  EXPECT_NE(readText(t.path / "bundle" / "index.html").find("figures/energy_phases.png"), std::string::npos);
+  const auto rows = readCsvText(t.path / "bundle" / "tables" / "energy_phases.csv");
+  ASSERT_FALSE(rows.empty());
+  ASSERT_EQ(rows[0][0], "condition");
+  ASSERT_EQ(rows[0][7], "energy_ws_mean");
+  std::vector<std::string> got;  // condition/phase in the table's order
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::string om = rows[i][0] == "no obstacle" ? "none" : rows[i][0].substr(rows[i][0].find("= ") + 2);
+    got.push_back(om + "/" + rows[i][1]);
+    const std::vector<double>& v = e.phase.at(om).at(rows[i][1]);
+    EXPECT_EQ(std::stoi(rows[i][2]), static_cast<int>(v.size())) << got.back();
+    EXPECT_NEAR(std::stod(rows[i][7]), meanOf(v), 1e-3) << got.back();
+    EXPECT_NEAR(std::stod(rows[i][8]), sdOf(v), 1e-3) << got.back();
+    EXPECT_NEAR(std::stod(rows[i][11]), 0.45 * meanOf(v), 1e-3) << got.back();  // middle legs
+  }
+  const std::vector<std::string> order = {"approach", "front_legs_on", "trunk_over", "hind_legs_up", "walking_on"};
+  std::vector<std::string> want;
+  for (const char* om : {"0.1", "1", "10"})
+    for (const std::string& p : order) want.push_back(std::string(om) + "/" + p);
+  want.push_back("none/walking");
+  EXPECT_EQ(got, want);
+  EXPECT_NE(readText(t.path / "bundle" / "tables" / "energy_phases.md").find("| ω = 1 | trunk_over | 3 |"), std::string::npos);
+}
+
+// Records written before phases existed give the bundle they always gave: no phase section,
+// no notice, the same Table 1.
+TEST(Report, RecordsWithoutPhasesGiveNoPhaseSection) {
+  TempDir t;
+  makeToyResults(t.path / "with", {"energy"}, 7, false, json::object(), true);
+  makeToyResults(t.path / "without", {"energy"}, 7, false, json::object(), false);
+  ASSERT_EQ(readText(t.path / "without" / "records.jsonl").find("phases"), std::string::npos);
+  std::ostringstream log;
+  const ReportResult a = makeReport(options({t.path / "with"}, t.path / "a"), log);
+  const ReportResult b = makeReport(options({t.path / "without"}, t.path / "b"), log);
+  EXPECT_TRUE(b.notices.empty()) << log.str();
+  EXPECT_TRUE(fs::exists(t.path / "a" / "figures" / "energy_phases.png"));
+  EXPECT_FALSE(fs::exists(t.path / "b" / "figures" / "energy_phases.png"));
+  EXPECT_FALSE(fs::exists(t.path / "b" / "tables" / "energy_phases.csv"));
+  EXPECT_EQ(readText(t.path / "b" / "index.html").find("Energy by phase"), std::string::npos);
+  EXPECT_EQ(readText(t.path / "a" / "tables" / "table1.csv"), readText(t.path / "b" / "tables" / "table1.csv"));
 }

@@ -1,5 +1,5 @@
-# world/: the obstacle and gait tables on their own (no Simbody).
-add_executable(test_world test_world.cpp)
+# world/: the obstacle and gait tables and the phases of a climb on their own (no Simbody).
+add_executable(test_world test_world.cpp test_climb_phases.cpp)
 target_link_libraries(test_world PRIVATE amos_world amos_gtest_main)
 gtest_discover_tests(test_world DISCOVERY_TIMEOUT 30)
 
