@@ -1,5 +1,6 @@
 #include "records/PhaseRecord.h"
 
+#include <climits>
 #include <cmath>
 
 #include "records/TrialRecord.h"
@@ -52,7 +53,8 @@ std::optional<std::vector<PhaseRecord>> phasesFromJson(const json& a) {
     num("duration_s", p.duration_s);
     num("mean_power_w", p.mean_power_w);
     num("energy_ws", p.energy_ws);
-    if (e.contains("control_periods") && e["control_periods"].is_number_integer()) {
+    const json* n = e.contains("control_periods") ? &e["control_periods"] : nullptr;
+    if (n && n->is_number_integer() && (!n->is_number_unsigned() || n->get<unsigned long long>() <= LONG_MAX)) {
       p.control_periods = e["control_periods"].get<long>();
       p.other.erase("control_periods");
     }

@@ -31,7 +31,7 @@ struct TrialRecord {
   std::optional<double> energy_ws, mean_current_a, mean_power_w, specific_resistance;
   std::optional<std::map<std::string, double>> energy_by_group_ws, energy_by_leg_ws;  // W·s per TC/CTr/FTi/BJ, per leg
   // The phases of the climb reached, in order (records/PhaseRecord.h); absent in records
-  // written before 2026-12 (issue 30) and where the trial had no energy split.
+  // written before issue 30 (2026-12-22) and where the trial had no energy split.
   std::optional<std::vector<PhaseRecord>> phases;
   std::optional<nlohmann::json> link;  // transfer: amos robot's link counters (cycles, valid, skipped, ...), an object
   // Every field this struct does not type, as read: the store's fields, unknown ones, and

@@ -11,5 +11,5 @@ add_library(amos_sim STATIC
   Bench.cpp EnergyObserver.cpp Heartbeat.cpp Learning.cpp NeuralController.cpp OpenLoopGait.cpp
   PhaseObserver.cpp TimeSeries.cpp Trial.cpp TrialProgress.cpp)
 target_include_directories(amos_sim PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(amos_sim PUBLIC amos_sim_loop amos_control amos_energetics amos_model amos_records
+target_link_libraries(amos_sim PUBLIC amos_sim_loop amos_control amos_energetics amos_model amos_world amos_records
                       nlohmann_json::nlohmann_json)

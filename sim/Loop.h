@@ -8,6 +8,7 @@
 //                     TimeSeries.h (timeseries.csv) and the caller's observers
 //   Learning.h        a convergence trial: the loop with ICO learning and episode resets
 //   EnergyObserver.h  the servo bus and energy of a simulated trial
+//   PhaseObserver.h   the phases of its climb, and its energy split by them
 //   TrialProgress.h, Heartbeat.h  progress lines on stderr
 //   NeuralController.h, OpenLoopGait.h  what drives the robot in trials
 //   Bench.h           the timed trials of `amos bench`
@@ -16,7 +17,8 @@
 //
 // May include: robot/, control/, energetics/, model/ (only where the Simbody robot is
 // needed: the trial's geometry and body poses, episode resets, the physics-step energy),
-// common/ and records/ (AtomicFile.h: the .part files). Never experiments/ or app/.
+// world/ (the climb's phases and the obstacle's profile, PhaseObserver), common/ and
+// records/ (AtomicFile.h: the .part files). Never experiments/ or app/.
 // Loop, TrialJudge and Limits include robot/ and model/Diverged.h only (library
 // amos_sim_loop), so the loop runs against a fake robot (tests/sim) without Simbody.
 //

@@ -33,6 +33,7 @@ PhaseObserver::PhaseObserver(const model::SimRobot& robot, const EnergyObserver&
 void PhaseObserver::start(const RobotIO& robot) {
   tracker_ = world::ClimbPhaseTracker(site_);
   split_.start(robot.time(), energy_.accumulator());
+  split_.enter(world::climbPhaseName(tracker_.phase()));  // reached at the start, even if the first period passes it
 }
 
 void PhaseObserver::afterPeriod(const RobotIO& robot, const SensorFrame&, const MotorFrame&) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "common/Plural.h"
 #include "plot/Gnuplot.h"
@@ -72,9 +74,10 @@ std::optional<Section> phasesSection(const SectionInput& si) {
     }
   }
   std::vector<std::string> header = {"condition", "phase", "n"};
-  for (const char* f : {"time_s", "mean_power_w", "energy_ws", "front_ws", "middle_ws", "hind_ws", "tc_ws", "ctr_ws", "fti_ws",
-                        "bj_ws"})
-    header.push_back(std::string(f) + "_mean"), header.push_back(std::string(f) + "_sd");
+  for (const auto& [f, unit] : std::vector<std::pair<std::string, std::string>>{
+           {"time", "s"}, {"power", "w"}, {"energy", "ws"}, {"front", "ws"}, {"middle", "ws"}, {"hind", "ws"}, {"tc", "ws"},
+           {"ctr", "ws"}, {"fti", "ws"}, {"bj", "ws"}})  // the unit last (docs/results.md, "Key names")
+    header.push_back(f + "_mean_" + unit), header.push_back(f + "_sd_" + unit);
   b.write("tables/energy_phases.csv", csvText(header, csv));
   b.write("tables/energy_phases.md", tab.md());
   const std::string n = nText(nTrials, "trial", pt.single ? "bar" : "condition");
@@ -84,15 +87,16 @@ std::optional<Section> phasesSection(const SectionInput& si) {
     << "set ylabel \"energy [W·s]\"\nset yrange [0:*]\nset key outside below center horizontal maxcols 3 width -2 noenhanced\n"
     << "set style fill solid 0.85 border lc rgb \"#444444\"\n";
   // Left: one bar per condition, its phases stacked in order.
-  g << "set title \"per condition, stacked by phase\"\nset xlabel \"condition\"\nset xtics (";
+  g << "set title \"per condition, stacked by phase\"\nset xlabel \"" << (pt.single ? "" : "ω (factor on ρ_1); none: no obstacle")
+    << "\"\nset xtics (";
   for (std::size_t c = 0; c < pt.conds.size(); ++c) g << (c ? ", " : "") << "\"" << gpString(pt.conds[c].tag) << "\" " << c;
-  g << ")" << (pt.single ? " rotate by -30 noenhanced" : " noenhanced") << "\nset xrange [-0.6:" << nc - 0.4 << "]\nplot ";
+  g << ")" << (pt.single ? " rotate by -30 noenhanced" : " norotate noenhanced") << "\nset xrange [-0.6:" << nc - 0.4 << "]\nplot ";
   for (std::size_t k = 0; k < phases.size(); ++k)
     g << (k ? ", \\\n     " : "") << "\"energy_phases.csv\" using (strcol(1) eq \"phase\" && $7==" << k << " ? $8 : NaN):(($9+$10)/2):($8-"
       << num(bw / 2) << "):($8+" << num(bw / 2) << "):9:10 with boxxyerror lt " << k % 8 + 1 << " title \"" << gpString(phases[k])
       << "\"";
   // Right: per phase, one bar per condition (left to right as on the left), stacked by leg pair.
-  g << "\nset title \"per phase, one bar per condition, stacked by leg pair\"\nset xlabel \"phase\"\nset xtics (";
+  g << "\nset title \"per phase and condition, by leg pair\"\nset xlabel \"\"\nset xtics (";
   for (std::size_t k = 0; k < phases.size(); ++k) g << (k ? ", " : "") << "\"" << gpString(phases[k]) << "\" " << k;
   g << ") rotate by -30 noenhanced\nset xrange [-0.6:" << phases.size() - 0.4 << "]\nplot ";
   for (std::size_t q = 0; q < parts.size(); ++q)

@@ -14,6 +14,7 @@
 
 #include "app/Cli.h"
 #include "experiments/EnergyRuns.h"
+#include "render/ClimbPhases.h"
 #include "energetics/ServoElectrical.h"
 
 using namespace amos;
@@ -145,13 +146,14 @@ TEST(EnergyCalibration, ReferenceWalkReproducesRealRobotEpsilon) {
   EXPECT_LT(ep.quiescent_current_a, 0.2);
 }
 
-// Issue 30: over a step close ahead the trial's energy is split by the phases of its climb;
-// the phases are reached in order, tile the trial's time, add up to its energy and control
-// periods, and the time series' phase column says the same row by row.
+// Issue 30: over a step 20 cm ahead (a climb of 23 s at 27 Hz) the trial's energy is split by
+// the phases of its climb; the phases are reached in order, tile the trial's time, add up to
+// its energy and control periods, and the time series' phase column says the same row by row.
 TEST(EnergyTrial, PhasesOfAClimbSplitTheTrialsEnergy) {
   const std::string dir = tempDir();
   std::string out, err;
-  ASSERT_EQ(runCommand("trial", {"--obstacle", "step:h=0.04,d=0.05", "--rho1", "1", "--time-limit", "12", "--out", dir, "--json"},
+  ASSERT_EQ(runCommand("trial", {"--obstacle", "step:h=0.04,d=0.2", "--rho1", "0.3", "--control-rate", "27", "--distance", "0.7",
+                                 "--time-limit", "30", "--out", dir, "--json"},
                        out, &err),
             0)
       << err;
@@ -159,7 +161,8 @@ TEST(EnergyTrial, PhasesOfAClimbSplitTheTrialsEnergy) {
   ASSERT_TRUE(j.contains("phases") && j["phases"].is_array()) << j.dump();
   const nlohmann::json& ps = j["phases"];
   const std::vector<std::string> order = {"approach", "front_legs_on", "trunk_over", "hind_legs_up", "walking_on"};
-  ASSERT_GE(ps.size(), 3u) << ps.dump();  // 4 cm, 5 cm ahead, 12 s: the front legs get up at least
+  ASSERT_EQ(j["outcome"], "success");
+  ASSERT_EQ(ps.size(), order.size()) << ps.dump();
   double energy = 0, t = 0;
   long periods = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -175,8 +178,9 @@ TEST(EnergyTrial, PhasesOfAClimbSplitTheTrialsEnergy) {
     for (const char* k : {"TC", "CTr", "FTi", "BJ"}) groups += p["energy_by_group_ws"][k].get<double>();
     EXPECT_NEAR(parts, p["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
     EXPECT_NEAR(groups, p["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
-    if (p["control_periods"].get<long>() > 0)
+    if (p["control_periods"].get<long>() > 0) {
       EXPECT_NEAR(p["mean_power_w"].get<double>(), p["energy_ws"].get<double>() / p["duration_s"].get<double>(), 1e-9);
+    }
   }
   EXPECT_NEAR(energy, j["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
   EXPECT_EQ(periods, j["control_steps"].get<long>());
@@ -194,7 +198,31 @@ TEST(EnergyTrial, PhasesOfAClimbSplitTheTrialsEnergy) {
     ++rows[k];
   }
   for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_EQ(rows[i], ps[i]["control_periods"].get<long>()) << i;
+  // The pictures find the same phase in every row from the poses the file holds (one definition).
+  const reports::CsvTable table = reports::readCsv(dir + "/timeseries.csv");
+  const reports::RobotGeometry g = reports::readGeometry(j["description"].get<std::string>());
+  const reports::ClimbInstants ci =
+      reports::findClimbInstants(table, g, reports::obstacleProfile(j["obstacle"].get<std::string>(), g.trunk_length / 2));
+  for (std::size_t r = 0; r < table.rows.size(); ++r)
+    ASSERT_EQ(reports::climbPhase(ci, r), order.at(static_cast<std::size_t>(table.at(r, "phase")))) << "row " << r;
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// A trial that ends at the face has the phases it reached: starting 5 cm from the step, the
+// front tip is within 12 cm of it at once (approach reached, no period in it), and the reflex
+// ends the trial with the front legs not yet up.
+TEST(EnergyTrial, ATrialEndedAtTheFaceHasThePhasesItReached) {
+  std::string out;
+  ASSERT_EQ(runCommand("trial", {"--obstacle", "step:h=0.04,d=0.05", "--rho1", "1", "--time-limit", "12", "--json"}, out), 0);
+  const nlohmann::json j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["outcome"], "reflex");
+  ASSERT_EQ(j["phases"].size(), 2u) << j["phases"].dump();
+  EXPECT_EQ(j["phases"][0]["name"], "approach");
+  EXPECT_EQ(j["phases"][0]["control_periods"], 0);
+  EXPECT_TRUE(j["phases"][0]["mean_power_w"].is_null());
+  EXPECT_EQ(j["phases"][1]["name"], "front_legs_on");
+  EXPECT_EQ(j["phases"][1]["control_periods"].get<long>(), j["control_steps"].get<long>());
+  EXPECT_NEAR(j["phases"][1]["energy_ws"].get<double>(), j["energy_ws"].get<double>(), 1e-9 * j["energy_ws"].get<double>());
 }
 
 TEST(EnergyTrial, NoObstacleIsOnePhaseOfWalking) {

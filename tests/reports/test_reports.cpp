@@ -998,8 +998,8 @@ TEST(Report, EnergyByPhaseGivesItsFigureAndTable) {
   TempDir t;
   const Expected e = makeToyResults(t.path / "results", {"energy"});
   std::ostringstream log;
-  const ReportResult r = makeReport(options({t.path / "results"}, t.path / "bundle"), log);
-  EXPECT_TRUE(r.notices.empty()) << log.str();
+  makeReport(options({t.path / "results"}, t.path / "bundle"), log);
+  EXPECT_EQ(log.str().find("phase"), std::string::npos) << log.str();  // notices: only the experiments not given
   for (const char* ext : {".gp", ".svg", ".png", ".pdf"})
     EXPECT_TRUE(fs::is_regular_file(t.path / "bundle" / "figures" / (std::string("energy_phases") + ext))) << ext;
   const std::string gp = readText(t.path / "bundle" / "figures" / "energy_phases.gp");
@@ -1010,7 +1010,8 @@ TEST(Report, EnergyByPhaseGivesItsFigureAndTable) {
   const auto rows = readCsvText(t.path / "bundle" / "tables" / "energy_phases.csv");
   ASSERT_FALSE(rows.empty());
   ASSERT_EQ(rows[0][0], "condition");
-  ASSERT_EQ(rows[0][7], "energy_ws_mean");
+  ASSERT_EQ(rows[0][7], "energy_mean_ws");
+  ASSERT_EQ(rows[0][11], "middle_mean_ws");
   std::vector<std::string> got;  // condition/phase in the table's order
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const std::string om = rows[i][0] == "no obstacle" ? "none" : rows[i][0].substr(rows[i][0].find("= ") + 2);
@@ -1040,7 +1041,7 @@ TEST(Report, RecordsWithoutPhasesGiveNoPhaseSection) {
   std::ostringstream log;
   const ReportResult a = makeReport(options({t.path / "with"}, t.path / "a"), log);
   const ReportResult b = makeReport(options({t.path / "without"}, t.path / "b"), log);
-  EXPECT_TRUE(b.notices.empty()) << log.str();
+  EXPECT_EQ(a.notices, b.notices);  // only the experiments not given
   EXPECT_TRUE(fs::exists(t.path / "a" / "figures" / "energy_phases.png"));
   EXPECT_FALSE(fs::exists(t.path / "b" / "figures" / "energy_phases.png"));
   EXPECT_FALSE(fs::exists(t.path / "b" / "tables" / "energy_phases.csv"));
