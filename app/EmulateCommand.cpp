@@ -27,6 +27,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "app/BridgeApp.h"
@@ -261,18 +262,25 @@ int emulateCommand(const std::vector<std::string>& args) {
 
   std::thread model_thread;
   std::atomic<bool> stop_model{false};
-  if (!lockstep) model_thread = std::thread([&] {
-      try {
-        robot.runRealtime(stop_model);
-      } catch (const std::exception& e) {
-        std::cerr << "amos emulate: model stopped: " << e.what() << "\n";
-        StopSignals::flag().store(true);
-      }
-    });
   std::string error;
+  // A thread the system refuses (ulimit -u, no memory for a stack) ends the emulator through
+  // its normal end: the link removed, the log finished, exit 1.
+  if (!lockstep) try {
+      model_thread = std::thread([&] {
+        try {
+          robot.runRealtime(stop_model);
+        } catch (const std::exception& e) {
+          std::cerr << "amos emulate: model stopped: " << e.what() << "\n";
+          StopSignals::flag().store(true);
+        }
+      });
+    } catch (const std::system_error& e) {
+      error = std::string("cannot start the model thread: ") + e.what() +
+              " (the limit of processes and threads, ulimit -u, or memory is exhausted; --pacing lockstep needs no thread)";
+    }
   bool line_closed = false;
   try {
-    while (!StopSignals::requested()) {
+    while (error.empty() && !StopSignals::requested()) {
       if (!responder.serviceOnce(0.005)) {
         line_closed = true;
         break;

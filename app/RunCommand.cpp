@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <set>
 #include <thread>
 
@@ -30,6 +31,7 @@
 #include "records/Hash.h"
 #include "common/Plural.h"
 #include "common/SplitFields.h"
+#include "common/StartThreads.h"
 
 namespace amos::app {
 namespace {
@@ -279,19 +281,18 @@ int runCommand(const std::vector<std::string>& argsIn) {
   records::writeFileAtomic(manifestPath, manifest.dump(2) + "\n");
 
   const std::string recordsPath = out + "/records.jsonl";
-  RecordsFile existing = readRecords(recordsPath, true);
-  if (existing.had_partial_line)
-    std::cerr << "amos run: discarded a partial last line of " << recordsPath << " (" << existing.partial_bytes
-              << " bytes: a run that was being written when the last session stopped)\n";
   std::set<std::string> done;
   std::set<std::string> sliceKeys;
   for (const RunSpec& r : slice) sliceKeys.insert(r.key);
-  for (const json& r : existing.records) {
+  const RecordsFile existing = forEachRecord(recordsPath, true, [&](json&& r) {  // keys only: memory is not the file
     const std::string k = r["key"].get<std::string>();
     if (!sliceKeys.count(k))
       throw std::runtime_error(recordsPath + ": has a record for '" + k + "', which is not a run of this configuration");
     done.insert(k);
-  }
+  });
+  if (existing.had_partial_line)
+    std::cerr << "amos run: discarded a partial last line of " << recordsPath << " (" << existing.partial_bytes
+              << " bytes: a run that was being written when the last session stopped)\n";
   if (!existing.duplicates.empty())
     std::cerr << "amos run: warning: " << recordsPath << " has " << amos::plural(existing.duplicates.size(), "duplicate key")
               << " (first: " << existing.duplicates.front() << "); the first record of each counts\n";
@@ -303,9 +304,9 @@ int runCommand(const std::vector<std::string>& argsIn) {
             << (shardText.empty() ? "" : " in shard " + shardText + " of " + std::to_string(all.size())) << ", "
             << done.size() << " already done, " << pending.size() << " to run on " << amos::plural(jobs, "job") << " -> " << out << "\n";
 
-  // --- workers. A signal (SIGINT, SIGTERM, SIGHUP) or a failed append stops the run: no new run
-  // starts, the main thread closes the writer (so no record is half written) and exits;
-  // runs in flight are dropped, to be run again on resume (runs take minutes, and their
+  // --- workers. A signal (SIGINT, SIGTERM, SIGHUP), a failed append or no memory stops the run:
+  // no new run starts, the main thread closes the writer (so no record is half written) and
+  // exits; runs in flight are dropped, to be run again on resume (runs take minutes, and their
   // results are determined by their keys).
   RecordWriter writer(recordsPath);
   Progress progress(std::cerr, ::isatty(2) == 1, static_cast<long>(slice.size()), static_cast<long>(done.size()));
@@ -313,47 +314,82 @@ int runCommand(const std::vector<std::string>& argsIn) {
   std::atomic<long> errors{0};
   std::atomic<int> running{jobs};
   std::atomic<bool> writeFailed{false};
+  constexpr size_t kNone = static_cast<size_t>(-1);
+  std::atomic<size_t> outOfMemory{kNone};  // the pending run that met std::bad_alloc
   std::mutex errMutex;
   std::vector<std::string> errorLines;
   std::string writeError;
+  auto stopping = [&] { return StopSignals::requested() || writeFailed || outOfMemory != kNone; };
+  // Nothing may escape a thread's function (std::terminate): out of memory, in a run or while
+  // its end is reported, stops the run like a failed write, since every other run would meet it.
   auto worker = [&]() {
-    while (!StopSignals::requested() && !writeFailed) {
-      const size_t i = next++;
-      if (i >= pending.size()) break;
-      const RunSpec& run = pending[i];
-      try {
-        const json rec = executeRun(ctx, run);
-        if (!writer.append(rec)) break;
-        const std::string outcome = rec.value("outcome", "");
-        progress.finished(run.key, outcome, outcome == "diverged", rec.value("wall_s", 0.0));
-      } catch (const records::WriteError& e) {
-        std::lock_guard<std::mutex> lock(errMutex);
-        if (!writeFailed) writeError = e.what();
-        writeFailed = true;
-      } catch (const std::exception& e) {
-        ++errors;
-        {
+    size_t i = kNone;
+    try {
+      while (!stopping()) {
+        i = next++;
+        if (i >= pending.size()) break;
+        const RunSpec& run = pending[i];
+        try {
+          const json rec = executeRun(ctx, run);
+          if (!writer.append(rec)) break;
+          const std::string outcome = rec.value("outcome", "");
+          progress.finished(run.key, outcome, outcome == "diverged", rec.value("wall_s", 0.0));
+        } catch (const records::WriteError& e) {
           std::lock_guard<std::mutex> lock(errMutex);
-          errorLines.push_back(run.key + ": " + e.what());
+          if (!writeFailed) writeError = e.what();
+          writeFailed = true;
+        } catch (const std::bad_alloc&) {
+          throw;
+        } catch (const std::exception& e) {
+          ++errors;
+          {
+            std::lock_guard<std::mutex> lock(errMutex);
+            errorLines.push_back(run.key + ": " + e.what());
+          }
+          progress.finished(run.key, std::string("error: ") + e.what(), true, 0);
         }
-        progress.finished(run.key, std::string("error: ") + e.what(), true, 0);
       }
+    } catch (...) {
+      size_t none = kNone;
+      outOfMemory.compare_exchange_strong(none, i < pending.size() ? i : pending.size());
     }
     --running;
   };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
-  while (running > 0 && !StopSignals::requested() && !writeFailed)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (running > 0 || StopSignals::requested() || writeFailed) {
+  // Fewer workers than --jobs when the system refuses a thread (the results do not depend on
+  // the jobs); none at all stops the run as a failed write does, resumable.
+  StartedThreads threads = startThreads(jobs, worker);
+  if (threads.started() < jobs) {
+    running -= jobs - threads.started();
+    manifest["sessions"].back()["jobs"] = threads.started();
+    manifest["sessions"].back()["jobs_requested"] = jobs;
+    if (threads.started() > 0)
+      std::cerr << "amos run: warning: " << threads.failure() << "; running on " << amos::plural(threads.started(), "job")
+                << " instead of " << jobs << " (the results do not depend on the jobs; the limit of processes and threads, "
+                << "ulimit -u, or memory is exhausted)\n";
+  }
+  while (running > 0 && !stopping()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (running > 0 || stopping() || threads.started() == 0) {
     writer.close();
     progress.close();
     StopReport stop;
     stop.signo = StopSignals::requested() ? StopSignals::signal() : 0;
     {
       std::lock_guard<std::mutex> lock(errMutex);
-      stop.write_error = writeError;
+      stop.error = writeError;
       stop.errors = errorLines;
+    }
+    if (stop.error.empty() && outOfMemory != kNone) {
+      const size_t i = outOfMemory;
+      stop.error = "out of memory (std::bad_alloc)" + (i < pending.size() ? " in run " + pending[i].key : std::string()) +
+                   ": the address-space limit (ulimit -v) or the machine's memory is exhausted";
+      stop.cause = "out of memory";
+      stop.label = "out of memory";
+    } else if (stop.error.empty() && threads.started() == 0) {
+      stop.error = threads.failure() + " (no worker could start: the limit of processes and threads, ulimit -u, or memory "
+                                       "is exhausted; the records already written are kept)";
+      stop.cause = "a worker thread that could not start";
+      stop.label = "thread error";
+      stop.in_flight = "no run was started";
     }
     stop.recorded = static_cast<long>(done.size()) + writer.appended();
     stop.total = static_cast<long>(slice.size());
@@ -366,7 +402,7 @@ int runCommand(const std::vector<std::string>& argsIn) {
     stopRunChildren();
     std::_Exit(stopRun(manifest, manifestPath, stop, std::cerr));
   }
-  for (std::thread& t : threads) t.join();
+  threads.join();
   progress.close();
 
   // --- tables and the manifest

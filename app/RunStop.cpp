@@ -29,17 +29,17 @@ std::string resumeCommand(const std::string& exe, const std::vector<std::string>
 }
 
 int stopRun(nlohmann::json& manifest, const std::string& manifest_path, const StopReport& stop, std::ostream& err) {
-  const std::string why = stop.signo ? StopSignals::name(stop.signo) : "a failed write";
+  const std::string why = stop.signo ? StopSignals::name(stop.signo) : stop.cause;
   nlohmann::json& session = manifest["sessions"].back();
   session["finished"] = utcNow();
-  session["stopped"] = stop.signo ? why : "write error: " + stop.write_error;
+  session["stopped"] = stop.signo ? why : stop.label + ": " + stop.error;
   session["ran"] = stop.ran;
   session["errors"] = stop.failed;
   manifest["finished"] = nullptr;
   manifest["complete"] = false;
   manifest["records"] = stop.recorded;
   for (const std::string& l : stop.errors) err << "amos run: error: " << l << "\n";
-  if (!stop.write_error.empty()) err << "amos run: error: " << stop.write_error << "\n";
+  if (!stop.error.empty()) err << "amos run: error: " << stop.error << "\n";
   try {
     records::writeFileAtomic(manifest_path, manifest.dump(2) + "\n");
   } catch (const std::exception& e) {
@@ -47,7 +47,7 @@ int stopRun(nlohmann::json& manifest, const std::string& manifest_path, const St
     err << "amos run: error: " << e.what() << " (the manifest of this session's start is kept)\n";
   }
   err << "amos run: stopped by " << why << ": " << stop.recorded << "/" << amos::plural(stop.total, "run") << " recorded in "
-      << stop.out << " (runs in flight were dropped); resume with:\n  " << stop.resume << "\n";
+      << stop.out << " (" << stop.in_flight << "); resume with:\n  " << stop.resume << "\n";
   err.flush();
   return stop.signo ? 128 + stop.signo : 1;
 }

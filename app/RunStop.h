@@ -1,4 +1,5 @@
-// The end of an `amos run` stopped early, by SIGINT/SIGTERM/SIGHUP or a failed write (disk full):
+// The end of an `amos run` stopped early, by SIGINT/SIGTERM/SIGHUP, a failed write (disk full),
+// no memory or no worker thread that could start:
 // the manifest marked incomplete (written atomically), and on stderr what was done and the
 // exact command that resumes.
 #pragma once
@@ -12,7 +13,10 @@ namespace amos::app {
 
 struct StopReport {
   int signo = 0;            // the signal, or 0
-  std::string write_error;  // the failed write, or empty
+  std::string error;        // without a signal: what stopped the run (the failed write, ...)
+  std::string cause = "a failed write";  // for "stopped by ..."
+  std::string label = "write error";     // the session's "stopped": "LABEL: ERROR"
+  std::string in_flight = "runs in flight were dropped";
   std::vector<std::string> errors;  // runs that failed before the stop
   long recorded = 0, total = 0;     // records in the directory / runs of the slice
   long ran = 0, failed = 0;         // of this session

@@ -140,11 +140,11 @@ std::optional<json> checkResultsDir(const std::string& dir, const ExperimentConf
   if (!manifest) return manifest;
   std::set<std::string> keys;
   for (const RunSpec& r : slice) keys.insert(r.key);
-  for (const json& r : readRecords(recordsPath, false).records) {
+  forEachRecord(recordsPath, false, [&](json&& r) {
     const std::string k = r["key"].get<std::string>();
     if (!keys.count(k))
       throw std::runtime_error(recordsPath + ": has a record for '" + k + "', which is not a run of this configuration");
-  }
+  });
   return manifest;
 }
 

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "app/BridgeApp.h"
 #include "app/Cli.h"
+#include "app/MemoryReserve.h"
 #include "common/StopFlag.h"
 
 namespace {
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
   // (SIGXFSZ's default): every writer then takes its write-error path (records cut back to
   // a whole record, the manifest marked incomplete, the file named).
   std::signal(SIGXFSZ, SIG_IGN);
+  amos::app::installMemoryReserve();  // std::bad_alloc is then an error message, not std::terminate
   return finishStdout(runMain(argc, argv));
 }
 
@@ -89,6 +92,11 @@ int runMain(int argc, char** argv) {
     const int sig = StopSignals::signal();
     std::cerr << "amos " << cmd << ": stopped by " << StopSignals::name(sig) << ": " << e.what() << "\n";
     return 128 + (sig > 0 ? sig : SIGTERM);
+  } catch (const std::bad_alloc&) {
+    // Fixed text: building a message may itself need memory that is not there.
+    std::cerr << "amos " << cmd << ": error: out of memory (std::bad_alloc): the address-space limit (ulimit -v) or the "
+                 "machine's memory is exhausted\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "amos " << cmd << ": error: " << e.what() << "\n";
     return 1;

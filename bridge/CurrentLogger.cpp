@@ -57,7 +57,12 @@ CurrentLogger::CurrentLogger(const std::string& path, const SerialConfig& cfg, d
   }
 }
 
-CurrentLogger::~CurrentLogger() { finish(); }
+CurrentLogger::~CurrentLogger() {
+  try {
+    finish();
+  } catch (...) {  // out of memory for the summary: a destructor must not throw (std::terminate)
+  }
+}
 
 void CurrentLogger::log(double t_s, std::uint64_t cycle, bool fresh, const MotorFrame& cmd, const RawSensors& raw) {
   if (finished_) throw std::runtime_error(path_ + ": log() after finish()");

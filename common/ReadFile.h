@@ -45,14 +45,16 @@ inline FileTooLarge fileTooLarge(const std::string& path, std::uint64_t limit) {
   return FileTooLarge(path + ": too large (more than " + sizeText(limit) + ", the limit for this file)");
 }
 
-// The whole content of PATH, at most LIMIT bytes. Throws std::runtime_error naming the
-// file: cannot open (with errno's text), a directory, a read error, or FileTooLarge. A
-// regular file is judged by its size before anything is read (a sparse 100 GB file is
-// refused at once); anything else (a device, a pipe) is read up to the limit. A FIFO (or the
-// pipe of a shell's <(...)) is read once, to its end, however late its writer comes (issue 33,
-// class 8: it read as empty when the writer was late); the wait and the reading give up
-// promptly on a stop signal (Interrupted, common/StopFlag.h).
-inline std::string readFileLimited(const std::string& path, std::uint64_t limit) {
+// PATH read to its end in chunks of at most 64 KiB, each given to chunk(data, n), at most
+// LIMIT bytes in all; size(bytes) is called first for a regular file. Throws
+// std::runtime_error naming the file: cannot open (with errno's text), a directory, a read
+// error, or FileTooLarge. A regular file is judged by its size before anything is read (a
+// sparse 100 GB file is refused at once); anything else (a device, a pipe) is read up to the
+// limit. A FIFO (or the pipe of a shell's <(...)) is read once, to its end, however late its
+// writer comes (issue 33, class 8: it read as empty when the writer was late); the wait and
+// the reading give up promptly on a stop signal (Interrupted, common/StopFlag.h).
+template <class Size, class Chunk>
+void readFileChunks(const std::string& path, std::uint64_t limit, Size&& size, Chunk&& chunk) {
   // O_NONBLOCK: opening a FIFO without a writer must not hang in open(2), where no signal
   // flag is looked at; the wait is in poll(2) below. Cleared for anything else.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -72,9 +74,9 @@ inline std::string readFileLimited(const std::string& path, std::uint64_t limit)
   }
   if (S_ISREG(st.st_mode)) {
     if (static_cast<std::uint64_t>(st.st_size) > limit) throw fileTooLarge(path, limit);
+    size(static_cast<std::uint64_t>(st.st_size));
   }
-  std::string text;
-  if (S_ISREG(st.st_mode)) text.reserve(static_cast<std::size_t>(st.st_size));
+  std::uint64_t total = 0;
   char buf[65536];
   for (std::uint64_t chunks = 0;; ++chunks) {
     if (pipe) {
@@ -85,7 +87,7 @@ inline std::string readFileLimited(const std::string& path, std::uint64_t limit)
         const int r = ::poll(&p, 1, 200);
         if (r > 0) break;
         if (r < 0 && errno != EINTR) throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-        throwIfStopRequested(path + ": " + (text.empty() ? "waiting for the FIFO's writer" : "reading the FIFO"));
+        throwIfStopRequested(path + ": " + (total == 0 ? "waiting for the FIFO's writer" : "reading the FIFO"));
       }
     } else if (chunks % 256 == 255) {  // every 16 MiB: a stop signal is acted on promptly
       throwIfStopRequested(path + ": reading");
@@ -96,9 +98,18 @@ inline std::string readFileLimited(const std::string& path, std::uint64_t limit)
       throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
     }
     if (n == 0) break;
-    if (text.size() + static_cast<std::uint64_t>(n) > limit) throw fileTooLarge(path, limit);
-    text.append(buf, static_cast<std::size_t>(n));
+    if (total + static_cast<std::uint64_t>(n) > limit) throw fileTooLarge(path, limit);
+    total += static_cast<std::uint64_t>(n);
+    chunk(static_cast<const char*>(buf), static_cast<std::size_t>(n));
   }
+}
+
+// The whole content of PATH, at most LIMIT bytes (readFileChunks).
+inline std::string readFileLimited(const std::string& path, std::uint64_t limit) {
+  std::string text;
+  readFileChunks(
+      path, limit, [&](std::uint64_t bytes) { text.reserve(static_cast<std::size_t>(bytes)); },
+      [&](const char* data, std::size_t n) { text.append(data, n); });
   return text;
 }
 

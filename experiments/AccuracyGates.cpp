@@ -10,8 +10,8 @@
 #include <map>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
+#include "common/StartThreads.h"
 #include "experiments/EnergyRuns.h"
 #include "experiments/Experiment.h"
 #include "experiments/ExperimentRuns.h"
@@ -67,10 +67,13 @@ void runAll(std::vector<std::function<void()>>& tasks, int jobs) {
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
+  // This thread works too, so a thread the system refuses (ulimit -u, memory) means fewer jobs.
+  StartedThreads pool = startThreads(std::max(1, jobs) - 1, worker);
+  if (!pool.failure().empty())
+    std::cerr << "accuracy: warning: " << pool.failure() << "; running on " << pool.started() + 1 << " of " << std::max(1, jobs)
+              << " jobs\n";
   worker();
-  for (auto& t : pool) t.join();
+  pool.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 }

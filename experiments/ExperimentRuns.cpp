@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <new>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -326,6 +327,8 @@ json transferRecord(const RunContext& ctx, const RunSpec& run, json rec) {
       json ls = parseJson(amos::readFileLimited(logSummary, amos::kJsonFileLimit), logSummary);
       records::relativizePaths(ls, ctx.out_dir);
       records::writeFileAtomic(logSummary, ls.dump(2) + "\n");
+    } catch (const std::bad_alloc&) {
+      throw;
     } catch (const std::exception&) {
       // absent or unreadable: amos robot's failure is reported below from its own output
     }

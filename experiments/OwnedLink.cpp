@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 namespace amos::app {
 namespace {
@@ -42,7 +43,7 @@ void OwnedLink::remove() {
   if (::lstat(path_.c_str(), &st) != 0 || !S_ISLNK(st.st_mode) || st.st_dev != dev_ || st.st_ino != ino_) return;
   char buf[4096];
   const ssize_t n = ::readlink(path_.c_str(), buf, sizeof buf - 1);
-  if (n < 0 || std::string(buf, static_cast<size_t>(n)) != target_) return;
+  if (n < 0 || std::string_view(buf, static_cast<size_t>(n)) != target_) return;  // no allocation: runs in the destructor
   ::unlink(path_.c_str());
 }
 

@@ -1,6 +1,7 @@
 #include "experiments/ResultsStore.h"
 #include "common/StopFlag.h"
 #include "common/ParseJson.h"
+#include "common/LineReader.h"
 #include "common/ReadFile.h"
 
 #include "records/AtomicFile.h"
@@ -16,6 +17,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -23,7 +25,7 @@
 
 namespace amos::app {
 
-RecordsFile readRecords(const std::string& path, bool truncate_partial) {
+RecordsFile forEachRecord(const std::string& path, bool truncate_partial, const std::function<void(nlohmann::json&&)>& fn) {
   RecordsFile out;
   if (truncate_partial) records::refuseLink(path);  // the writer's own read: it cuts and appends
   struct stat st {};
@@ -33,32 +35,18 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
   // A device or a pipe would read as some or no records (/dev/null: none) and cannot be
   // appended to safely.
   if (exists && !S_ISREG(st.st_mode)) throw std::runtime_error(path + ": not a regular file");
-  const std::string text = readFileLimited(path, kLineFileLimit);
-  size_t complete = text.rfind('\n');
-  complete = complete == std::string::npos ? 0 : complete + 1;  // bytes of complete lines
-  if (complete < text.size()) {
-    out.had_partial_line = true;
-    out.partial_bytes = static_cast<long>(text.size() - complete);
-    if (truncate_partial && ::truncate(path.c_str(), static_cast<off_t>(complete)) != 0)
-      throw std::runtime_error(path + ": cannot cut off the partial last line: " + std::strerror(errno));
-  }
   std::map<std::string, int> seen;
-  size_t pos = 0;
-  int line = 0;
-  while (pos < complete) {
-    const size_t nl = text.find('\n', pos);
-    const std::string l = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    ++line;
+  const LinesRead lines = forEachLine(path, kLineFileLimit, [&](std::string_view l, long line, bool complete) {
+    if (!complete) return;  // a partial last line: skipped (and cut off below)
     if (line % 4096 == 0) throwIfStopRequested(path + ": reading (at line " + std::to_string(line) + ")");  // promptly
-    if (l.empty()) continue;
+    if (l.empty()) return;
+    const std::string where = path + ":" + std::to_string(line);
     nlohmann::json j;
     try {
-      j = parseJson(l, path + ":" + std::to_string(line));
+      j = parseJson(std::string(l), where);
     } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(path + ":" + std::to_string(line) + ": not a JSON record (" + e.what() + ")");
+      throw std::runtime_error(where + ": not a JSON record (" + e.what() + ")");
     }
-    const std::string where = path + ":" + std::to_string(line);
     if (!j.is_object() || !j.contains("key") || !j["key"].is_string())
       throw std::runtime_error(where + ": a record needs a string \"key\"");
     if (j["key"].get<std::string>().empty()) throw std::runtime_error(where + ": empty \"key\"");
@@ -67,8 +55,21 @@ RecordsFile readRecords(const std::string& path, bool truncate_partial) {
     if (j.contains("outcome") && !j["outcome"].is_string())
       throw std::runtime_error(where + ": \"outcome\" must be a string");
     if (seen[j["key"].get<std::string>()]++ == 1) out.duplicates.push_back(j["key"].get<std::string>());
-    out.records.push_back(std::move(j));
+    fn(std::move(j));
+  });
+  if (lines.partial > 0) {
+    out.had_partial_line = true;
+    out.partial_bytes = static_cast<long>(lines.partial);
+    if (truncate_partial && ::truncate(path.c_str(), static_cast<off_t>(lines.bytes)) != 0)
+      throw std::runtime_error(path + ": cannot cut off the partial last line: " + std::strerror(errno));
   }
+  return out;
+}
+
+RecordsFile readRecords(const std::string& path, bool truncate_partial) {
+  std::vector<nlohmann::json> records;
+  RecordsFile out = forEachRecord(path, truncate_partial, [&](nlohmann::json&& j) { records.push_back(std::move(j)); });
+  out.records = std::move(records);
   return out;
 }
 

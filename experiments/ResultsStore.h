@@ -3,6 +3,7 @@
 // manifest.json and the tables written atomically.
 #pragma once
 
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -23,6 +24,9 @@ struct RecordsFile {
 // non-empty string "key" (and, when present, an object "params" and a string "outcome") is
 // an error (std::runtime_error) naming the file and the line.
 RecordsFile readRecords(const std::string& path, bool truncate_partial);
+// The same reading, streamed: fn gets each record in file order and the result holds none,
+// so memory is one line and the keys seen, not the file (resume, checks).
+RecordsFile forEachRecord(const std::string& path, bool truncate_partial, const std::function<void(nlohmann::json&&)>& fn);
 
 // Appends records to a records.jsonl; thread-safe.
 class RecordWriter {

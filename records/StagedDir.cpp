@@ -79,7 +79,10 @@ StagedDir::StagedDir(const std::string& final_path, const std::string& what) : f
 
 StagedDir::~StagedDir() {
   std::error_code ec;
-  if (!committed_ && !tmp_.empty()) fs::remove_all(tmp_, ec);
+  try {  // remove_all allocates; out of memory here leaves the temporary to the next merge
+    if (!committed_ && !tmp_.empty()) fs::remove_all(tmp_, ec);
+  } catch (...) {
+  }
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 

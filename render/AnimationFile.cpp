@@ -28,7 +28,10 @@ struct Scratch {
   }
   ~Scratch() {
     std::error_code ec;
-    fs::remove_all(dir, ec);
+    try {  // remove_all allocates; a destructor must not throw (std::terminate)
+      fs::remove_all(dir, ec);
+    } catch (...) {
+    }
   }
 };
 

@@ -1,6 +1,7 @@
 #include "reports/Inputs.h"
 #include "common/StopFlag.h"
 #include "reports/RunDedup.h"
+#include "common/LineReader.h"
 #include "common/ParseJson.h"
 #include "common/Plural.h"
 #include "records/JsonFields.h"
@@ -85,23 +86,22 @@ ResultsDir readResultsDir(const fs::path& dir) {
     throw InputError((dir / "manifest.json").string() + ":1: expected a JSON object");
   const fs::path rec = dir / "records.jsonl";
   if (present(rec)) {
-    const std::string text = readWhole(rec.string());
-    bool complete = true;
-    std::vector<std::string> lines = splitLines(text, &complete);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      if (i % 4096 == 4095) throwIfStopRequested(rec.string() + ": reading (at line " + std::to_string(i + 1) + ")");
-      const std::string where = rec.string() + ":" + std::to_string(i + 1);
-      if (lines[i].find_first_not_of(" \t") == std::string::npos) continue;
-      const bool last = i + 1 == lines.size();
+    // Streamed (common/LineReader.h): memory is the records kept, not the file's text too.
+    const std::string path = rec.string();
+    auto onLine = [&](std::string_view text, long i, bool complete) {
+      if (i % 4096 == 0) throwIfStopRequested(path + ": reading (at line " + std::to_string(i) + ")");
+      if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+      const std::string where = path + ":" + std::to_string(i);
+      if (text.find_first_not_of(" \t") == std::string::npos) return;
       nlohmann::json j;
       try {
-        j = parseJson(lines[i], where);
+        j = parseJson(std::string(text), where);
       } catch (const JsonInputError& e) {  // too deep, a key twice (a crash's partial line is neither)
         throw InputError(e.what());
       } catch (const nlohmann::json::parse_error& e) {
-        if (last && !complete) {  // docs/results.md: a crash leaves a trailing partial line
+        if (!complete) {  // docs/results.md: a crash leaves a trailing partial line
           r.partial_notices.push_back(where + ": partial last line (an interrupted run); skipped");
-          break;
+          return;  // it is the last line
         }
         throw InputError(where + ": not valid JSON (" + e.what() + ")");
       } catch (const nlohmann::json::exception& e) {  // out_of_range: 1e400
@@ -109,8 +109,8 @@ ResultsDir readResultsDir(const fs::path& dir) {
       }
       if (!j.is_object()) throw InputError(where + ": expected a JSON object per line");
       Record R;
-      R.file = rec.string();
-      R.line = static_cast<int>(i + 1);
+      R.file = path;
+      R.line = static_cast<int>(i);
       for (const char* k : {"key", "experiment", "kind"})
         if (!j.contains(k) || !j[k].is_string()) throw InputError(where + ": missing string \"" + k + "\"");
       if (j.contains("params") && !j["params"].is_object()) throw InputError(where + ": \"params\" must be an object");
@@ -120,6 +120,15 @@ ResultsDir readResultsDir(const fs::path& dir) {
       if (j.contains("outcome") && j["outcome"].is_string()) R.outcome = j["outcome"];
       R.j = std::move(j);
       r.records.push_back(std::move(R));
+    };
+    try {
+      forEachLine(path, kLineFileLimit, onLine);
+    } catch (const amos::Interrupted&) {  // a stop signal, not a bad file
+      throw;
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // cannot open or read, too large (as readWhole)
+      throw InputError(e.what());
     }
   }
   const fs::path w = dir / "weights.json";

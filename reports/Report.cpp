@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "common/DataDir.h"
@@ -33,6 +34,8 @@ bool isBundle(const fs::path& p) {
   try {
     const json m = readJsonFile((p / "manifest.json").string());
     return m.is_object() && m.contains("format") && m["format"] == "amos-report-1";
+  } catch (const std::bad_alloc&) {
+    throw;
   } catch (const std::exception&) {
     return false;
   }

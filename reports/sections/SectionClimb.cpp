@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -93,6 +94,8 @@ std::optional<Section> climbSection(const SectionInput& si) {
   // series too short), the section keeps its picture and says why.
   try {
     climbAnimation(*pick, ts, g, prof, o, b, s);
+  } catch (const std::bad_alloc&) {
+    throw;  // out of memory is the report's failure, not a missing extra
   } catch (const std::exception& e) {
     s.remarks.push_back(std::string("No animation: ") + e.what() + ".");
   }

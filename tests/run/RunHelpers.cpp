@@ -1,6 +1,7 @@
 #include "RunHelpers.h"
 
 #include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -39,6 +40,18 @@ pid_t spawnAmos(const std::vector<std::string>& args, const std::string& prefix,
       if (opts.ignore_sigxfsz) ::signal(SIGXFSZ, SIG_IGN);  // kept across exec
       const rlimit rl{static_cast<rlim_t>(opts.file_size_limit), static_cast<rlim_t>(opts.file_size_limit)};
       if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) ::_exit(126);
+    }
+    if (opts.address_space_limit >= 0) {
+      const rlimit rl{static_cast<rlim_t>(opts.address_space_limit), static_cast<rlim_t>(opts.address_space_limit)};
+      if (::setrlimit(RLIMIT_AS, &rl) != 0) ::_exit(126);
+    }
+    if (opts.nproc_limit >= 0) {
+      const rlimit rl{static_cast<rlim_t>(opts.nproc_limit), static_cast<rlim_t>(opts.nproc_limit)};
+      if (::setrlimit(RLIMIT_NPROC, &rl) != 0) ::_exit(126);
+    }
+    if (opts.uid >= 0) {
+      const auto id = static_cast<uid_t>(opts.uid);
+      if (::setgroups(0, nullptr) != 0 || ::setgid(static_cast<gid_t>(id)) != 0 || ::setuid(id) != 0) ::_exit(125);
     }
     ::execve(AMOS_EXE, argv.data(), environ);
     ::_exit(127);

@@ -20,6 +20,9 @@ struct SpawnOptions {
   std::string stdout_path;         // empty: LOG_PREFIX.out
   long long file_size_limit = -1;  // RLIMIT_FSIZE of the child (writes beyond it fail with EFBIG)
   bool ignore_sigxfsz = true;      // with the limit: SIGXFSZ ignored in the child (false: amos must)
+  long long address_space_limit = -1;  // RLIMIT_AS of the child (bytes; allocations beyond fail)
+  long long nproc_limit = -1;          // RLIMIT_NPROC: processes and threads of the child's user
+  long long uid = -1;  // run as this uid and gid (root only; RLIMIT_NPROC does not bind root); exit 125 if refused
 };
 
 // Runs AMOS_EXE args; SIGKILL after timeout_s (then exit_code -1, signal 9).
