@@ -76,6 +76,13 @@ int underAddressLimit(long long extra, const std::function<bool()>& fn) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
 }
 
+// AddressSanitizer maps terabytes of shadow memory at start: no RLIMIT_AS can be tested there.
+#if defined(__SANITIZE_ADDRESS__)
+#define SKIP_UNDER_ASAN() GTEST_SKIP() << "RLIMIT_AS cannot be tested under AddressSanitizer (its shadow memory)"
+#else
+#define SKIP_UNDER_ASAN() static_cast<void>(0)
+#endif
+
 }  // namespace
 
 TEST(LineReader, LinesAcrossChunksArePassedWholeAndAPartialLastLineIsMarked) {
@@ -108,6 +115,7 @@ TEST(LineReader, LinesAcrossChunksArePassedWholeAndAPartialLastLineIsMarked) {
 // 128 MiB of records (8192 of 16 KiB) read under an address-space allowance of 32 MiB:
 // streamed, every record is seen; held whole (readRecords keeps them all), it cannot be.
 TEST(LineReader, ALargeRecordsFileIsReadWithBoundedMemory) {
+  SKIP_UNDER_ASAN();
   const std::string head = "{\"key\":\"k\",\"outcome\":\"completed\",\"pad\":\"", end = "\"}\n";
   const std::string rec = head + std::string(16384 - head.size() - end.size(), 'x') + end;
   ASSERT_EQ(rec.size(), 16384u);

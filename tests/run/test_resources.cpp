@@ -59,6 +59,13 @@ SpawnOptions limitedThreads(long long nproc) {
 #define SKIP_UNLESS_ROOT() \
   if (::geteuid() != 0) GTEST_SKIP() << "needs root: RLIMIT_NPROC is tested as another uid (setuid)"
 
+// AddressSanitizer maps terabytes of shadow memory at start: no RLIMIT_AS can be tested there.
+#if defined(__SANITIZE_ADDRESS__)
+#define SKIP_UNDER_ASAN() GTEST_SKIP() << "RLIMIT_AS cannot be tested under AddressSanitizer (its shadow memory)"
+#else
+#define SKIP_UNDER_ASAN() static_cast<void>(0)
+#endif
+
 #define SKIP_IF_SETUID_REFUSED(r) \
   if ((r).exit_code == 125) GTEST_SKIP() << "the child could not take uid " << privateUid()
 
@@ -153,6 +160,7 @@ TEST(Resources, EmulatorWithoutItsModelThreadEndsCleanly) {
 // fit): a one-line error and exit 1, never std::terminate (nlohmann::json allocates while it
 // destroys, app/MemoryReserve.h); nothing half written. Streamed, the same records fit.
 TEST(Resources, OutOfMemoryIsAnErrorNotAnAbort) {
+  SKIP_UNDER_ASAN();
   const std::string& ref = tinyReference();
   TempDir t;
   const std::string big = t.path() + "/big";
