@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   // (SIGXFSZ's default): every writer then takes its write-error path (records cut back to
   // a whole record, the manifest marked incomplete, the file named).
   std::signal(SIGXFSZ, SIG_IGN);
-  amos::app::installMemoryReserve();  // std::bad_alloc is then an error message, not std::terminate
+  amos::app::installMemoryReserve(argc > 1 ? argv[1] : "");  // bad_alloc: a message, not std::terminate
   return finishStdout(runMain(argc, argv));
 }
 

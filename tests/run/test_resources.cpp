@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <iostream>
+#include <map>
 #include <stdexcept>
 
 #include "SameResults.h"
@@ -194,4 +196,40 @@ TEST(Resources, OutOfMemoryIsAnErrorNotAnAbort) {
   expectOutOfMemory(run, "run");
   EXPECT_EQ(readFile(big + "/records.jsonl"), text);
   expectNoTemporaries(big);
+}
+
+// Address-space limits from too small to enough (54 to 68 MiB here: no room for a worker's stack,
+// out of memory in a run, at the end, enough), 2 MiB apart: the tiny run ends with its
+// results or with a message and exit 1 (no worker thread, out of memory in a run, at the end,
+// or where it could not be handled), never a signal; records.jsonl holds whole records.
+TEST(Resources, EveryAddressSpaceLimitEndsWithResultsOrAMessage) {
+  SKIP_UNDER_ASAN();
+  TempDir t;
+  std::map<std::string, int> seen;
+  for (long long mib = 54; mib <= 68; mib += 2) {
+    const std::string out = t.path() + "/as" + std::to_string(mib);
+    SpawnOptions o;
+    o.address_space_limit = mib << 20;
+    const Result r = runAmos(tinyRun(out, {"--jobs", "1"}), 300, o);
+    std::string kind = "?";
+    if (r.exit_code == 0) kind = "results";
+    else if (r.exit_code == 127) kind = "not started";  // the dynamic loader: too small for the libraries
+    else if (r.err.find("cannot start worker thread 1 of 1") != std::string::npos) kind = "no worker";
+    else if (r.err.find("out of memory (std::bad_alloc) in run ") != std::string::npos) kind = "in a run";
+    else if (r.err.find("where it could not be handled") != std::string::npos) kind = "unhandled";
+    else if (r.err.find(": error: out of memory (std::bad_alloc)") != std::string::npos) kind = "out of memory";
+    ++seen[kind];
+    EXPECT_EQ(r.signal, 0) << mib << " MiB: " << r.err;
+    EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << mib << " MiB: " << r.err;
+    EXPECT_NE(kind, "?") << mib << " MiB: exit " << r.exit_code << ": " << r.err;
+    if (kind != "not started" && kind != "results") {
+      EXPECT_EQ(r.exit_code, 1) << mib << " MiB: " << r.err;
+    }
+    if (fs::exists(out)) expectCompleteRecords(out);
+  }
+  std::string summary;
+  for (const auto& [k, n] : seen) summary += k + ": " + std::to_string(n) + "; ";
+  std::cerr << "limits 54..68 MiB: " << summary << "\n";
+  EXPECT_EQ(seen.count("results"), 1u) << summary << "(the sweep must reach a limit the run fits in)";
+  EXPECT_GT(seen.size() - seen.count("results") - seen.count("not started"), 0u) << summary << "(and one it does not)";
 }
