@@ -258,14 +258,13 @@ int emulateCommand(const std::vector<std::string>& args) {
   std::unique_ptr<OwnedLink> link;
   if (vm.count("link")) link = std::make_unique<OwnedLink>(vm["link"].as<std::string>(), pty.slavePath());
   bridge::ProtocolResponder responder(pty.takeMaster(), cfg, robot, faults);
-  std::cout << pty.slavePath() << std::endl;  // first line, flushed: the device to open
-
   std::thread model_thread;
   std::atomic<bool> stop_model{false};
   std::string error;
   // A thread the system refuses (ulimit -u, no memory for a stack) ends the emulator through
-  // its normal end: the link removed, the log finished, exit 1.
-  if (!lockstep) try {
+  // its normal end, before the device is announced: the link removed, the log finished, exit 1.
+  if (!lockstep) {
+    try {
       model_thread = std::thread([&] {
         try {
           robot.runRealtime(stop_model);
@@ -278,6 +277,8 @@ int emulateCommand(const std::vector<std::string>& args) {
       error = std::string("cannot start the model thread: ") + e.what() +
               " (the limit of processes and threads, ulimit -u, or memory is exhausted; --pacing lockstep needs no thread)";
     }
+  }
+  if (error.empty()) std::cout << pty.slavePath() << std::endl;  // first line, flushed: the device to open
   bool line_closed = false;
   try {
     while (error.empty() && !StopSignals::requested()) {

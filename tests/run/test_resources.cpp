@@ -142,7 +142,8 @@ TEST(Resources, NoWorkerThreadStopsTheRunKeepingItsRecords) {
   expectSameResults(out, ref);
 }
 
-// The emulator's model thread refused: exit 1 naming it, and its link is removed.
+// The emulator's model thread refused: exit 1 naming it, before the device is announced on
+// stdout, and its link is removed.
 TEST(Resources, EmulatorWithoutItsModelThreadEndsCleanly) {
   SKIP_UNLESS_ROOT();
   SharedDir t;
@@ -154,6 +155,7 @@ TEST(Resources, EmulatorWithoutItsModelThreadEndsCleanly) {
   EXPECT_NE(r.err.find("amos emulate: error: cannot start the model thread: Resource temporarily unavailable"),
             std::string::npos)
       << r.err;
+  EXPECT_EQ(r.out, "") << "the device was announced";
   std::error_code ec;
   EXPECT_FALSE(fs::exists(fs::symlink_status(link, ec))) << "the link is left behind";
 }
