@@ -14,7 +14,7 @@ set xrange [-0.6:4.6]
 set xtics 1
 set bmargin at screen 0.32
 set key at screen 0.5, screen 0.1 center center vertical Left reverse
-MEAN = 2403.36
+MEAN = 3303.46
 SD = 507.53
 plot "fig8_times.csv" using 1:3 with points pt 7 ps 1.6 lt 1 title "one run", \
      MEAN with lines lt 2 lw 2 title sprintf("mean %.0f s", MEAN), \

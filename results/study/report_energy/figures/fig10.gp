@@ -6,7 +6,7 @@ W = 1050; H = 650  # layout px; printed at W/PX_PER_IN x H/PX_PER_IN in (style.g
 do for [fmt in "svg png pdf"] {
 eval term(fmt, W, H)
 set output "fig10.".fmt
-set title "Time until ρ_1 stopped changing (mean ± SD)\n{/*0.85 n = 5 converged runs per bar; each bar's n above it, 0: none converged}"
+set title "Time until convergence was declared (mean ± SD)\n{/*0.85 n = 5 converged runs per bar; each bar's n above it, 0: none converged}"
 set xlabel "obstacle height h [cm]"
 set ylabel "convergence time [s]"
 set yrange [0:*]
