@@ -233,6 +233,10 @@ int runCommand(const std::vector<std::string>& argsIn) {
     throw UsageError(std::string("run: obstacle: ") + e.what());
   }
   if (ctx.weights) warnUncoveredCells(cfg.experiment, *ctx.weights, cfg.weights_file, all);
+  if (ctx.weights && ctx.weights->harness != cfg.harness)
+    std::cerr << "amos run " << cfg.experiment << ": warning: " << cfg.weights_file << " was learned with the "
+              << ctx.weights->harness << " harness, this run is " << cfg.harness
+              << " (docs/experiments.md, \"The harness\"): re-learn the table with amos run weights for a like protocol\n";
   std::string shardText;
   std::vector<RunSpec> slice = all;
   if (vm.count("shard")) {

@@ -55,8 +55,10 @@ double clamp1(double v) { return v > 1.0 ? 1.0 : (v < -1.0 ? -1.0 : v); }
 void preRoll(const ControllerConfig& cfg, ControllerState& s) {
   OriginalSensors ground;
   ground.fs.fill(1.0);
+  // The pre-roll starts gated (s.step from 0), as the original's first trial; Fresh only
+  // keeps its reflex the either-side one (nothing is ahead: it never fires).
   ControllerConfig quiet = cfg;
-  quiet.harness = Harness::Fresh;  // the pre-roll itself starts gated, as the original did
+  quiet.harness = Harness::Fresh;
   const int steps = std::max(cfg.bjc_start_steps, cfg.reflex_start_steps) + 1 + std::max(0, cfg.start_phase_steps);
   for (int k = 0; k < steps; ++k) stepOriginal(quiet, s, ground);
   for (IcoLearner& l : s.ico) l.clearSignals();

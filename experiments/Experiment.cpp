@@ -294,7 +294,11 @@ void validate(const ExperimentConfig& c) {
   if (c.series != "none" && c.series != "first" && c.series != "all") fail("series", "must be none, first or all");
   if (c.energy_resolution != "step" && c.energy_resolution != "period")
     fail("energy-resolution", "must be step or period");
-  if (c.harness != "fresh" && c.harness != "original") fail("harness", "must be fresh or original");
+  if (c.harness != "fresh" && c.harness != "original") fail("harness", "must be fresh or original, got \"" + c.harness + "\"");
+  if (c.harness == "original" && c.experiment == "transfer")
+    fail("harness", "transfer runs amos robot, which starts a new controller as the real robot does: it is fresh only");
+  if (c.harness == "original" && !c.reflex_ends_trial)
+    fail("harness", "original ends a trial at the reflex (both sides latched): it needs reflex_ends_trial true");
   if (!(c.duration_s > 0 && c.duration_s <= 1e5)) fail("duration", "must be in (0, 1e5] s");
   // The grid's size before makeRuns builds it (each run is a few hundred bytes of JSON).
   std::vector<std::pair<std::string, double>> dims;

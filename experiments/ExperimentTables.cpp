@@ -97,6 +97,7 @@ std::string meanSdText(const records::Stats& t, int mean_prec, int sd_prec) {
 WeightsTable weightsFromRecords(const ExperimentConfig& cfg, const std::vector<json>& records) {
   WeightsTable t;
   t.mu = cfg.mu;
+  t.harness = cfg.harness;
   const Groups g = group(cfg, records);
   for (const std::string& id : g.order) {
     const auto& rs = g.by.at(id);
@@ -173,13 +174,14 @@ std::vector<std::pair<std::string, std::string>> tableFiles(const ExperimentConf
     write("tables/" + e + ".md", md.str(), out);
     // Every run (one row per record), e.g. the single convergence run of Fig. 8.
     std::ostringstream runs;
-    runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,time_s,trials,reflexes,successes,climbs,wall_s\n";
+    runs << "key,outcome,rho1,rho1_right,rho1_left,converged,convergence_time_s,rho1_last_change_s,time_s,trials,reflexes,"
+            "successes,climbs,wall_s\n";
     for (const std::string& id : g.order)
       for (const json* r : g.by.at(id)) {
         const records::LearnRecord l = records::LearnRecord::fromJson(*r);
         runs << (*r)["key"].get<std::string>() << ',' << l.outcome << ',' << num(l.rho1, 9) << ',' << num(l.rho1_right, 9)
              << ',' << num(l.rho1_left, 9) << ',' << (l.converged ? "true" : "false") << ',' << num(l.convergence_time_s)
-             << ',' << num(l.time_s) << ',' << l.trials << ',' << l.reflexes << ',' << l.successes << ',' << l.climbs << ','
+             << ',' << num(l.rho1_last_change_s) << ',' << num(l.time_s) << ',' << l.trials << ',' << l.reflexes << ',' << l.successes << ',' << l.climbs << ','
              << num(numberOr(*r, "wall_s"), 4) << '\n';
       }
     write("tables/runs.csv", runs.str(), out);

@@ -117,7 +117,7 @@ nlohmann::json WeightsTable::toJson() const {
                   {"convergence_time_mean_s", opt(c.convergence_time_mean_s)},
                   {"convergence_time_sd_s", opt(c.convergence_time_sd_s)}});
   }
-  return {{"format", kFormat}, {"mu", mu}, {"convergence_time", convergence_time}, {"cells", cs}};
+  return {{"format", kFormat}, {"mu", mu}, {"convergence_time", convergence_time}, {"harness", harness}, {"cells", cs}};
 }
 
 WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& source) {
@@ -128,6 +128,9 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
     throw std::runtime_error(source + ": format must be \"" + kFormat + "\"");
   t.mu = number(j, "mu", source);
   t.convergence_time = j.contains("convergence_time") ? text(j, "convergence_time", source) : kLastChangeTimes;
+  t.harness = j.contains("harness") ? text(j, "harness", source) : "fresh";
+  if (t.harness != "fresh" && t.harness != "original")
+    throw std::runtime_error(source + ": harness: must be \"fresh\" or \"original\", got \"" + t.harness + "\"");
   if (t.convergence_time != kDeclaredTimes && t.convergence_time != kLastChangeTimes)
     throw std::runtime_error(source + ": convergence_time: must be \"" + kDeclaredTimes + "\" or \"" + kLastChangeTimes +
                              "\", got \"" + t.convergence_time + "\"");

@@ -35,6 +35,7 @@ inline constexpr const char* kLastChangeTimes = "last-change";
 struct WeightsTable {
   double mu = 0.01;
   std::string convergence_time = kDeclaredTimes;  // kDeclaredTimes | kLastChangeTimes
+  std::string harness = "fresh";  // the harness its learning runs had (absent: fresh, before issue 29)
   std::vector<WeightsCell> cells;
   std::string source;  // where it was read from (not stored)
 

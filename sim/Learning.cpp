@@ -48,11 +48,14 @@ class LearningJudge : public Judge {
     const TrunkPose p = robot.trunkPose();
     const double progress = p.x - start_.x;
     const char* event = "";
-    if (!armed_ && std::max(o.x0[0], o.x0[1]) < 0.1) armed_ = true;
+    if (!armed_ && std::max(o.x0[0], o.x0[1]) < 0.1) {
+      armed_ = true;
+      // Autonomous learning turns away instead of a reset: the latches are cleared once the
+      // robot is away from the obstacle (x0 decayed on both sides), not while it still faces it.
+      if (spec_.autonomous && c_.config().harness == control::Harness::Original) c_.clearReflexLatches();
+    }
     if (o.reflex && armed_) {
       event = "reflex", ++r_.reflexes, armed_ = false;
-      // Autonomous learning turns away instead of a reset: only the latches are cleared.
-      if (spec_.autonomous && c_.config().harness == control::Harness::Original) c_.clearReflexLatches();
     } else if (std::abs(p.roll) > M_PI / 3 || std::abs(p.pitch) > M_PI / 3) event = "fell", ++r_.falls;
     else if (!spec_.autonomous && std::abs(p.y - start_.y) > spec_.lane_half_width_m) event = "left-lane", ++r_.lane_exits;
     else if (!spec_.autonomous && progress >= spec_.success_distance_m) event = "success", ++r_.successes;

@@ -339,6 +339,8 @@ const std::vector<BadInput>& cases() {
       {"RunWeightsNotUsed", {"run", "weights", "--quick", "--weights", "{tmp}/rho1_ok.json", "--out", "{case}/r"}, 2, "--weights"},
       {"RunSeriesUnknown", {"run", "weights", "--quick", "--series", "some", "--out", "{case}/r"}, 2, "series"},
       {"RunDurationZero", {"run", "transfer", "--quick", "--duration", "0", "--rho1", "0.5", "--out", "{case}/r"}, 2, "duration"},
+      {"RunTransferHarnessOriginal", {"run", "transfer", "--quick", "--harness", "original", "--rho1", "0.5", "--out", "{case}/r"}, 2, "it is fresh only"},
+      {"RunEnergyHarnessOriginal", {"run", "energy", "--quick", "--harness", "original", "--rho1", "0.5", "--out", "{case}/r"}, 2, "needs reflex_ends_trial true"},
       {"RunHarnessUnknown", {"run", "weights", "--quick", "--harness", "cold", "--out", "{case}/r"}, 2, "harness: must be fresh or original"},
       {"RunEnergyResolutionUnknown", {"run", "energy", "--quick", "--energy-resolution", "fine", "--rho1", "0.5", "--out", "{case}/r"}, 2, "energy-resolution"},
       {"RunPositionalArgument", {"run", "weights", "extra", "--out", "{case}/r"}, 2, "positional"},

@@ -10,28 +10,44 @@
 
 using namespace amos;
 
-TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
+namespace {
+sim::LearnResult autonomousRun(control::Harness h) {
   sim::LearnSpec spec;
   spec.cfg = test::neuralConfig(0.03);
   spec.cfg.ico.mu = 0.1;
   spec.cfg.convergence_time_s = 300;
+  spec.cfg.harness = h;
   spec.autonomous = true;
   spec.sim.obstacle = "arena:h=0.08,d=0.75,levels=3";
   spec.sim.noise = 0.02;
   spec.sim.control_period_s = spec.cfg.control_period_s;
   spec.max_time_s = 900;
-  const sim::LearnResult r = sim::runLearning(test::description(), spec);
+  return sim::runLearning(test::description(), spec);
+}
+
+void expectTurnsAwayThenClimbs(const sim::LearnResult& r) {
   EXPECT_TRUE(r.converged) << r.reason;
   EXPECT_EQ(r.trials, 1);  // never put back
   EXPECT_EQ(r.falls, 0);
   EXPECT_GE(r.reflexes, 1);  // it ran into the first face, learned from it ...
-  EXPECT_EQ(r.turns, r.reflexes);  // ... and turned away each time
+  EXPECT_EQ(r.turns, r.reflexes);  // ... and turned away each time (one reflex a collision)
   EXPECT_GT(r.rho1, 0.0);
   // ... then climbed at least two levels with the whole trunk, after the last reflex.
   EXPECT_GE(r.climbs, 2);
   EXPECT_GE(r.highest_level_m, 2 * 0.08 - 1e-9);
   EXPECT_EQ(r.successes, 0);  // no "success" events without a goal line
   EXPECT_GT(r.convergence_time_s, 0.0);
+}
+}  // namespace
+
+TEST(AutonomousLearning, TurnsAwayThenClimbsTerracesWithoutReset) {
+  expectTurnsAwayThenClimbs(autonomousRun(control::Harness::Fresh));
+}
+
+// The original harness's reflex is a latch: it is cleared once the robot is away from the face
+// (x0 decayed on both sides), so a collision counts once, as with the fresh harness.
+TEST(AutonomousLearning, TheOriginalHarnessCountsEachCollisionOnce) {
+  expectTurnsAwayThenClimbs(autonomousRun(control::Harness::Original));
 }
 
 // The half turn completes with the slowest gait: the wave gait needs about 330 control

@@ -159,6 +159,13 @@ TEST(Agreement, OldAndShippedWeightsTablesLoad) {
   const auto t2 = amos::app::WeightsTable::fromJson(now, "new.json");
   EXPECT_EQ(t2.convergence_time, amos::app::kDeclaredTimes);
   EXPECT_EQ(amos::app::WeightsTable{}.toJson()["convergence_time"], "declared");
+  // A table says which harness learned it; before issue 29 there was only the fresh one.
+  EXPECT_EQ(t.harness, "fresh");
+  now["harness"] = "original";
+  EXPECT_EQ(amos::app::WeightsTable::fromJson(now, "new.json").harness, "original");
+  now["harness"] = "warm";
+  EXPECT_THROW(amos::app::WeightsTable::fromJson(now, "bad.json"), std::runtime_error);
+  now["harness"] = "original";
   now["convergence_time"] = "sometime";
   EXPECT_THROW(amos::app::WeightsTable::fromJson(now, "bad.json"), std::runtime_error);
   for (const char* file : {"/learned_weights.json", "/learned_weights_11cm_wave.json"}) {

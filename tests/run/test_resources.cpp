@@ -71,12 +71,30 @@ SpawnOptions limitedThreads(long long nproc) {
 #define SKIP_IF_SETUID_REFUSED(r) \
   if ((r).exit_code == 125) GTEST_SKIP() << "the child could not take uid " << privateUid()
 
+// The other uid must reach the amos binary and the data: every directory above them must be
+// searchable by others (a checkout under a 0700 directory, as mktemp -d makes, is not).
+std::string unreachableByOthers() {
+  for (const std::string& p : {std::string(AMOS_EXE), std::string(AMOS_DATA_DIR)})
+    for (fs::path d = fs::path(p).parent_path(); !d.empty() && d != d.root_path(); d = d.parent_path()) {
+      std::error_code ec;
+      const auto perms = fs::status(d, ec).permissions();
+      if (ec || (perms & fs::perms::others_exec) == fs::perms::none) return d.string();
+    }
+  return "";
+}
+
+#define SKIP_UNLESS_REACHABLE()                                                                   \
+  if (const std::string d = unreachableByOthers(); !d.empty())                                    \
+  GTEST_SKIP() << "another uid cannot reach the amos binary or its data: " << d                   \
+               << " is not searchable by others"
+
 }  // namespace
 
 // Room for the main thread and 2 workers of 8: the run goes on with 2, says so, and gives
 // the results of an uninterrupted run (they do not depend on the jobs).
 TEST(Resources, RefusedWorkerThreadsRunOnFewerJobs) {
   SKIP_UNLESS_ROOT();
+  SKIP_UNLESS_REACHABLE();
   const std::string& ref = tinyReference();
   SharedDir t;
   chownTree(t.path(), privateUid());
@@ -100,6 +118,7 @@ TEST(Resources, RefusedWorkerThreadsRunOnFewerJobs) {
 // uninterrupted results once threads are available.
 TEST(Resources, NoWorkerThreadStopsTheRunKeepingItsRecords) {
   SKIP_UNLESS_ROOT();
+  SKIP_UNLESS_REACHABLE();
   const std::string& ref = tinyReference();
   SharedDir t;
   const std::string out = t.path() + "/none";
@@ -146,6 +165,7 @@ TEST(Resources, NoWorkerThreadStopsTheRunKeepingItsRecords) {
 // stdout, and its link is removed.
 TEST(Resources, EmulatorWithoutItsModelThreadEndsCleanly) {
   SKIP_UNLESS_ROOT();
+  SKIP_UNLESS_REACHABLE();
   SharedDir t;
   chownTree(t.path(), privateUid());
   const std::string link = t.path() + "/ttyAMOS";
