@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/SplitMix.h"
 #include "control/CpgRhythm.h"
 #include "control/ElevatorReflex.h"
 #include "control/MotorMapping.h"
@@ -88,10 +89,7 @@ void drawStartPhase(ControllerConfig& cfg, std::uint64_t seed) {
 
 int startPhaseSteps(double c, std::uint64_t seed) {
   const double period = measureCpgRhythm(c, 300, 2).period_steps;
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull;  // splitmix64
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
+  const std::uint64_t z = splitmix64(seed);
   return static_cast<int>(z % static_cast<std::uint64_t>(std::max(1.0, std::ceil(period))));
 }
 

@@ -17,6 +17,8 @@
 #include "control/Cpg.h"
 #include "model/Description.h"
 #include "world/Gaits.h"
+#include "common/SplitMix.h"
+#include "control/Controller.h"
 #include "records/Hash.h"
 
 namespace amos::app {
@@ -105,13 +107,6 @@ void readFields(const json& j, ExperimentConfig& c, const std::string& where, bo
       throw std::runtime_error(f + ": " + e.what());
     }
   }
-}
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
 }
 
 }  // namespace
@@ -294,7 +289,11 @@ void validate(const ExperimentConfig& c) {
   if (c.series != "none" && c.series != "first" && c.series != "all") fail("series", "must be none, first or all");
   if (c.energy_resolution != "step" && c.energy_resolution != "period")
     fail("energy-resolution", "must be step or period");
-  if (c.harness != "fresh" && c.harness != "original") fail("harness", "must be fresh or original, got \"" + c.harness + "\"");
+  try {
+    control::harnessByName(c.harness);
+  } catch (const std::invalid_argument&) {
+    fail("harness", "must be fresh or original, got \"" + c.harness + "\"");
+  }
   if (c.harness == "original" && c.experiment == "transfer")
     fail("harness", "transfer runs amos robot, which starts a new controller as the real robot does: it is fresh only");
   if (c.harness == "original" && !c.reflex_ends_trial)
@@ -351,7 +350,7 @@ std::string formatNumber(double v) {
 
 std::uint64_t runSeed(std::uint64_t experimentSeed, const std::string& experiment, const std::string& key) {
   const std::string s = std::to_string(experimentSeed) + "/" + experiment + "/" + key;
-  return splitmix(records::fnv1a64(s)) % 2147483647ull + 1;
+  return splitmix64(records::fnv1a64(s)) % 2147483647ull + 1;
 }
 
 json RunParams::toJson() const {

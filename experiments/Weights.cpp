@@ -1,6 +1,7 @@
 #include "experiments/Weights.h"
 #include "common/ParseJson.h"
 #include "common/ReadFile.h"
+#include "control/Controller.h"
 
 #include <algorithm>
 #include <cmath>
@@ -129,8 +130,11 @@ WeightsTable WeightsTable::fromJson(const nlohmann::json& j, const std::string& 
   t.mu = number(j, "mu", source);
   t.convergence_time = j.contains("convergence_time") ? text(j, "convergence_time", source) : kLastChangeTimes;
   t.harness = j.contains("harness") ? text(j, "harness", source) : "fresh";
-  if (t.harness != "fresh" && t.harness != "original")
+  try {
+    control::harnessByName(t.harness);
+  } catch (const std::invalid_argument&) {
     throw std::runtime_error(source + ": harness: must be \"fresh\" or \"original\", got \"" + t.harness + "\"");
+  }
   if (t.convergence_time != kDeclaredTimes && t.convergence_time != kLastChangeTimes)
     throw std::runtime_error(source + ": convergence_time: must be \"" + kDeclaredTimes + "\" or \"" + kLastChangeTimes +
                              "\", got \"" + t.convergence_time + "\"");
